@@ -275,6 +275,17 @@ pub fn integrate_2d_breaks(
     sum
 }
 
+/// SplitMix64 (Steele, Lea & Flood 2014) mapped to a uniform f64 in `[0, 1)`: the fixed-seed
+/// generator of this crate's own Monte Carlo tests.
+#[cfg(test)]
+pub(crate) fn splitmix(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
