@@ -1,3 +1,14 @@
 //! snell: a ray tracer for "More Ray Tracing" (FCG ch. 13).
 
+pub mod accel;
+pub mod camera;
+pub mod cli;
+pub mod geometry;
+pub mod integrator;
+pub mod light;
+pub mod material;
+pub mod math;
+pub mod output;
+pub mod render;
+pub mod sampling;
 pub mod scene;

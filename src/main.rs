@@ -1,1 +1,5 @@
-fn main() {}
+//! The `snell` binary: see `snell --help` and DESIGN.md.
+
+fn main() -> std::process::ExitCode {
+    snell::cli::main()
+}

@@ -1,0 +1,155 @@
+//! Axis-aligned boxes, intersected by slabs in f64 (Kay & Kajiya 1986; FCG 12.3.1).
+
+use super::{Aabb, AabbExt, SurfacePoint};
+use crate::math::{Interval, Ray};
+use glam::DVec3;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AaBox {
+    pub min: DVec3,
+    pub max: DVec3,
+}
+
+/// Where a ray crosses a box's boundary: parameter and the face (axis, is-max-side).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoxCrossing {
+    pub t: f64,
+    pub axis: usize,
+    pub max_side: bool,
+}
+
+impl AaBox {
+    pub fn new(min: DVec3, max: DVec3) -> Self {
+        assert!(min.cmplt(max).all(), "box min must be below max");
+        AaBox { min, max }
+    }
+
+    pub fn bounds(&self) -> Aabb {
+        Aabb::from_f64(self.min, self.max)
+    }
+
+    /// Entry and exit crossings of the line through the ray, or `None` if it misses.
+    pub fn crossings(&self, ray: &Ray) -> Option<(BoxCrossing, BoxCrossing)> {
+        let o = ray.origin.as_dvec3();
+        let d = ray.dir.as_dvec3();
+        let mut enter = BoxCrossing {
+            t: f64::NEG_INFINITY,
+            axis: 0,
+            max_side: false,
+        };
+        let mut exit = BoxCrossing {
+            t: f64::INFINITY,
+            axis: 0,
+            max_side: true,
+        };
+        for axis in 0..3 {
+            if d[axis] == 0.0 {
+                if o[axis] < self.min[axis] || o[axis] > self.max[axis] {
+                    return None;
+                }
+                continue;
+            }
+            let inv = 1.0 / d[axis];
+            let t_lo = (self.min[axis] - o[axis]) * inv;
+            let t_hi = (self.max[axis] - o[axis]) * inv;
+            let (near, far, near_max) = if t_lo <= t_hi {
+                (t_lo, t_hi, false)
+            } else {
+                (t_hi, t_lo, true)
+            };
+            if near > enter.t {
+                enter = BoxCrossing {
+                    t: near,
+                    axis,
+                    max_side: near_max,
+                };
+            }
+            if far < exit.t {
+                exit = BoxCrossing {
+                    t: far,
+                    axis,
+                    max_side: !near_max,
+                };
+            }
+        }
+        (enter.t <= exit.t).then_some((enter, exit))
+    }
+
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<f32> {
+        let (a, b) = self.crossings(ray)?;
+        [a.t, b.t]
+            .into_iter()
+            .map(|t| t as f32)
+            .find(|&t| range.surrounds(t))
+    }
+
+    /// The hit point with the face coordinate snapped exactly onto the face.
+    pub fn surface_point(&self, ray: &Ray, t: f32) -> SurfacePoint {
+        let o = ray.origin.as_dvec3();
+        let d = ray.dir.as_dvec3();
+        let mut p = o + t as f64 * d;
+        // The face is the one whose plane is nearest the point (exact for slab hits).
+        let mut best = (f64::INFINITY, 0usize, false);
+        for axis in 0..3 {
+            for (max_side, plane) in [(false, self.min[axis]), (true, self.max[axis])] {
+                let dist = (p[axis] - plane).abs();
+                if dist < best.0 {
+                    best = (dist, axis, max_side);
+                }
+            }
+        }
+        let (_, axis, max_side) = best;
+        p[axis] = if max_side {
+            self.max[axis]
+        } else {
+            self.min[axis]
+        };
+        p = p.clamp(self.min, self.max);
+        let mut n = DVec3::ZERO;
+        n[axis] = if max_side { 1.0 } else { -1.0 };
+        SurfacePoint::from_f64(p, n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::vec3a;
+
+    fn cube() -> AaBox {
+        AaBox::new(DVec3::splat(-1.0), DVec3::splat(1.0))
+    }
+
+    #[test]
+    fn ray_hits_front_face_with_outward_normal() {
+        let r = Ray::new(vec3a(0.2, 0.3, 5.0), vec3a(0.0, 0.0, -2.0));
+        let t = cube().intersect(&r, Interval::forward()).unwrap();
+        assert_eq!(t, 2.0);
+        let sp = cube().surface_point(&r, t);
+        assert_eq!(sp.n, vec3a(0.0, 0.0, 1.0));
+        assert_eq!(sp.p.z, 1.0);
+    }
+
+    #[test]
+    fn ray_from_inside_exits_through_the_far_face() {
+        let r = Ray::new(vec3a(0.0, 0.0, 0.0), vec3a(1.0, 0.0, 0.0));
+        let t = cube().intersect(&r, Interval::forward()).unwrap();
+        assert_eq!(t, 1.0);
+        assert_eq!(cube().surface_point(&r, t).n, vec3a(1.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn axis_parallel_ray_outside_a_slab_misses() {
+        let r = Ray::new(vec3a(0.0, 2.0, 5.0), vec3a(0.0, 0.0, -1.0));
+        assert_eq!(cube().intersect(&r, Interval::forward()), None);
+    }
+
+    #[test]
+    fn crossings_report_entry_and_exit_faces() {
+        let r = Ray::new(vec3a(-5.0, 0.0, 0.0), vec3a(1.0, 0.0, 0.0));
+        let (a, b) = cube().crossings(&r).unwrap();
+        assert_eq!((a.t, a.axis, a.max_side), (4.0, 0, false));
+        assert_eq!((b.t, b.axis, b.max_side), (6.0, 0, true));
+    }
+}

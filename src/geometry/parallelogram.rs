@@ -1,0 +1,123 @@
+//! Parallelograms `c + α a + β b`, `α, β ∈ [0, 1]` (FCG 13.4.2's area light shape).
+
+use super::{Aabb, AabbExt, SurfacePoint};
+use crate::math::{Interval, Ray};
+use glam::DVec3;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Parallelogram {
+    pub corner: DVec3,
+    pub edge_a: DVec3,
+    pub edge_b: DVec3,
+    /// `a × b` (not normalised): its length is the area.
+    cross: DVec3,
+    normal: DVec3,
+}
+
+impl Parallelogram {
+    pub fn new(corner: DVec3, edge_a: DVec3, edge_b: DVec3) -> Self {
+        let cross = edge_a.cross(edge_b);
+        assert!(cross.length_squared() > 0.0, "degenerate parallelogram");
+        Parallelogram {
+            corner,
+            edge_a,
+            edge_b,
+            cross,
+            normal: cross.normalize(),
+        }
+    }
+
+    /// Unit normal `normalize(a × b)`.
+    pub fn normal(&self) -> DVec3 {
+        self.normal
+    }
+
+    pub fn area(&self) -> f64 {
+        self.cross.length()
+    }
+
+    pub fn bounds(&self) -> Aabb {
+        let pts = [
+            self.corner,
+            self.corner + self.edge_a,
+            self.corner + self.edge_b,
+            self.corner + self.edge_a + self.edge_b,
+        ];
+        let lo = pts.iter().fold(DVec3::INFINITY, |m, p| m.min(*p));
+        let hi = pts.iter().fold(DVec3::NEG_INFINITY, |m, p| m.max(*p));
+        Aabb::from_f64(lo, hi)
+    }
+
+    /// Parameter t and coordinates (α, β) where the ray meets the parallelogram's plane.
+    fn solve(&self, ray: &Ray) -> Option<(f64, f64, f64)> {
+        let o = ray.origin.as_dvec3();
+        let d = ray.dir.as_dvec3();
+        let denom = d.dot(self.cross);
+        if denom == 0.0 {
+            return None;
+        }
+        let t = (self.corner - o).dot(self.cross) / denom;
+        let q = o + t * d - self.corner;
+        let inv = 1.0 / self.cross.length_squared();
+        let alpha = q.cross(self.edge_b).dot(self.cross) * inv;
+        let beta = self.edge_a.cross(q).dot(self.cross) * inv;
+        Some((t, alpha, beta))
+    }
+
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<f32> {
+        let (t, a, b) = self.solve(ray)?;
+        let inside = (0.0..=1.0).contains(&a) && (0.0..=1.0).contains(&b);
+        let t = t as f32;
+        (inside && range.surrounds(t)).then_some(t)
+    }
+
+    /// The point `c + α a + β b`, exactly on the plane up to f64 noise.
+    pub fn surface_point(&self, ray: &Ray, _t: f32) -> SurfacePoint {
+        let (_, a, b) = self.solve(ray).unwrap_or((0.0, 0.5, 0.5));
+        let p = self.corner + a.clamp(0.0, 1.0) * self.edge_a + b.clamp(0.0, 1.0) * self.edge_b;
+        SurfacePoint::from_f64(p, self.normal)
+    }
+
+    /// The point at coordinates `(ξ1, ξ2)` of the unit square.
+    pub fn point_at(&self, xi1: f64, xi2: f64) -> DVec3 {
+        self.corner + xi1 * self.edge_a + xi2 * self.edge_b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::vec3a;
+
+    fn quad() -> Parallelogram {
+        Parallelogram::new(DVec3::ZERO, DVec3::X, DVec3::Y)
+    }
+
+    #[test]
+    fn hits_inside_and_misses_outside_the_edges() {
+        let q = quad();
+        let hit = Ray::new(vec3a(0.5, 0.5, 1.0), vec3a(0.0, 0.0, -1.0));
+        let miss = Ray::new(vec3a(1.5, 0.5, 1.0), vec3a(0.0, 0.0, -1.0));
+        assert_eq!(q.intersect(&hit, Interval::forward()), Some(1.0));
+        assert_eq!(q.intersect(&miss, Interval::forward()), None);
+    }
+
+    #[test]
+    fn normal_follows_a_cross_b_and_area_is_its_length() {
+        let q = Parallelogram::new(
+            DVec3::ZERO,
+            DVec3::new(2.0, 0.0, 0.0),
+            DVec3::new(1.0, 0.0, 3.0),
+        );
+        assert_eq!(q.normal(), DVec3::new(0.0, -1.0, 0.0));
+        assert!((q.area() - 6.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn ray_through_a_corner_exactly_hits() {
+        let q = quad();
+        let r = Ray::new(vec3a(1.0, 1.0, 2.0), vec3a(0.0, 0.0, -1.0));
+        assert_eq!(q.intersect(&r, Interval::forward()), Some(2.0));
+    }
+}

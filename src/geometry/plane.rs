@@ -1,0 +1,70 @@
+//! Infinite planes (FCG 4.4.2): unbounded, so kept outside the BVH.
+
+use super::SurfacePoint;
+use crate::math::{Interval, Ray};
+use glam::DVec3;
+
+/// The plane through `point` with unit normal `normal`. As a CSG solid it is the half-space
+/// behind the normal, `(p − point)·normal ≤ 0`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plane {
+    pub point: DVec3,
+    pub normal: DVec3,
+}
+
+impl Plane {
+    pub fn new(point: DVec3, normal: DVec3) -> Self {
+        Plane {
+            point,
+            normal: normal.normalize(),
+        }
+    }
+
+    /// `t = (point − o)·n / (d·n)`, in f64; `None` when parallel.
+    pub fn t_of(&self, ray: &Ray) -> Option<f64> {
+        let denom = ray.dir.as_dvec3().dot(self.normal);
+        if denom == 0.0 {
+            return None;
+        }
+        Some((self.point - ray.origin.as_dvec3()).dot(self.normal) / denom)
+    }
+
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<f32> {
+        let t = self.t_of(ray)? as f32;
+        range.surrounds(t).then_some(t)
+    }
+
+    /// Hit point projected back onto the plane in f64.
+    pub fn surface_point(&self, ray: &Ray, t: f32) -> SurfacePoint {
+        let p = ray.origin.as_dvec3() + t as f64 * ray.dir.as_dvec3();
+        let on = p - (p - self.point).dot(self.normal) * self.normal;
+        SurfacePoint::from_f64(on, self.normal)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Ray;
+    use glam::vec3a;
+
+    #[test]
+    fn ray_hits_plane_at_expected_t_and_parallel_ray_misses() {
+        let pl = Plane::new(DVec3::ZERO, DVec3::Y);
+        let r = Ray::new(vec3a(0.0, 2.0, 0.0), vec3a(1.0, -4.0, 0.0));
+        assert_eq!(pl.intersect(&r, Interval::forward()), Some(0.5));
+        let par = Ray::new(vec3a(0.0, 2.0, 0.0), vec3a(1.0, 0.0, 0.0));
+        assert_eq!(pl.intersect(&par, Interval::forward()), None);
+    }
+
+    #[test]
+    fn hit_point_is_on_the_plane_far_from_the_origin() {
+        let pl = Plane::new(DVec3::new(0.0, 1e4, 0.0), DVec3::new(0.0, 1.0, 1.0));
+        let r = Ray::new(vec3a(1e4, 2e4, 3e4), vec3a(-0.3, -1.0, -0.7));
+        let t = pl.intersect(&r, Interval::forward()).unwrap();
+        let sp = pl.surface_point(&r, t);
+        let off = (sp.p.as_dvec3() - pl.point).dot(pl.normal);
+        assert!(off.abs() <= sp.err.as_dvec3().length());
+    }
+}

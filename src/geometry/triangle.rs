@@ -1,0 +1,284 @@
+//! Watertight ray/triangle intersection (Woop, Benthin & Wald, "Watertight Ray/Triangle
+//! Intersection", JCGT 2(1), 2013), with pbrt-v4's conservative t bound (§6.8.4) so that a hit
+//! at t ≈ 0 is reported only when t is provably positive.
+//!
+//! Rays through a shared edge or vertex hit exactly one of the triangles around it (or both,
+//! never neither): a closed mesh does not leak.
+
+use super::SurfacePoint;
+use crate::math::{Ray, gamma};
+use glam::{DVec3, Vec3A};
+
+/// Per-ray constants of the watertight test: the permutation that makes `|d.z|` largest and the
+/// shear that maps the ray direction onto +z.
+#[derive(Debug, Clone, Copy)]
+pub struct WatertightRay {
+    pub origin: Vec3A,
+    kx: usize,
+    ky: usize,
+    kz: usize,
+    sx: f32,
+    sy: f32,
+    sz: f32,
+}
+
+impl WatertightRay {
+    pub fn new(ray: &Ray) -> Self {
+        let d = ray.dir;
+        let a = d.abs();
+        let kz = if a.x > a.y {
+            if a.x > a.z { 0 } else { 2 }
+        } else if a.y > a.z {
+            1
+        } else {
+            2
+        };
+        let kx = if kz == 2 { 0 } else { kz + 1 };
+        let ky = if kx == 2 { 0 } else { kx + 1 };
+        let dz = d[kz];
+        WatertightRay {
+            origin: ray.origin,
+            kx,
+            ky,
+            kz,
+            sx: -d[kx] / dz,
+            sy: -d[ky] / dz,
+            sz: 1.0 / dz,
+        }
+    }
+}
+
+/// A triangle with its vertices; `Copy` so leaves can hold it inline.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Triangle {
+    pub v: [Vec3A; 3],
+}
+
+/// Parameter and barycentrics `(b1, b2)` of a hit: `p = (1 − b1 − b2) v0 + b1 v1 + b2 v2`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TriangleHit {
+    pub t: f32,
+    pub b1: f32,
+    pub b2: f32,
+}
+
+#[inline]
+fn diff_of_products(a: f32, b: f32, c: f32, d: f32) -> f32 {
+    // a·b − c·d with one rounding of the products' error (Kahan's algorithm).
+    let cd = c * d;
+    let err = (-c).mul_add(d, cd);
+    let dop = a.mul_add(b, -cd);
+    dop + err
+}
+
+impl Triangle {
+    pub fn new(v0: Vec3A, v1: Vec3A, v2: Vec3A) -> Self {
+        Triangle { v: [v0, v1, v2] }
+    }
+
+    /// Unnormalised geometric normal `(v1 − v0) × (v2 − v0)`.
+    pub fn cross(&self) -> Vec3A {
+        (self.v[1] - self.v[0]).cross(self.v[2] - self.v[0])
+    }
+
+    /// Hit with `0 < t < t_max`, or `None`.
+    #[inline]
+    pub fn intersect(&self, wr: &WatertightRay, t_max: f32) -> Option<TriangleHit> {
+        let (kx, ky, kz) = (wr.kx, wr.ky, wr.kz);
+        let p0 = self.v[0] - wr.origin;
+        let p1 = self.v[1] - wr.origin;
+        let p2 = self.v[2] - wr.origin;
+        let (p0z, p1z, p2z) = (p0[kz], p1[kz], p2[kz]);
+        let p0x = p0[kx] + wr.sx * p0z;
+        let p0y = p0[ky] + wr.sy * p0z;
+        let p1x = p1[kx] + wr.sx * p1z;
+        let p1y = p1[ky] + wr.sy * p1z;
+        let p2x = p2[kx] + wr.sx * p2z;
+        let p2y = p2[ky] + wr.sy * p2z;
+
+        let mut e0 = diff_of_products(p1x, p2y, p1y, p2x);
+        let mut e1 = diff_of_products(p2x, p0y, p2y, p0x);
+        let mut e2 = diff_of_products(p0x, p1y, p0y, p1x);
+        if e0 == 0.0 || e1 == 0.0 || e2 == 0.0 {
+            // Exactly on an edge in f32: decide in f64, as the paper prescribes.
+            e0 = (p1x as f64 * p2y as f64 - p1y as f64 * p2x as f64) as f32;
+            e1 = (p2x as f64 * p0y as f64 - p2y as f64 * p0x as f64) as f32;
+            e2 = (p0x as f64 * p1y as f64 - p0y as f64 * p1x as f64) as f32;
+        }
+        if (e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0) {
+            return None;
+        }
+        let det = e0 + e1 + e2;
+        if det == 0.0 {
+            return None;
+        }
+        let z0 = p0z * wr.sz;
+        let z1 = p1z * wr.sz;
+        let z2 = p2z * wr.sz;
+        let t_scaled = e0 * z0 + e1 * z1 + e2 * z2;
+        if det < 0.0 && (t_scaled >= 0.0 || t_scaled < t_max * det) {
+            return None;
+        }
+        if det > 0.0 && (t_scaled <= 0.0 || t_scaled > t_max * det) {
+            return None;
+        }
+        let inv_det = 1.0 / det;
+        let t = t_scaled * inv_det;
+        // NaN-safe: a NaN t (from a NaN input) is rejected too.
+        if t.partial_cmp(&t_max) != Some(std::cmp::Ordering::Less) {
+            return None;
+        }
+
+        // pbrt-v4 §6.8.4: reject t unless it exceeds its own rounding error bound.
+        let max_zt = z0.abs().max(z1.abs()).max(z2.abs());
+        let delta_z = gamma(3) * max_zt;
+        let max_xt = p0x.abs().max(p1x.abs()).max(p2x.abs());
+        let max_yt = p0y.abs().max(p1y.abs()).max(p2y.abs());
+        let delta_x = gamma(5) * (max_xt + max_zt);
+        let delta_y = gamma(5) * (max_yt + max_zt);
+        let delta_e = 2.0 * (gamma(2) * max_xt * max_yt + delta_y * max_xt + delta_x * max_yt);
+        let max_e = e0.abs().max(e1.abs()).max(e2.abs());
+        let delta_t =
+            3.0 * (gamma(3) * max_e * max_zt + delta_e * max_zt + delta_z * max_e) * inv_det.abs();
+        if t <= delta_t {
+            return None;
+        }
+        Some(TriangleHit {
+            t,
+            b1: e1 * inv_det,
+            b2: e2 * inv_det,
+        })
+    }
+
+    /// Surface point by barycentric interpolation (not `o + t d`), with pbrt-v4's bound
+    /// `γ(7)·Σ|bᵢ vᵢ|` on its error (eq. 6.25), and the unit geometric normal.
+    pub fn surface_point(&self, b1: f32, b2: f32) -> SurfacePoint {
+        let b0 = 1.0 - b1 - b2;
+        let [v0, v1, v2] = self.v;
+        let p = b0 * v0 + b1 * v1 + b2 * v2;
+        let abs_sum = (b0 * v0).abs() + (b1 * v1).abs() + (b2 * v2).abs();
+        let err = gamma(7) * abs_sum + Vec3A::splat(f32::MIN_POSITIVE);
+        let mut n = self.cross();
+        if n.length_squared() == 0.0 || !n.is_finite() {
+            // Sliver too thin for f32 cross products: recompute in f64.
+            let n64 = (v1.as_dvec3() - v0.as_dvec3()).cross(v2.as_dvec3() - v0.as_dvec3());
+            n = if n64 == DVec3::ZERO {
+                Vec3A::Z
+            } else {
+                n64.normalize().as_vec3a()
+            };
+        }
+        SurfacePoint {
+            p,
+            n: n.normalize(),
+            err,
+        }
+    }
+
+    pub fn bounds(&self) -> super::Aabb {
+        let [a, b, c] = self.v;
+        super::Aabb::new(a.min(b).min(c), a.max(b).max(c))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::vec3a;
+
+    fn tri() -> Triangle {
+        Triangle::new(
+            vec3a(0.0, 0.0, 0.0),
+            vec3a(1.0, 0.0, 0.0),
+            vec3a(0.0, 1.0, 0.0),
+        )
+    }
+
+    fn hit(t: &Triangle, o: Vec3A, d: Vec3A) -> Option<TriangleHit> {
+        t.intersect(&WatertightRay::new(&Ray::new(o, d)), f32::INFINITY)
+    }
+
+    #[test]
+    fn hit_reports_t_and_barycentrics() {
+        let h = hit(&tri(), vec3a(0.25, 0.5, 2.0), vec3a(0.0, 0.0, -1.0)).unwrap();
+        assert_eq!(h.t, 2.0);
+        assert!((h.b1 - 0.25).abs() < 1e-6 && (h.b2 - 0.5).abs() < 1e-6);
+        let sp = tri().surface_point(h.b1, h.b2);
+        assert!((sp.p - vec3a(0.25, 0.5, 0.0)).length() < 1e-6);
+        assert_eq!(sp.n, vec3a(0.0, 0.0, 1.0));
+    }
+
+    #[test]
+    fn back_facing_rays_hit_too() {
+        assert!(hit(&tri(), vec3a(0.2, 0.2, -1.0), vec3a(0.0, 0.0, 1.0)).is_some());
+    }
+
+    #[test]
+    fn ray_outside_misses_and_behind_origin_misses() {
+        assert!(hit(&tri(), vec3a(0.8, 0.8, 1.0), vec3a(0.0, 0.0, -1.0)).is_none());
+        assert!(hit(&tri(), vec3a(0.2, 0.2, 1.0), vec3a(0.0, 0.0, 1.0)).is_none());
+    }
+
+    #[test]
+    fn t_max_is_exclusive() {
+        let wr = WatertightRay::new(&Ray::new(vec3a(0.2, 0.2, 1.0), vec3a(0.0, 0.0, -1.0)));
+        assert!(tri().intersect(&wr, 1.0).is_none());
+        assert!(tri().intersect(&wr, 1.0001).is_some());
+    }
+
+    #[test]
+    fn shared_edge_is_hit_by_at_least_one_of_two_triangles() {
+        // Two triangles sharing the diagonal of the unit square, rays exactly on it.
+        let a = Triangle::new(
+            vec3a(0.0, 0.0, 0.0),
+            vec3a(1.0, 0.0, 0.0),
+            vec3a(1.0, 1.0, 0.0),
+        );
+        let b = Triangle::new(
+            vec3a(0.0, 0.0, 0.0),
+            vec3a(1.0, 1.0, 0.0),
+            vec3a(0.0, 1.0, 0.0),
+        );
+        for i in 1..1000 {
+            let s = i as f32 / 1000.0;
+            let d = vec3a(0.013 * (i % 7) as f32 - 0.04, -0.011 * (i % 5) as f32, -1.0);
+            let o = vec3a(s, s, 0.0) - 3.0 * d; // through (s, s, 0) up to rounding
+            assert!(
+                hit(&a, o, d).is_some() || hit(&b, o, d).is_some(),
+                "leak at {i}"
+            );
+        }
+    }
+
+    #[test]
+    fn degenerate_triangles_never_hit() {
+        let zero = Triangle::new(
+            vec3a(1.0, 1.0, 0.0),
+            vec3a(1.0, 1.0, 0.0),
+            vec3a(1.0, 1.0, 0.0),
+        );
+        let line = Triangle::new(
+            vec3a(0.0, 0.0, 0.0),
+            vec3a(1.0, 1.0, 0.0),
+            vec3a(2.0, 2.0, 0.0),
+        );
+        for t in [zero, line] {
+            assert!(hit(&t, vec3a(1.0, 1.0, 1.0), vec3a(0.0, 0.0, -1.0)).is_none());
+            let sp = t.surface_point(0.3, 0.3);
+            assert!(sp.n.is_finite() && sp.p.is_finite());
+        }
+    }
+
+    #[test]
+    fn ray_starting_on_the_surface_does_not_hit_it() {
+        let t = tri();
+        let o = vec3a(0.3, 0.3, 0.0);
+        for d in [
+            vec3a(0.0, 0.1, 1.0),
+            vec3a(0.5, -0.2, -1.0),
+            vec3a(1.0, 1.0, 1e-3),
+        ] {
+            assert!(hit(&t, o, d).is_none(), "self hit along {d}");
+        }
+    }
+}

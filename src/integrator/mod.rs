@@ -1,0 +1,59 @@
+//! The Whitted-style recursive integrator of FCG ch. 4 and 13: direct light on diffuse
+//! surfaces, mirror, glossy and dielectric recursion to `max_depth`, and the per-sample random
+//! numbers it consumes.
+
+mod optics;
+mod whitted;
+
+pub use optics::{fresnel_exact, reflect, refract, schlick};
+pub use whitted::Integrator;
+
+use crate::sampling::{PixelSampler, dim};
+use glam::Vec2;
+
+/// The random numbers of one pixel sample: sample `k` of every dimension's shuffled set.
+/// Sets are generated on first use and kept for the pixel's other samples.
+pub struct SampleCtx<'a> {
+    sampler: &'a PixelSampler,
+    sets: Vec<Option<Vec<Vec2>>>,
+    /// Index of the current sample within the pixel.
+    pub k: usize,
+    stride: u32,
+}
+
+impl<'a> SampleCtx<'a> {
+    /// `area_lights` is the number of lights that need their own dimension per bounce.
+    pub fn new(sampler: &'a PixelSampler, area_lights: u32) -> Self {
+        SampleCtx {
+            sampler,
+            sets: Vec::new(),
+            k: 0,
+            stride: area_lights + 2,
+        }
+    }
+
+    /// Sample `k` of dimension `d`.
+    pub fn get(&mut self, d: u32) -> Vec2 {
+        let i = d as usize;
+        if self.sets.len() <= i {
+            self.sets.resize(i + 1, None);
+        }
+        let sampler = self.sampler;
+        self.sets[i].get_or_insert_with(|| sampler.dimension_set(d))[self.k]
+    }
+
+    /// Dimension of area light `l` at bounce `depth`.
+    pub fn light_dim(&self, depth: u32, l: u32) -> u32 {
+        dim::FIRST_FREE + depth * self.stride + l
+    }
+
+    /// Dimension of the glossy perturbation at bounce `depth`.
+    pub fn glossy_dim(&self, depth: u32) -> u32 {
+        dim::FIRST_FREE + depth * self.stride + self.stride - 2
+    }
+
+    /// Dimension of the stochastic reflect/refract choice at bounce `depth`.
+    pub fn split_dim(&self, depth: u32) -> u32 {
+        dim::FIRST_FREE + depth * self.stride + self.stride - 1
+    }
+}

@@ -1,0 +1,100 @@
+//! Deterministic parallel rendering: every pixel is a pure function of (scene, settings, seed,
+//! pixel), computed by rayon over rows and assembled in order, so any thread count gives the
+//! same bits.
+
+mod film;
+mod plan;
+
+pub use film::Film;
+pub use plan::Plan;
+
+use crate::integrator::{Integrator, SampleCtx};
+use crate::light::Light;
+use crate::sampling::{PixelSampler, dim};
+use crate::scene::Scene;
+use glam::{DVec3, Vec2};
+use rayon::prelude::*;
+
+/// Render `scene` with its settings. `on_row` is called once per finished row (any thread).
+pub fn render(scene: &Scene, on_row: &(dyn Fn() + Sync)) -> Film {
+    let s = scene.settings;
+    let integrator = Integrator::new(scene);
+    let plan = Plan::of(scene);
+    let area_lights = scene
+        .lights
+        .iter()
+        .filter(|l| matches!(l, Light::Area(_)))
+        .count() as u32;
+    let rows: Vec<Vec<PixelStats>> = (0..s.height)
+        .into_par_iter()
+        .map(|j| {
+            let row = (0..s.width)
+                .map(|i| render_pixel(scene, &integrator, &plan, area_lights, i, j))
+                .collect();
+            on_row();
+            row
+        })
+        .collect();
+    Film::from_rows(s.width, s.height, rows)
+}
+
+/// Mean, variance of the mean and the count of non-finite samples of one pixel.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct PixelStats {
+    pub mean: DVec3,
+    pub var_of_mean: DVec3,
+    pub non_finite: u32,
+}
+
+/// The box-filtered estimate of pixel `(i, j)`: the mean of its samples, in f64.
+pub fn render_pixel(
+    scene: &Scene,
+    integrator: &Integrator,
+    plan: &Plan,
+    area_lights: u32,
+    i: u32,
+    j: u32,
+) -> PixelStats {
+    let s = scene.settings;
+    let sampler = PixelSampler {
+        kind: s.sampler,
+        spp: s.spp,
+        seed: s.seed,
+        pixel: j as u64 * s.width as u64 + i as u64,
+    };
+    let pixel_set = sampler.pixel_set();
+    let lens_set = plan.lens.then(|| sampler.dimension_set(dim::LENS));
+    let time_set = plan.time.then(|| sampler.dimension_set(dim::TIME));
+    let mut ctx = SampleCtx::new(&sampler, area_lights);
+    let mut sum = DVec3::ZERO;
+    let mut sum2 = DVec3::ZERO;
+    let mut non_finite = 0;
+    for (k, p) in pixel_set.iter().enumerate() {
+        ctx.k = k;
+        let lens = lens_set.as_ref().map_or(Vec2::ZERO, |v| v[k]);
+        let time = time_set.as_ref().map_or(0.0, |v| v[k].x);
+        let ray = scene.camera.ray(i as f32 + p.x, j as f32 + p.y, lens, time);
+        let l = integrator.li(&ray, 0, &mut ctx).as_dvec3();
+        // No NaN or Inf may reach a pixel: count and drop (tests assert the count is zero).
+        let l = if l.is_finite() {
+            l
+        } else {
+            non_finite += 1;
+            DVec3::ZERO
+        };
+        sum += l;
+        sum2 += l * l;
+    }
+    let n = pixel_set.len() as f64;
+    let mean = sum / n;
+    let var_of_mean = if n > 1.0 {
+        ((sum2 - n * mean * mean) / (n - 1.0)).max(DVec3::ZERO) / n
+    } else {
+        DVec3::ZERO
+    };
+    PixelStats {
+        mean,
+        var_of_mean,
+        non_finite,
+    }
+}

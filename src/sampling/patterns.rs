@@ -1,0 +1,105 @@
+//! Sample patterns on `[0, 1)²` (FCG 13.4.1) and the shuffle of FCG 13.4.2.
+
+use super::{SampleRng, is_square};
+use crate::scene::desc::SamplerKind;
+use glam::Vec2;
+
+/// `n` points in `[0, 1)²`:
+/// - `regular`: centres of an `√n × √n` grid, `((p + ½)/√n, (q + ½)/√n)`;
+/// - `random`: independent uniform points;
+/// - `jittered`: one uniform point in each cell, `((p + ξ)/√n, (q + ξ')/√n)`.
+///
+/// Points are in row-major cell order (`q` outer). Stratified kinds need a square `n`
+/// (checked when the scene is loaded); this function asserts it.
+pub fn pattern(kind: SamplerKind, n: u32, rng: &mut SampleRng) -> Vec<Vec2> {
+    match kind {
+        SamplerKind::Random => (0..n)
+            .map(|_| Vec2::new(rng.next_f32(), rng.next_f32()))
+            .collect(),
+        SamplerKind::Regular | SamplerKind::Jittered => {
+            assert!(is_square(n), "stratified sampler needs a square count");
+            let side = (n as f64).sqrt().round() as u32;
+            let inv = 1.0 / side as f32;
+            let mut out = Vec::with_capacity(n as usize);
+            for q in 0..side {
+                for p in 0..side {
+                    let (jx, jy) = if kind == SamplerKind::Regular {
+                        (0.5, 0.5)
+                    } else {
+                        (rng.next_f32(), rng.next_f32())
+                    };
+                    // Clamp below 1: (side − 1 + ξ)/side can round up to 1.0 in f32.
+                    let x = ((p as f32 + jx) * inv).min(ONE_MINUS_ULP);
+                    let y = ((q as f32 + jy) * inv).min(ONE_MINUS_ULP);
+                    out.push(Vec2::new(x, y));
+                }
+            }
+            out
+        }
+    }
+}
+
+const ONE_MINUS_ULP: f32 = 1.0 - f32::EPSILON / 2.0;
+
+/// Fisher–Yates shuffle (FCG 13.4.2; Knuth vol. 2 Algorithm P): every permutation is equally
+/// likely.
+pub fn shuffle<T>(v: &mut [T], rng: &mut SampleRng) {
+    for i in (1..v.len()).rev() {
+        let j = rng.below(i as u32 + 1) as usize;
+        v.swap(i, j);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stratified_points_lie_in_their_cells_and_cover_the_square() {
+        for kind in [SamplerKind::Regular, SamplerKind::Jittered] {
+            for side in [1u32, 2, 3, 7, 16] {
+                let mut rng = SampleRng::new(3, 9, 0);
+                let pts = pattern(kind, side * side, &mut rng);
+                assert_eq!(pts.len(), (side * side) as usize);
+                for (k, pt) in pts.iter().enumerate() {
+                    let (p, q) = (k as u32 % side, k as u32 / side);
+                    assert!(pt.x >= p as f32 / side as f32 && pt.x < (p + 1) as f32 / side as f32);
+                    assert!(pt.y >= q as f32 / side as f32 && pt.y < (q + 1) as f32 / side as f32);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn regular_points_are_cell_centres() {
+        let mut rng = SampleRng::new(0, 0, 0);
+        let pts = pattern(SamplerKind::Regular, 4, &mut rng);
+        assert_eq!(
+            pts,
+            vec![
+                Vec2::new(0.25, 0.25),
+                Vec2::new(0.75, 0.25),
+                Vec2::new(0.25, 0.75),
+                Vec2::new(0.75, 0.75)
+            ]
+        );
+    }
+
+    #[test]
+    fn random_points_are_in_the_unit_square() {
+        let mut rng = SampleRng::new(5, 1, 0);
+        for pt in pattern(SamplerKind::Random, 1000, &mut rng) {
+            assert!((0.0..1.0).contains(&pt.x) && (0.0..1.0).contains(&pt.y));
+        }
+    }
+
+    #[test]
+    fn shuffle_is_a_permutation() {
+        let mut rng = SampleRng::new(1, 1, 1);
+        let mut v: Vec<u32> = (0..100).collect();
+        shuffle(&mut v, &mut rng);
+        assert_ne!(v, (0..100).collect::<Vec<_>>());
+        v.sort();
+        assert_eq!(v, (0..100).collect::<Vec<_>>());
+    }
+}

@@ -1,0 +1,183 @@
+//! Triangle meshes from OBJ files (through `tobj`) or inline vertex data.
+
+use super::SceneError;
+use glam::Vec3A;
+use std::path::Path;
+
+/// Vertex positions and triangle indices.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct MeshData {
+    pub positions: Vec<Vec3A>,
+    pub indices: Vec<[u32; 3]>,
+}
+
+/// Load every model of an OBJ file into one triangle list (polygons are triangulated).
+/// `place` is the JSON path named in errors.
+pub fn load_obj(path: &Path, place: &str) -> Result<MeshData, SceneError> {
+    let opts = tobj::LoadOptions {
+        triangulate: true,
+        single_index: true,
+        ignore_points: true,
+        ignore_lines: true,
+    };
+    let (models, _) = tobj::load_obj(path, &opts).map_err(|e| {
+        SceneError::new(
+            place,
+            format!("cannot read OBJ file {}: {e}", path.display()),
+        )
+    })?;
+    let mut out = MeshData::default();
+    for m in models {
+        let base = out.positions.len() as u32;
+        let pos = &m.mesh.positions;
+        for p in pos.chunks_exact(3) {
+            let v = Vec3A::new(p[0], p[1], p[2]);
+            if !v.is_finite() {
+                return Err(SceneError::new(
+                    place,
+                    format!("OBJ file {} has a non-finite vertex", path.display()),
+                ));
+            }
+            out.positions.push(v);
+        }
+        let n = (pos.len() / 3) as u32;
+        for t in m.mesh.indices.chunks_exact(3) {
+            if t.iter().any(|&i| i >= n) {
+                return Err(SceneError::new(
+                    place,
+                    format!("OBJ file {} has a face index out of range", path.display()),
+                ));
+            }
+            out.indices.push([base + t[0], base + t[1], base + t[2]]);
+        }
+    }
+    if out.indices.is_empty() {
+        return Err(SceneError::new(
+            place,
+            format!("OBJ file {} has no triangles", path.display()),
+        ));
+    }
+    Ok(out)
+}
+
+/// Write a mesh as OBJ text (used to generate fixtures).
+pub fn to_obj(mesh: &MeshData) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    for p in &mesh.positions {
+        let _ = writeln!(s, "v {} {} {}", p.x, p.y, p.z);
+    }
+    for t in &mesh.indices {
+        let _ = writeln!(s, "f {} {} {}", t[0] + 1, t[1] + 1, t[2] + 1);
+    }
+    s
+}
+
+/// An icosphere: the icosahedron subdivided `level` times, projected onto the sphere
+/// (`20·4^level` triangles). Closed and consistently wound (normals outward).
+pub fn icosphere(center: Vec3A, radius: f32, level: u32) -> MeshData {
+    use std::collections::HashMap;
+    let t = (1.0 + 5.0f64.sqrt()) / 2.0;
+    let mut pos: Vec<glam::DVec3> = [
+        [-1.0, t, 0.0],
+        [1.0, t, 0.0],
+        [-1.0, -t, 0.0],
+        [1.0, -t, 0.0],
+        [0.0, -1.0, t],
+        [0.0, 1.0, t],
+        [0.0, -1.0, -t],
+        [0.0, 1.0, -t],
+        [t, 0.0, -1.0],
+        [t, 0.0, 1.0],
+        [-t, 0.0, -1.0],
+        [-t, 0.0, 1.0],
+    ]
+    .iter()
+    .map(|p| glam::DVec3::from(*p).normalize())
+    .collect();
+    let mut tris: Vec<[u32; 3]> = vec![
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
+    ];
+    for _ in 0..level {
+        let mut mid: HashMap<(u32, u32), u32> = HashMap::new();
+        let mut next = Vec::with_capacity(tris.len() * 4);
+        let mut midpoint = |a: u32, b: u32, pos: &mut Vec<glam::DVec3>| -> u32 {
+            let key = (a.min(b), a.max(b));
+            *mid.entry(key).or_insert_with(|| {
+                pos.push(((pos[a as usize] + pos[b as usize]) * 0.5).normalize());
+                (pos.len() - 1) as u32
+            })
+        };
+        for [a, b, c] in tris {
+            let ab = midpoint(a, b, &mut pos);
+            let bc = midpoint(b, c, &mut pos);
+            let ca = midpoint(c, a, &mut pos);
+            next.extend([[a, ab, ca], [b, bc, ab], [c, ca, bc], [ab, bc, ca]]);
+        }
+        tris = next;
+    }
+    MeshData {
+        positions: pos
+            .iter()
+            .map(|p| center + (*p * radius as f64).as_vec3a())
+            .collect(),
+        indices: tris,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn icosphere_has_20_times_4_to_the_level_outward_triangles() {
+        let m = icosphere(Vec3A::ZERO, 2.0, 2);
+        assert_eq!(m.indices.len(), 320);
+        for t in &m.indices {
+            let [a, b, c] = t.map(|i| m.positions[i as usize]);
+            let n = (b - a).cross(c - a);
+            assert!(n.dot(a + b + c) > 0.0, "inward triangle");
+        }
+        for p in &m.positions {
+            assert!((p.length() - 2.0).abs() < 1e-5);
+        }
+    }
+
+    #[test]
+    fn obj_round_trips_through_text() {
+        let m = icosphere(Vec3A::new(1.0, 2.0, 3.0), 0.5, 1);
+        let dir = std::env::temp_dir().join(format!("snell-mesh-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("m.obj");
+        std::fs::write(&path, to_obj(&m)).unwrap();
+        let back = load_obj(&path, "objects[0].obj").unwrap();
+        assert_eq!(back.indices, m.indices);
+        assert_eq!(back.positions.len(), m.positions.len());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn missing_obj_file_names_the_place() {
+        let e = load_obj(Path::new("/nonexistent/x.obj"), "objects[3].obj").unwrap_err();
+        assert_eq!(e.path, "objects[3].obj");
+    }
+}
