@@ -1,1 +1,257 @@
-//! (being written)
+//! Motion blur: the fraction of the shutter `[t0, t1]` during which a fixed point (or ray) is
+//! covered by a disk/sphere whose centre moves linearly (DESIGN.md:
+//! `c(t) = lerp(c0, c1, (t − t0)/(t1 − t0))`, radius `r`), and its exact average over a pixel.
+//!
+//! With camera-ray times uniform on the shutter (FCG 4th ed. §13.4.5; Cook, Porter & Carpenter
+//! 1984, "Distributed ray tracing"), the expected value of a pixel that sees the moving object
+//! with radiance `L_obj` over a background `L_bg` is `mix(f, L_obj, L_bg)` with `f` the
+//! pixel-and-shutter average coverage computed here.
+//!
+//! Time is normalised: `s = (t − t0)/(t1 − t0) ∈ [0, 1]`, so fractions do not depend on `t0, t1`.
+
+use crate::antialias::{Rect, rect_disk_area};
+use crate::quadrature::{GaussLegendre, V3, integrate_adaptive};
+
+fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// The normalised-time interval `[s_in, s_out] ⊂ [0, 1]` during which `|c(s) − p| ≤ r`, with
+/// `c(s) = c0 + s (c1 − c0)`, or `None` if never covered (in any dimension `N`).
+///
+/// `|c0 − p + sΔ|² ≤ r²` is the quadratic `A s² + 2B s + C ≤ 0` with `A = |Δ|²`,
+/// `B = (c0 − p)·Δ`, `C = |c0 − p|² − r²`; its roots `(−B ± sqrt(B² − AC))/A` (computed in the
+/// cancellation-free form `q = −(B + sign(B) sqrt(B² − AC))`, roots `q/A` and `C/q`; Press et al.
+/// §5.6) are clipped to `[0, 1]`. A static centre (`A = 0`) covers all or nothing.
+pub fn covered_interval<const N: usize>(
+    p: [f64; N],
+    c0: [f64; N],
+    c1: [f64; N],
+    r: f64,
+) -> Option<(f64, f64)> {
+    let e: [f64; N] = std::array::from_fn(|i| c0[i] - p[i]);
+    let d: [f64; N] = std::array::from_fn(|i| c1[i] - c0[i]);
+    let (a, b, c) = (dot(&d, &d), dot(&e, &d), dot(&e, &e) - r * r);
+    if a == 0.0 {
+        return (c <= 0.0).then_some((0.0, 1.0));
+    }
+    let disc = b * b - a * c;
+    if disc < 0.0 {
+        return None;
+    }
+    let q = -(b + b.signum() * disc.sqrt());
+    let (s1, s2) = if q == 0.0 { (0.0, 0.0) } else { (q / a, c / q) };
+    let (lo, hi) = (s1.min(s2).max(0.0), s1.max(s2).min(1.0));
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// Fraction of the shutter during which `p` is covered: `s_out − s_in` of `covered_interval`.
+pub fn coverage_fraction<const N: usize>(p: [f64; N], c0: [f64; N], c1: [f64; N], r: f64) -> f64 {
+    covered_interval(p, c0, c1, r).map_or(0.0, |(a, b)| b - a)
+}
+
+/// The covered interval in absolute time: `t0 + s (t1 − t0)` of `covered_interval`.
+pub fn covered_time_interval<const N: usize>(
+    p: [f64; N],
+    c0: [f64; N],
+    c1: [f64; N],
+    r: f64,
+    [t0, t1]: [f64; 2],
+) -> Option<(f64, f64)> {
+    covered_interval(p, c0, c1, r).map(|(a, b)| (t0 + a * (t1 - t0), t0 + b * (t1 - t0)))
+}
+
+/// Fraction of the shutter during which the ray `a + t b` (`t > 0`, `b` any non-zero length)
+/// hits the moving sphere. The ray hits the sphere iff the centre's distance to the ray's line
+/// is `≤ r` and the sphere is in front; the perpendicular offset
+/// `e(s) − (e(s)·b̂) b̂`, `e(s) = c(s) − a`, is linear in `s`, so this is `coverage_fraction` of
+/// the origin by the moving perpendicular offset. Returns `None` unless the sphere is entirely
+/// in front of the origin for the whole shutter (`e(s)·b̂ > r` at `s = 0` and `s = 1`, hence
+/// everywhere), the only case in which "line within `r`" and "ray hits" coincide.
+pub fn ray_coverage_fraction(a: V3, b: V3, c0: V3, c1: V3, r: f64) -> Option<f64> {
+    let bh = b.normalized()?;
+    let (e0, e1) = (c0 - a, c1 - a);
+    if e0.dot(bh) <= r || e1.dot(bh) <= r {
+        return None;
+    }
+    let perp = |e: V3| e - bh * e.dot(bh);
+    Some(coverage_fraction(
+        [0.0; 3],
+        perp(e0).to_array(),
+        perp(e1).to_array(),
+        r,
+    ))
+}
+
+/// Pixel-and-shutter average coverage of the rectangle `pixel` by the moving disk, exact up to
+/// quadrature error (~1e-12): by Fubini,
+/// `(1/|pixel|) ∫_pixel ∫_0^1 χ(|c(s) − p| ≤ r) ds dp = (1/|pixel|) ∫_0^1 |pixel ∩ disk(c(s), r)| ds`,
+/// where the inner area is `antialias::rect_disk_area` in closed form and the outer integrand is
+/// continuous with kinks (tangencies and corner crossings), integrated by adaptive 16-point
+/// Gauss–Legendre. `pixel`, centres and radius share one unit (e.g. raster pixels, or image-plane
+/// u, v for a disk silhouette under an orthographic camera).
+pub fn pixel_average_coverage(pixel: Rect, c0: [f64; 2], c1: [f64; 2], r: f64) -> f64 {
+    let area = pixel.area();
+    if area == 0.0 {
+        return 0.0;
+    }
+    let rule = GaussLegendre::new(16);
+    let at = |s: f64| [c0[0] + s * (c1[0] - c0[0]), c0[1] + s * (c1[1] - c0[1])];
+    let tol = 1e-13 * area;
+    (integrate_adaptive(&rule, 0.0, 1.0, 8, tol, 30, |s| {
+        rect_disk_area(pixel, at(s), r)
+    }) / area)
+        .clamp(0.0, 1.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::quadrature::splitmix;
+
+    #[test]
+    fn hand_computed_crossing_static_and_tangent_cases() {
+        // centre from (−2, 0) to (2, 0), r = 1: covered while |4s − 2| ≤ 1 ⇒ s ∈ [¼, ¾]
+        assert_eq!(
+            covered_interval([0.0, 0.0], [-2.0, 0.0], [2.0, 0.0], 1.0),
+            Some((0.25, 0.75))
+        );
+        assert_eq!(
+            covered_time_interval([0.0, 0.0], [-2.0, 0.0], [2.0, 0.0], 1.0, [1.0, 3.0]),
+            Some((1.5, 2.5))
+        );
+        assert_eq!(
+            coverage_fraction([0.5, 0.0], [0.0, 0.0], [0.0, 0.0], 1.0),
+            1.0
+        );
+        assert_eq!(
+            coverage_fraction([1.5, 0.0], [0.0, 0.0], [0.0, 0.0], 1.0),
+            0.0
+        );
+        // starts covered, leaves at s = ½: c from (0,0) to (4,0), p = (1,0), r = 1
+        assert_eq!(
+            covered_interval([1.0, 0.0], [0.0, 0.0], [4.0, 0.0], 1.0),
+            Some((0.0, 0.5))
+        );
+        // path passes at distance exactly r: zero-length contact
+        assert_eq!(
+            coverage_fraction([0.0, 1.0], [-2.0, 0.0], [2.0, 0.0], 1.0),
+            0.0
+        );
+        assert_eq!(
+            coverage_fraction([0.0, 1.5], [-2.0, 0.0], [2.0, 0.0], 1.0),
+            0.0
+        );
+        // passing at distance h: chord length 2 sqrt(r² − h²) over path length 4
+        let f = coverage_fraction([0.0, 0.6], [-2.0, 0.0], [2.0, 0.0], 1.0);
+        assert!((f - 2.0 * 0.8 / 4.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn coverage_matches_fine_time_sampling_in_2d_and_3d() {
+        let mut s = 31u64;
+        let m = 20_000;
+        for _ in 0..10 {
+            let mut g = || 2.0 * splitmix(&mut s) - 1.0;
+            let (p, c0, c1) = ([g(), g(), g()], [g(), g(), g()], [g(), g(), g()]);
+            let r = 0.3 + 0.5 * g().abs();
+            let count3 = (0..m)
+                .filter(|&k| {
+                    let t = (k as f64 + 0.5) / m as f64;
+                    (0..3)
+                        .map(|i| (c0[i] + t * (c1[i] - c0[i]) - p[i]).powi(2))
+                        .sum::<f64>()
+                        <= r * r
+                })
+                .count();
+            assert!((coverage_fraction(p, c0, c1, r) - count3 as f64 / m as f64).abs() < 2e-4);
+            let (p2, a2, b2) = ([p[0], p[1]], [c0[0], c0[1]], [c1[0], c1[1]]);
+            let count2 = (0..m)
+                .filter(|&k| {
+                    let t = (k as f64 + 0.5) / m as f64;
+                    (0..2)
+                        .map(|i| (a2[i] + t * (b2[i] - a2[i]) - p2[i]).powi(2))
+                        .sum::<f64>()
+                        <= r * r
+                })
+                .count();
+            assert!((coverage_fraction(p2, a2, b2, r) - count2 as f64 / m as f64).abs() < 2e-4);
+        }
+    }
+
+    #[test]
+    fn ray_coverage_matches_sampled_ray_sphere_intersections() {
+        let mut s = 41u64;
+        let m = 20_000;
+        for _ in 0..8 {
+            let mut g = || splitmix(&mut s) - 0.5;
+            let a = V3::new(g(), g(), 5.0);
+            let b = V3::new(0.2 * g(), 0.2 * g(), -3.0 - g()); // non-unit, toward −z
+            let c0 = V3::new(g(), g(), g());
+            let c1 = V3::new(g(), g(), g());
+            let r = 0.25;
+            let exact = ray_coverage_fraction(a, b, c0, c1, r).unwrap();
+            let hits = (0..m)
+                .filter(|&k| {
+                    let t = (k as f64 + 0.5) / m as f64;
+                    let c = c0 + (c1 - c0) * t;
+                    // |a + t b − c|² = r²: (b·b) t² + 2 b·(a−c) t + |a−c|² − r² = 0
+                    let oc = a - c;
+                    let (qa, qb, qc) = (b.dot(b), b.dot(oc), oc.dot(oc) - r * r);
+                    let disc = qb * qb - qa * qc;
+                    disc >= 0.0 && (-qb + disc.sqrt()) / qa > 0.0
+                })
+                .count();
+            assert!((exact - hits as f64 / m as f64).abs() < 2e-4, "{exact}");
+        }
+        // a sphere behind the origin is refused
+        let o = V3::default();
+        assert!(
+            ray_coverage_fraction(o, V3::new(0.0, 0.0, 1.0), V3::new(0.0, 0.0, -3.0), o, 0.5)
+                .is_none()
+        );
+    }
+
+    #[test]
+    fn pixel_average_matches_pixel_time_grid_and_pointwise_quadrature() {
+        let rule = GaussLegendre::new(8);
+        for &(c0, c1, r) in &[
+            ([-0.8, 0.3], [1.9, 0.7], 0.6),
+            ([0.5, 0.5], [0.5, 0.5], 0.4),
+            ([0.2, -0.5], [0.9, 1.6], 0.35),
+        ] {
+            let px = Rect::new(0.0, 0.0, 1.0, 1.0);
+            let exact = pixel_average_coverage(px, c0, c1, r);
+            // second method: integrate the pointwise shutter fraction over the pixel
+            let pointwise = integrate_adaptive(&rule, 0.0, 1.0, 4, 1e-10, 20, |x| {
+                integrate_adaptive(&rule, 0.0, 1.0, 4, 1e-10, 20, |y| {
+                    coverage_fraction([x, y], c0, c1, r)
+                })
+            });
+            assert!((exact - pointwise).abs() < 1e-7, "{exact} vs {pointwise}");
+            // third method: midpoint grid over pixel × time
+            let m = 50;
+            let mut k = 0usize;
+            for i in 0..m {
+                for j in 0..m {
+                    for l in 0..m {
+                        let (x, y, t) = (
+                            (i as f64 + 0.5) / m as f64,
+                            (j as f64 + 0.5) / m as f64,
+                            (l as f64 + 0.5) / m as f64,
+                        );
+                        let c = [c0[0] + t * (c1[0] - c0[0]), c0[1] + t * (c1[1] - c0[1])];
+                        if (x - c[0]).powi(2) + (y - c[1]).powi(2) <= r * r {
+                            k += 1;
+                        }
+                    }
+                }
+            }
+            assert!((exact - k as f64 / (m * m * m) as f64).abs() < 3e-3);
+        }
+        // static disk: plain rect ∩ disk area
+        let px = Rect::pixel(2, 3);
+        let st = pixel_average_coverage(px, [2.3, 3.8], [2.3, 3.8], 0.5);
+        assert!((st - rect_disk_area(px, [2.3, 3.8], 0.5)).abs() < 1e-14);
+    }
+}

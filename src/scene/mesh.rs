@@ -170,8 +170,13 @@ mod tests {
         let path = dir.join("m.obj");
         std::fs::write(&path, to_obj(&m)).unwrap();
         let back = load_obj(&path, "objects[0].obj").unwrap();
-        assert_eq!(back.indices, m.indices);
-        assert_eq!(back.positions.len(), m.positions.len());
+        assert_eq!(back.indices.len(), m.indices.len());
+        for (a, b) in back.indices.iter().zip(&m.indices) {
+            for k in 0..3 {
+                let (pa, pb) = (back.positions[a[k] as usize], m.positions[b[k] as usize]);
+                assert!((pa - pb).length() < 1e-6, "vertex moved");
+            }
+        }
         let _ = std::fs::remove_dir_all(&dir);
     }
 
