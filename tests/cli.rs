@@ -1,0 +1,131 @@
+//! The `snell` binary: outputs, exit statuses, and no half-written files.
+
+use snell::output::read_exr;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn snell() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_snell"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("snell-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+#[test]
+fn render_writes_an_exr_with_rgb_and_variance_channels() {
+    let out = tmp("spheres.exr");
+    let st = snell()
+        .args([
+            "render",
+            "fixtures/scenes/spheres.json",
+            "--spp",
+            "4",
+            "--variance",
+            "--quiet",
+            "-o",
+        ])
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let img = read_exr(&out).unwrap();
+    assert_eq!((img.width, img.height), (160, 120));
+    let mut names: Vec<&str> = img.channels.iter().map(|(n, _)| n.as_str()).collect();
+    names.sort();
+    assert_eq!(
+        names,
+        ["B", "G", "R", "variance.B", "variance.G", "variance.R"]
+    );
+    let r = img.channel("R").unwrap();
+    assert!(r.iter().all(|v| v.is_finite()) && r.iter().any(|&v| v > 0.0));
+}
+
+#[test]
+fn render_writes_a_png_preview() {
+    let out = tmp("mirror.png");
+    let st = snell()
+        .args([
+            "render",
+            "fixtures/scenes/mirror.json",
+            "--spp",
+            "1",
+            "--quiet",
+            "-o",
+        ])
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let bytes = std::fs::read(&out).unwrap();
+    assert_eq!(&bytes[1..4], b"PNG");
+}
+
+#[test]
+fn bad_input_exits_2_and_writes_nothing() {
+    let bad = tmp("bad.json");
+    std::fs::write(
+        &bad,
+        "{\"camera\": {\"eye\": [0,0,1], \"look_at\": [0,0,0]}, \"render\": {\"spp\": ",
+    )
+    .unwrap();
+    let cases: Vec<Vec<String>> = vec![
+        vec!["render".into(), bad.display().to_string()],
+        vec![
+            "render".into(),
+            "fixtures/scenes/does-not-exist.json".into(),
+        ],
+        vec![
+            "render".into(),
+            "fixtures/scenes/spheres.json".into(),
+            "--spp".into(),
+            "5".into(),
+            "--sampler".into(),
+            "jittered".into(),
+        ],
+        vec![
+            "render".into(),
+            "fixtures/scenes/spheres.json".into(),
+            "--sampler".into(),
+            "sobol".into(),
+        ],
+    ];
+    for (k, args) in cases.iter().enumerate() {
+        let out = tmp(&format!("never-{k}.exr"));
+        let o = snell()
+            .args(args)
+            .arg("-o")
+            .arg(&out)
+            .arg("--quiet")
+            .output()
+            .unwrap();
+        assert_eq!(
+            o.status.code(),
+            Some(2),
+            "case {k}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(!out.exists(), "case {k} wrote a file");
+        assert!(!o.stderr.is_empty());
+    }
+    let o = snell()
+        .args(["render", "fixtures/scenes/spheres.json", "-o"])
+        .arg(tmp("x.tiff"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn plan_describes_what_the_scene_needs_and_skips() {
+    let o = snell()
+        .args(["plan", "fixtures/scenes/mesh.json"])
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("81921 triangles"), "{text}");
+    assert!(text.contains("pinhole (no lens samples)"), "{text}");
+}
