@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The whole test suite, as the README gives it. Installs what it needs itself (a Python virtual
+# environment with the pinned cross-check packages), then runs, in order: formatting and lint
+# checks, every crate's tests, the Python cross-checks against OpenImageIO, and snell's own
+# validation suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "cargo fmt --check"
+cargo fmt --all -- --check
+
+step "cargo clippy --all-targets -- -D warnings"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+
+step "cargo test --workspace"
+cargo test --workspace --quiet 2>&1 | tee target/cargo-test.log | grep -E '^(test result|error|failures|---- )' || true
+if grep -qE 'test result: FAILED|^error' target/cargo-test.log; then
+    cat target/cargo-test.log
+    exit 1
+fi
+
+step "release build"
+cargo build --release --quiet
+
+step "Python tools (target/venv, tools/requirements.txt)"
+venv=target/venv
+if [ ! -x "$venv/bin/python" ]; then
+    python3 -m venv "$venv"
+fi
+"$venv/bin/python" -m pip install --quiet --disable-pip-version-check -r tools/requirements.txt
+
+step "OpenImageIO reads what snell writes"
+"$venv/bin/python" tools/oiio_readback.py target/release/snell
+
+step "snell validate"
+target/release/snell validate --quiet
+
+# The plain closing line CI counts: every step above passed.
+passed=$(grep -hoE 'test result: ok\. [0-9]+ passed' target/cargo-test.log | awk '{s+=$4} END {print s+0}')
+echo "tools/test.sh: ${passed} passed, 0 failed"
