@@ -1,1 +1,41 @@
-//! (being written)
+//! Statistics for validating Monte Carlo estimators against exact oracles.
+//!
+//! Modelled on Mitsuba 3's statistical test library (χ² goodness of fit with pooled cells,
+//! z-tests with variance images, diagnostics on failure). All arithmetic is f64; every
+//! p-value is computed from its small tail directly so it keeps relative precision.
+//!
+//! | file | what |
+//! |---|---|
+//! | [`moments`] | running mean / variance (Welford, mergeable) |
+//! | [`ztest`] | one-sample z-test; pooled z-test over cells (bias and Σz²) |
+//! | [`binomial`] | exact binomial test; Clopper–Pearson and Wilson intervals |
+//! | [`ks`] | one-sample Kolmogorov–Smirnov test against Uniform(0, 1) |
+//! | [`special`] | normal, t and χ² tails and quantiles used by all of the above |
+//! | [`error`] | [`StatsError`], returned instead of panicking on bad input |
+//!
+//! # Conventions
+//! * Every p-value is two-sided unless the test is one-sided by nature (χ² and KS upper
+//!   tails). H₀ is rejected at level α when `p_value < alpha` (each result's `rejects`).
+//! * Zero variances are handled explicitly, never by dividing by zero: zero difference with
+//!   zero variance is no evidence (statistic 0, p = 1); a nonzero difference with zero
+//!   variance is certain disagreement (statistic ±∞, p = 0).
+//! * Bad input (NaN, negative variance, empty slice, mismatched lengths) is an `Err`.
+
+pub mod binomial;
+pub mod error;
+pub mod ks;
+pub mod moments;
+pub mod special;
+pub mod ztest;
+
+pub use binomial::{
+    BinomialTest, Interval, binomial_cdf, binomial_ln_pmf, binomial_sf, binomial_test,
+    clopper_pearson, wilson,
+};
+pub use error::StatsError;
+pub use ks::{KS_EXACT_MAX_N, KsMethod, KsTest, ks_p_value, ks_uniform};
+pub use moments::RunningMoments;
+pub use special::{
+    beta_reg, chi2_sf, normal_two_sided_p, normal_upper_quantile, t_two_sided_p, t_upper_quantile,
+};
+pub use ztest::{PooledZTest, ZCell, ZTest, pooled_z_test, z_test};
