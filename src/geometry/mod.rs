@@ -3,12 +3,14 @@
 //! the surface point with its outward normal and a floating-point error bound.
 
 mod aabox;
+mod moving_sphere;
 mod parallelogram;
 mod plane;
 mod sphere;
 mod triangle;
 
 pub use aabox::{AaBox, BoxCrossing};
+pub use moving_sphere::MovingSphere;
 pub use obvhs::aabb::Aabb;
 pub use parallelogram::Parallelogram;
 pub use plane::Plane;
