@@ -159,8 +159,9 @@ pub enum SplitKind {
     Stochastic,
 }
 
+/// A material; in the file, an object whose `type` names the variant.
 #[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+#[serde(remote = "Self", rename_all = "lowercase", deny_unknown_fields)]
 pub enum MaterialDesc {
     Diffuse {
         albedo: V3,
@@ -197,8 +198,9 @@ pub enum ShadowKind {
     Grid,
 }
 
+/// A light; in the file, an object whose `type` names the variant.
 #[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+#[serde(remote = "Self", rename_all = "lowercase", deny_unknown_fields)]
 pub enum LightDesc {
     Point {
         position: V3,
@@ -226,8 +228,9 @@ pub enum CsgOp {
     Difference,
 }
 
+/// A drawable object or named shape; in the file, an object whose `type` names the variant.
 #[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(remote = "Self", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ObjectDesc {
     Sphere {
         center: V3,
@@ -290,9 +293,8 @@ pub enum TransformStep {
     Matrix([[f64; 4]; 4]),
 }
 
-/// A uniform or per-axis scale.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(untagged)]
+/// A uniform or per-axis scale (a number or an array of 3 numbers; see `tagged.rs`).
+#[derive(Debug, Clone, Copy)]
 pub enum Scale {
     Uniform(f64),
     PerAxis(V3),

@@ -2,6 +2,10 @@
 
 pub mod desc;
 pub mod error;
+pub mod load;
+pub mod spans;
+mod tagged;
 
 pub use desc::SceneDesc;
 pub use error::SceneError;
+pub use load::{load_scene, parse_scene};

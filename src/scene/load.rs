@@ -1,0 +1,114 @@
+//! Reading scene files: JSON syntax and types, with errors that name the place.
+//!
+//! - Syntax errors (and numbers too large for an f64, and nesting deeper than serde_json's
+//!   limit of 128) carry the parser's line:column, and the path of the value being read.
+//! - Type errors, unknown and missing fields, unknown `type` variants carry the JSON path of the
+//!   innermost offending value (`objects[1].transform[0].rotate.degrees`) and the line:column
+//!   where that value (for an object member: its key) starts in the text.
+//!
+//! Semantic checks (ranges, references) are `validate.rs`'s job.
+
+use super::desc::SceneDesc;
+use super::error::SceneError;
+use super::spans::Spans;
+use super::tagged::{decode_inner_path, join_paths, path_string};
+use serde_json::error::Category;
+use std::io::Read;
+use std::path::Path;
+
+/// Largest scene file `load_scene` reads (256 MiB); inline meshes of millions of triangles fit.
+pub const MAX_SCENE_FILE_BYTES: u64 = 256 << 20;
+
+/// Parses a scene from JSON text. Does not validate values; see [`super::validate::validate`].
+pub fn parse_scene(text: &str) -> Result<SceneDesc, SceneError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut de = serde_json::Deserializer::from_str(text);
+    let desc: SceneDesc = serde_path_to_error::deserialize(&mut de).map_err(|err| {
+        let path = path_string(err.path());
+        json_error(path, err.into_inner(), text)
+    })?;
+    de.end()
+        .map_err(|err| json_error(String::new(), err, text))?;
+    Ok(desc)
+}
+
+/// Reads and parses the scene file at `path`. Errors name the file as given.
+pub fn load_scene(path: &Path) -> Result<SceneDesc, SceneError> {
+    let text = read_scene_text(path)?;
+    parse_scene(&text).map_err(|err| err.in_file(path.display().to_string()))
+}
+
+/// Reads a scene file as UTF-8 text (without a leading byte-order mark), refusing files larger
+/// than [`MAX_SCENE_FILE_BYTES`]. Errors name the file as given.
+pub fn read_scene_text(path: &Path) -> Result<String, SceneError> {
+    let file = path.display().to_string();
+    let io_error = |e: std::io::Error| {
+        SceneError::new("", format!("cannot read the scene file: {e}")).in_file(&file)
+    };
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_SCENE_FILE_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(io_error)?;
+    if bytes.len() as u64 > MAX_SCENE_FILE_BYTES {
+        let message = format!(
+            "the scene file is larger than the limit of {} MiB",
+            MAX_SCENE_FILE_BYTES >> 20
+        );
+        return Err(SceneError::new("", message).in_file(&file));
+    }
+    match String::from_utf8(bytes) {
+        Ok(text) => Ok(match text.strip_prefix('\u{feff}') {
+            Some(rest) => rest.to_owned(),
+            None => text,
+        }),
+        Err(e) => {
+            let bytes = e.as_bytes();
+            let bad = e.utf8_error().valid_up_to();
+            let before = bytes.get(..bad).unwrap_or(bytes);
+            let line = 1 + before.iter().filter(|c| **c == b'\n').count();
+            let line_start = before
+                .iter()
+                .rposition(|c| *c == b'\n')
+                .map_or(0, |p| p + 1);
+            let mut err = SceneError::new("", "the scene file is not valid UTF-8").in_file(&file);
+            err.line_col = Some((line, bad - line_start + 1));
+            Err(err)
+        }
+    }
+}
+
+/// Turns a serde_json error met at `path` into a `SceneError`.
+fn json_error(path: String, err: serde_json::Error, text: &str) -> SceneError {
+    let mut message = err.to_string();
+    if err.line() > 0 {
+        let suffix = format!(" at line {} column {}", err.line(), err.column());
+        if let Some(stripped) = message.strip_suffix(&suffix) {
+            message = stripped.to_owned();
+        }
+    }
+    // Errors from inside a buffered tagged object carry their inner path in the message.
+    let (path, mut message, buffered) = match decode_inner_path(&message) {
+        Some((inner, msg)) => (join_paths(&path, inner), msg.to_owned(), true),
+        None => (path, message, false),
+    };
+    if message == "number out of range" {
+        message.push_str(" (too large for a 64-bit float)");
+    }
+    let parser_pos = (err.line() > 0).then(|| (err.line(), err.column().max(1)));
+    let line_col = match err.classify() {
+        // The parser's position is just past the value; point at the value (or key) instead.
+        // A buffered object's errors are reported at its end by the parser, so never use that.
+        Category::Data => {
+            Spans::index(text)
+                .get_or_parent(&path)
+                .or(if buffered { None } else { parser_pos })
+        }
+        Category::Syntax | Category::Eof | Category::Io => parser_pos,
+    };
+    SceneError {
+        file: None,
+        path,
+        line_col,
+        message,
+    }
+}
