@@ -10,7 +10,7 @@
 
 use super::desc::SceneDesc;
 use super::error::SceneError;
-use super::spans::Spans;
+use super::spans;
 use super::tagged::{decode_inner_path, join_paths, path_string};
 use serde_json::error::Category;
 use std::io::Read;
@@ -99,9 +99,7 @@ fn json_error(path: String, err: serde_json::Error, text: &str) -> SceneError {
         // The parser's position is just past the value; point at the value (or key) instead.
         // A buffered object's errors are reported at its end by the parser, so never use that.
         Category::Data => {
-            Spans::index(text)
-                .get_or_parent(&path)
-                .or(if buffered { None } else { parser_pos })
+            spans::find_or_parent(text, &path).or(if buffered { None } else { parser_pos })
         }
         Category::Syntax | Category::Eof | Category::Io => parser_pos,
     };

@@ -1,19 +1,46 @@
-//! Where each JSON path starts in the text, so errors found after parsing (type errors inside
+//! Where a JSON path starts in the text, so errors found after parsing (type errors inside
 //! buffered objects, validation errors) can still give a line and column.
 //!
 //! A small, total scanner: it never fails and never panics, whatever the text. On malformed
-//! JSON it records what it saw before the first surprise and stops. Positions follow
-//! serde_json's convention: 1-based line, 1-based column counted in bytes. An object member is
-//! located at its key's opening quote, an array element at its first byte.
+//! JSON it goes as far as it can and stops. It stores nothing per value, so a pathological file
+//! (say 100 000 nested arrays) costs time linear in its size times the length of the path asked
+//! for. Positions follow serde_json's convention: 1-based line, 1-based column counted in
+//! bytes. An object member is located at its key's opening quote, an array element at its first
+//! byte, the document at its first non-blank byte.
 
 use super::error::SceneError;
-use std::collections::HashMap;
 
-/// Map from JSON path (`objects[2].radius`, `""` for the document) to (line, column).
-#[derive(Debug, Default)]
-pub struct Spans {
-    starts: HashMap<String, usize>,
-    line_starts: Vec<usize>,
+/// Line and column where the value at `path` (`objects[2].radius`, `""` for the document)
+/// starts in `text`, if it is there.
+pub fn find(text: &str, path: &str) -> Option<(usize, usize)> {
+    match scan(text, path) {
+        Some((len, at)) if len == path.len() => Some(line_col(text, at)),
+        _ => None,
+    }
+}
+
+/// Like [`find`], but falls back to the nearest enclosing value that is in the text (a missing
+/// field is located at the object that lacks it).
+pub fn find_or_parent(text: &str, path: &str) -> Option<(usize, usize)> {
+    scan(text, path).map(|(_, at)| line_col(text, at))
+}
+
+/// Fills in `err.line_col` from `text` when it is missing, using the error's path.
+pub fn locate(mut err: SceneError, text: &str) -> SceneError {
+    if err.line_col.is_none() {
+        err.line_col = find_or_parent(text, &err.path);
+    }
+    err
+}
+
+fn line_col(text: &str, at: usize) -> (usize, usize) {
+    let before = text.as_bytes().get(..at).unwrap_or(text.as_bytes());
+    let line = 1 + before.iter().filter(|c| **c == b'\n').count();
+    let start = before
+        .iter()
+        .rposition(|c| *c == b'\n')
+        .map_or(0, |p| p + 1);
+    (line, at - start + 1)
 }
 
 enum Frame {
@@ -23,146 +50,122 @@ enum Frame {
     Array { base: usize, index: usize },
 }
 
-impl Spans {
-    /// Scans `text` once.
-    pub fn index(text: &str) -> Spans {
-        let b = text.as_bytes();
-        let mut spans = Spans {
-            starts: HashMap::new(),
-            line_starts: std::iter::once(0)
-                .chain(
-                    b.iter()
-                        .enumerate()
-                        .filter(|(_, c)| **c == b'\n')
-                        .map(|(i, _)| i + 1),
-                )
-                .collect(),
-        };
-        let mut stack: Vec<Frame> = Vec::new();
-        let mut path = String::new();
-        let mut i = skip_ws(b, 0);
-        spans.record(&path, i);
-        // Loop invariant: `i` is at the start of a value whose path is `path`.
-        'value: loop {
-            match b.get(i) {
-                Some(b'{') => {
-                    stack.push(Frame::Object { base: path.len() });
-                    i = skip_ws(b, i + 1);
-                    if b.get(i) != Some(&b'}') {
-                        let base = path.len();
-                        match spans.member(b, i, &mut path, base) {
-                            Some(next) => i = next,
-                            None => break,
-                        }
-                        continue 'value;
-                    }
-                    i += 1;
-                    stack.pop();
-                }
-                Some(b'[') => {
-                    stack.push(Frame::Array {
-                        base: path.len(),
-                        index: 0,
-                    });
-                    i = skip_ws(b, i + 1);
-                    if b.get(i) != Some(&b']') {
-                        path.push_str("[0]");
-                        spans.record(&path, i);
-                        continue 'value;
-                    }
-                    i += 1;
-                    stack.pop();
-                }
-                Some(b'"') => i = skip_string(b, i),
-                Some(_) => i = skip_scalar(b, i),
-                None => break,
-            }
-            // After a value: a comma or the end of the enclosing container(s).
-            loop {
-                i = skip_ws(b, i);
-                match (stack.last_mut(), b.get(i)) {
-                    (Some(Frame::Object { base }), Some(b',')) => {
-                        let base = *base;
-                        path.truncate(base);
-                        match spans.member(b, skip_ws(b, i + 1), &mut path, base) {
-                            Some(next) => i = next,
-                            None => break 'value,
-                        }
-                        continue 'value;
-                    }
-                    (Some(Frame::Array { base, index }), Some(b',')) => {
-                        *index += 1;
-                        path.truncate(*base);
-                        path.push_str(&format!("[{index}]"));
-                        i = skip_ws(b, i + 1);
-                        spans.record(&path, i);
-                        continue 'value;
-                    }
-                    (Some(Frame::Object { base }), Some(b'}'))
-                    | (Some(Frame::Array { base, .. }), Some(b']')) => {
-                        path.truncate(*base);
-                        stack.pop();
-                        i += 1;
-                    }
-                    _ => break 'value,
-                }
-            }
-        }
-        spans
-    }
+/// The longest prefix of `target` (ending at a segment boundary) found in `text`: its length
+/// and the byte offset where it starts. The first occurrence wins.
+struct Best<'t> {
+    target: &'t str,
+    found: Option<(usize, usize)>,
+}
 
-    /// Reads `"key" :` at `i` (inside an object whose path has length `base`), records the key's
-    /// position under the member's path, and returns the position of the member's value.
-    fn member(&mut self, b: &[u8], i: usize, path: &mut String, base: usize) -> Option<usize> {
-        if b.get(i) != Some(&b'"') {
-            return None;
-        }
-        let end = skip_string(b, i);
-        let key = unescape(b.get(i + 1..end.saturating_sub(1))?);
-        path.truncate(base);
-        if base > 0 {
-            path.push('.');
-        }
-        path.push_str(&key);
-        self.record(path, i);
-        let colon = skip_ws(b, end);
-        (b.get(colon) == Some(&b':')).then(|| skip_ws(b, colon + 1))
-    }
-
+impl Best<'_> {
     fn record(&mut self, path: &str, at: usize) {
-        self.starts.entry(path.to_owned()).or_insert(at);
-    }
-
-    /// Line and column where `path` starts, if the scanner saw it.
-    pub fn get(&self, path: &str) -> Option<(usize, usize)> {
-        let at = *self.starts.get(path)?;
-        let line = self.line_starts.partition_point(|s| *s <= at);
-        let start = self.line_starts.get(line.checked_sub(1)?)?;
-        Some((line, at - start + 1))
-    }
-
-    /// Line and column of `path`, or else of its nearest enclosing value that the scanner saw
-    /// (a missing field is located at the object that lacks it).
-    pub fn get_or_parent(&self, mut path: &str) -> Option<(usize, usize)> {
-        loop {
-            if let Some(lc) = self.get(path) {
-                return Some(lc);
-            }
-            if path.is_empty() {
-                return None;
-            }
-            let cut = path.rfind(['.', '[']).unwrap_or(0);
-            path = &path[..cut];
+        let t = self.target;
+        let longer = self.found.is_none_or(|(len, _)| path.len() > len);
+        let boundary = matches!(t.as_bytes().get(path.len()), None | Some(b'.' | b'['));
+        if longer && path.len() <= t.len() && boundary && t.starts_with(path) {
+            self.found = Some((path.len(), at));
         }
+    }
+
+    fn done(&self) -> bool {
+        self.found.is_some_and(|(len, _)| len == self.target.len())
     }
 }
 
-/// Fills in `err.line_col` from `text` when it is missing, using the error's path.
-pub fn locate(mut err: SceneError, text: &str) -> SceneError {
-    if err.line_col.is_none() {
-        err.line_col = Spans::index(text).get_or_parent(&err.path);
+fn scan(text: &str, target: &str) -> Option<(usize, usize)> {
+    let b = text.as_bytes();
+    let mut best = Best {
+        target,
+        found: None,
+    };
+    let mut stack: Vec<Frame> = Vec::new();
+    let mut path = String::new();
+    let mut i = skip_ws(b, 0);
+    best.record(&path, i);
+    // Loop invariant: `i` is at the start of a value whose path is `path`.
+    'value: while !best.done() {
+        match b.get(i) {
+            Some(b'{') => {
+                stack.push(Frame::Object { base: path.len() });
+                i = skip_ws(b, i + 1);
+                if b.get(i) != Some(&b'}') {
+                    let base = path.len();
+                    match member(b, i, &mut path, base, &mut best) {
+                        Some(next) => i = next,
+                        None => break,
+                    }
+                    continue 'value;
+                }
+                i += 1;
+                stack.pop();
+            }
+            Some(b'[') => {
+                stack.push(Frame::Array {
+                    base: path.len(),
+                    index: 0,
+                });
+                i = skip_ws(b, i + 1);
+                if b.get(i) != Some(&b']') {
+                    path.push_str("[0]");
+                    best.record(&path, i);
+                    continue 'value;
+                }
+                i += 1;
+                stack.pop();
+            }
+            Some(b'"') => i = skip_string(b, i),
+            Some(_) => i = skip_scalar(b, i),
+            None => break,
+        }
+        // After a value: a comma or the end of the enclosing container(s).
+        loop {
+            i = skip_ws(b, i);
+            match (stack.last_mut(), b.get(i)) {
+                (Some(Frame::Object { base }), Some(b',')) => {
+                    let base = *base;
+                    match member(b, skip_ws(b, i + 1), &mut path, base, &mut best) {
+                        Some(next) => i = next,
+                        None => break 'value,
+                    }
+                    continue 'value;
+                }
+                (Some(Frame::Array { base, index }), Some(b',')) => {
+                    *index += 1;
+                    path.truncate(*base);
+                    path.push_str(&format!("[{index}]"));
+                    i = skip_ws(b, i + 1);
+                    best.record(&path, i);
+                    continue 'value;
+                }
+                (Some(Frame::Object { base }), Some(b'}'))
+                | (Some(Frame::Array { base, .. }), Some(b']')) => {
+                    path.truncate(*base);
+                    stack.pop();
+                    i += 1;
+                }
+                _ => break 'value,
+            }
+        }
     }
-    err
+    best.found
+}
+
+/// Reads `"key" :` at `i` (inside an object whose path has length `base`), records the key's
+/// position under the member's path, and returns the position of the member's value.
+fn member(b: &[u8], i: usize, path: &mut String, base: usize, best: &mut Best) -> Option<usize> {
+    if b.get(i) != Some(&b'"') {
+        return None;
+    }
+    let end = skip_string(b, i);
+    let key = unescape(b.get(i + 1..end.saturating_sub(1))?);
+    path.truncate(base);
+    if base > 0 {
+        path.push('.');
+    }
+    path.push_str(&key);
+    best.record(path, i);
+    let colon = skip_ws(b, end);
+    (b.get(colon) == Some(&b':')).then(|| skip_ws(b, colon + 1))
 }
 
 fn skip_ws(b: &[u8], mut i: usize) -> usize {
@@ -240,20 +243,20 @@ fn unescape(raw: &[u8]) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::Spans;
+    use super::{find, find_or_parent};
 
     #[test]
     fn finds_members_and_elements() {
         let text = "{\n  \"a\": [1, {\"b\": 2}],\n  \"c\\u0041\": {}\n}";
-        let s = Spans::index(text);
-        assert_eq!(s.get(""), Some((1, 1)));
-        assert_eq!(s.get("a"), Some((2, 3)));
-        assert_eq!(s.get("a[0]"), Some((2, 9)));
-        assert_eq!(s.get("a[1]"), Some((2, 12)));
-        assert_eq!(s.get("a[1].b"), Some((2, 13)));
-        assert_eq!(s.get("cA"), Some((3, 3)));
-        assert_eq!(s.get_or_parent("a[1].zz"), Some((2, 12)));
-        assert_eq!(s.get("zz"), None);
+        assert_eq!(find(text, ""), Some((1, 1)));
+        assert_eq!(find(text, "a"), Some((2, 3)));
+        assert_eq!(find(text, "a[0]"), Some((2, 9)));
+        assert_eq!(find(text, "a[1]"), Some((2, 12)));
+        assert_eq!(find(text, "a[1].b"), Some((2, 13)));
+        assert_eq!(find(text, "cA"), Some((3, 3)));
+        assert_eq!(find_or_parent(text, "a[1].zz"), Some((2, 12)));
+        assert_eq!(find_or_parent(text, "a[1]z"), Some((2, 3)));
+        assert_eq!(find(text, "zz"), None);
     }
 
     #[test]
@@ -270,7 +273,10 @@ mod tests {
             "{\"a\" 1}",
             "[,,]",
         ] {
-            let _ = Spans::index(text).get_or_parent("a[0].b");
+            let _ = find_or_parent(text, "a[0].b");
         }
+        let deep = "[".repeat(1_000_000);
+        assert_eq!(find_or_parent(&deep, "[0][0]"), Some((1, 3)));
+        assert_eq!(find(&deep, "[1]"), None);
     }
 }
