@@ -94,6 +94,18 @@ fn json_error(path: String, err: serde_json::Error, text: &str) -> SceneError {
     if message == "number out of range" {
         message.push_str(" (too large for a 64-bit float)");
     }
+    // Name the missing field itself; it is located at the object that lacks it.
+    let path = match message
+        .strip_prefix("missing field `")
+        .and_then(|m| m.strip_suffix('`'))
+    {
+        Some(field) => {
+            let path = join_paths(&path, field);
+            message = "required field is missing".to_owned();
+            path
+        }
+        None => path,
+    };
     let parser_pos = (err.line() > 0).then(|| (err.line(), err.column().max(1)));
     let line_col = match err.classify() {
         // The parser's position is just past the value; point at the value (or key) instead.

@@ -61,7 +61,8 @@ impl Best<'_> {
     fn record(&mut self, path: &str, at: usize) {
         let t = self.target;
         let longer = self.found.is_none_or(|(len, _)| path.len() > len);
-        let boundary = matches!(t.as_bytes().get(path.len()), None | Some(b'.' | b'['));
+        let boundary =
+            path.is_empty() || matches!(t.as_bytes().get(path.len()), None | Some(b'.' | b'['));
         if longer && path.len() <= t.len() && boundary && t.starts_with(path) {
             self.found = Some((path.len(), at));
         }
@@ -257,6 +258,7 @@ mod tests {
         assert_eq!(find_or_parent(text, "a[1].zz"), Some((2, 12)));
         assert_eq!(find_or_parent(text, "a[1]z"), Some((2, 3)));
         assert_eq!(find(text, "zz"), None);
+        assert_eq!(find_or_parent(text, "zz"), Some((1, 1)));
     }
 
     #[test]

@@ -44,7 +44,9 @@ pub(crate) fn path_string(path: &serde_path_to_error::Path) -> String {
         match segment {
             Segment::Seq { index } => out.push_str(&format!("[{index}]")),
             Segment::Map { key } | Segment::Enum { variant: key } => join_key(&mut out, key),
-            Segment::Unknown => join_key(&mut out, "?"),
+            // A key the parser could not read (a syntax error inside an object): the path
+            // stops at the object.
+            Segment::Unknown => {}
         }
     }
     out

@@ -388,7 +388,11 @@ fn transform_steps(path: &str, steps: &[TransformStep]) -> Result<(), SceneError
         }
     }
     let m = compose(steps);
-    if let Some(x) = m.iter().flatten().find(|x| x.is_nan() || x.abs() > MAX_MAGNITUDE) {
+    if let Some(x) = m
+        .iter()
+        .flatten()
+        .find(|x| x.is_nan() || x.abs() > MAX_MAGNITUDE)
+    {
         return Err(err(
             path,
             format!(
@@ -398,7 +402,12 @@ fn transform_steps(path: &str, steps: &[TransformStep]) -> Result<(), SceneError
         ));
     }
     for k in 0..3 {
-        let len = m.iter().take(3).map(|row| row[k] * row[k]).sum::<f64>().sqrt();
+        let len = m
+            .iter()
+            .take(3)
+            .map(|row| row[k] * row[k])
+            .sum::<f64>()
+            .sqrt();
         if len < MIN_TRANSFORM_SCALE {
             let message = format!(
                 "singular transform: it shrinks axis {k} to length {}, below {MIN_TRANSFORM_SCALE:e}",
