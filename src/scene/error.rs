@@ -12,10 +12,12 @@ pub struct SceneError {
     pub path: String,
     /// 1-based line and column, where the JSON parser knows them.
     pub line_col: Option<(usize, usize)>,
+    /// What is wrong, without the place (which the other fields give).
     pub message: String,
 }
 
 impl SceneError {
+    /// An error at `path` with no file or position yet.
     pub fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
         SceneError {
             file: None,
