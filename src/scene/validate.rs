@@ -7,6 +7,7 @@
 //! geometry) cannot overflow.
 
 mod objects;
+mod transforms;
 
 use super::desc::{
     CameraDesc, LightDesc, MaterialDesc, Projection, RenderDesc, SceneDesc, ShadowKind, V3,
