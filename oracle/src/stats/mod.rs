@@ -8,7 +8,9 @@
 //! |---|---|
 //! | [`moments`] | running mean / variance (Welford, mergeable) |
 //! | [`ztest`] | one-sample z-test; pooled z-test over cells (bias and Σz²) |
+//! | [`ttest`] | Student one-sample and Welch two-sample t-tests |
 //! | [`binomial`] | exact binomial test; Clopper–Pearson and Wilson intervals |
+//! | [`chi2`] | χ² goodness of fit with pooling of cells whose expected count is < 5 |
 //! | [`ks`] | one-sample Kolmogorov–Smirnov test against Uniform(0, 1) |
 //! | [`special`] | normal, t and χ² tails and quantiles used by all of the above |
 //! | [`error`] | [`StatsError`], returned instead of panicking on bad input |
@@ -22,20 +24,28 @@
 //! * Bad input (NaN, negative variance, empty slice, mismatched lengths) is an `Err`.
 
 pub mod binomial;
+pub mod chi2;
 pub mod error;
 pub mod ks;
 pub mod moments;
 pub mod special;
+pub mod ttest;
 pub mod ztest;
 
 pub use binomial::{
     BinomialTest, Interval, binomial_cdf, binomial_ln_pmf, binomial_sf, binomial_test,
     clopper_pearson, wilson,
 };
+pub use chi2::{
+    Chi2Cell, Chi2Test, DEFAULT_MIN_EXPECTED, chi2_gof, chi2_gof_pooled, chi2_gof_probs,
+};
 pub use error::StatsError;
 pub use ks::{KS_EXACT_MAX_N, KsMethod, KsTest, ks_p_value, ks_uniform};
 pub use moments::RunningMoments;
 pub use special::{
     beta_reg, chi2_sf, normal_two_sided_p, normal_upper_quantile, t_two_sided_p, t_upper_quantile,
+};
+pub use ttest::{
+    TTest, t_test_from_moments, t_test_one_sample, welch_t_test, welch_t_test_from_moments,
 };
 pub use ztest::{PooledZTest, ZCell, ZTest, pooled_z_test, z_test};
