@@ -11,6 +11,8 @@
 //! | [`ttest`] | Student one-sample and Welch two-sample t-tests |
 //! | [`binomial`] | exact binomial test; Clopper–Pearson and Wilson intervals |
 //! | [`chi2`] | χ² goodness of fit with pooling of cells whose expected count is < 5 |
+//! | [`multiple`] | family budget (Šidák, Bonferroni), Holm and Holm–Šidák step-down |
+//! | [`regression`] | log–log least squares of error on sample count; slope CI checks |
 //! | [`ks`] | one-sample Kolmogorov–Smirnov test against Uniform(0, 1) |
 //! | [`special`] | normal, t and χ² tails and quantiles used by all of the above |
 //! | [`error`] | [`StatsError`], returned instead of panicking on bad input |
@@ -28,6 +30,8 @@ pub mod chi2;
 pub mod error;
 pub mod ks;
 pub mod moments;
+pub mod multiple;
+pub mod regression;
 pub mod special;
 pub mod ttest;
 pub mod ztest;
@@ -42,6 +46,8 @@ pub use chi2::{
 pub use error::StatsError;
 pub use ks::{KS_EXACT_MAX_N, KsMethod, KsTest, ks_p_value, ks_uniform};
 pub use moments::RunningMoments;
+pub use multiple::{FamilyBudget, HolmResult, StepDown, holm};
+pub use regression::{LinearFit, SlopeCheck, linear_fit, loglog_fit};
 pub use special::{
     beta_reg, chi2_sf, normal_two_sided_p, normal_upper_quantile, t_two_sided_p, t_upper_quantile,
 };
