@@ -79,6 +79,8 @@ fn deviance(x: f64, mu: f64) -> f64 {
 }
 
 /// `ln P(X = k)` for `X ~ Binomial(n, p)` (Loader's algorithm; `−∞` for impossible `k`).
+/// Like [`binomial_cdf`] and [`binomial_sf`], it expects `p ∈ [0, 1]` (NaN otherwise);
+/// [`binomial_test`] validates its arguments.
 pub fn binomial_ln_pmf(k: u64, n: u64, p: f64) -> f64 {
     if k > n {
         return f64::NEG_INFINITY;

@@ -104,7 +104,10 @@ pub fn ks_uniform(samples: &[f64]) -> Result<KsTest, StatsError> {
 }
 
 /// `P(D_n ≥ d)` for the two-sided one-sample KS statistic, with the method chosen as in the
-/// [module docs](self). `n ≥ 1`.
+/// [module docs](self).
+///
+/// # Panics
+/// If `n = 0` ([`ks_uniform`] rejects an empty sample before calling this).
 pub fn ks_p_value(n: usize, d: f64) -> (f64, KsMethod) {
     assert!(n >= 1, "ks_p_value needs n >= 1");
     let nf = n as f64;

@@ -1,8 +1,9 @@
 //! Statistics for validating Monte Carlo estimators against exact oracles.
 //!
-//! Modelled on Mitsuba 3's statistical test library (χ² goodness of fit with pooled cells,
-//! z-tests with variance images, diagnostics on failure). All arithmetic is f64; every
-//! p-value is computed from its small tail directly so it keeps relative precision.
+//! Modelled on Mitsuba 3's statistical test library (`chi2.py`: χ² goodness of fit with pooled
+//! cells and the Šidák correction; z-tests against variance images; diagnostics on failure).
+//! All arithmetic is f64; p-values are computed from their small tail directly, so they keep
+//! relative precision far below any α a suite uses.
 //!
 //! | file | what |
 //! |---|---|
@@ -18,12 +19,30 @@
 //! | [`error`] | [`StatsError`], returned instead of panicking on bad input |
 //!
 //! # Conventions
-//! * Every p-value is two-sided unless the test is one-sided by nature (χ² and KS upper
-//!   tails). H₀ is rejected at level α when `p_value < alpha` (each result's `rejects`).
+//! * Results are plain `Copy` structs with `statistic`/`p_value` fields (the χ² result and
+//!   Holm's are `Clone` only: they carry per-cell vectors). Every test result has
+//!   `rejects(alpha)`, which is `p_value < alpha`.
+//! * p-values are two-sided unless the test is one-sided by nature (χ² and KS upper tails).
 //! * Zero variances are handled explicitly, never by dividing by zero: zero difference with
 //!   zero variance is no evidence (statistic 0, p = 1); a nonzero difference with zero
 //!   variance is certain disagreement (statistic ±∞, p = 0).
-//! * Bad input (NaN, negative variance, empty slice, mismatched lengths) is an `Err`.
+//! * Bad input (NaN, negative variance, empty slice, mismatched lengths, too few samples or
+//!   degrees of freedom) is an `Err(StatsError)` naming the argument, never a panic or a NaN.
+//!
+//! # Choosing a test (for the validation suite)
+//! * An estimate with a standard error from many samples (≳ 30) against an exact value:
+//!   [`z_test`]. From few samples: [`t_test_one_sample`] / [`t_test_from_moments`].
+//! * Many pixels at once: [`pooled_z_test`] with one [`ZCell`] per pixel — its bias statistic
+//!   catches a small shared offset, its Σz² catches scattered errors; `p_value()` combines
+//!   the two. For Bernoulli-like samples (coverage, visibility) give each cell the *null*
+//!   variance `oracle·(1−oracle)/n` rather than its sample variance (see [`ztest`]).
+//! * A count of events with an exact probability (reflect vs. refract): [`binomial_test`].
+//! * A sampled direction/position against an exact density: [`chi2_gof_probs`] on a
+//!   histogram, printing [`Chi2Test::diagnostics`] on failure.
+//! * Convergence rates: [`loglog_fit`] and [`LinearFit::slope_check`].
+//! * The suite's budget: `FamilyBudget::new(0.01, cases).sidak()` per case; calibration over
+//!   seeds: [`ks_uniform`] of each case's p-values, and the observed failure count against
+//!   [`FamilyBudget::family_rate`] with [`binomial_test`] / [`clopper_pearson`].
 
 pub mod binomial;
 pub mod chi2;

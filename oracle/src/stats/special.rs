@@ -4,12 +4,11 @@
 //! the small tail is computed directly (never as `1 − cdf`), so p-values of 1e-12 keep their
 //! relative precision.
 //!
-//! | quantity | formula | implementation |
-//! |---|---|---|
-//! | normal two-sided p | `P(|Z| ≥ |z|) = erfc(|z|/√2)` | `statrs::function::erf::erfc` (~1e-10 relative) |
-//! | normal quantile | `Φ⁻¹(1 − q) = √2 · erfc⁻¹(2q)` | `statrs::function::erf::erfc_inv` |
-//! | Student t two-sided p | `P(|T_ν| ≥ |t|) = I_{ν/(ν+t²)}(ν/2, 1/2)` | [`beta_reg`] below |
-//! | χ² upper tail | `P(χ²_k ≥ x) = Q(k/2, x/2)` | `statrs::function::gamma::gamma_ur` |
+//! * normal two-sided p: `P(abs(Z) ≥ abs(z)) = erfc(abs(z)/√2)`, by `statrs::function::erf::erfc`
+//!   (good to ~1e-10 relative);
+//! * normal quantile: `Φ⁻¹(1 − q) = √2 · erfc⁻¹(2q)`, by `statrs::function::erf::erfc_inv`;
+//! * Student t two-sided p: `P(abs(T_ν) ≥ abs(t)) = I_{ν/(ν+t²)}(ν/2, 1/2)`, by [`beta_reg`] below;
+//! * χ² upper tail: `P(χ²_k ≥ x) = Q(k/2, x/2)`, by `statrs::function::gamma::gamma_ur`.
 //!
 //! The t-distribution identity is Abramowitz & Stegun 26.7.1 / Press et al., *Numerical
 //! Recipes* (3rd ed.) eq. 6.14.11. The regularised incomplete beta function `I_x(a, b)` is
@@ -59,6 +58,9 @@ pub fn t_two_sided_p(t: f64, nu: f64) -> f64 {
 
 /// Upper Student-t quantile: the `t ≥ 0` with `P(T_ν ≥ t) = q` for `q ∈ (0, 1/2]`, found by
 /// bisection on [`t_two_sided_p`] (which is monotone in `t`) to full f64 resolution.
+///
+/// # Panics
+/// If `q ∉ (0, 1/2]` or `nu ≤ 0` (callers in this crate validate first).
 pub fn t_upper_quantile(q: f64, nu: f64) -> f64 {
     assert!(
         q > 0.0 && q <= 0.5,
@@ -287,6 +289,20 @@ mod tests {
         // Table value: χ²(0.95; 10) = 18.307038 (NIST e-Handbook §1.3.6.7.4).
         assert!((chi2_sf(18.307038, 10.0) - 0.05).abs() < 1e-7);
         assert_eq!(chi2_sf(0.0, 3.0), 1.0);
+        // Many cells (a 256×256 image): against the Wilson–Hilferty cube-root normal
+        // approximation, whose error is O(1/k), i.e. ~1e-5 here.
+        let k = 65536.0f64;
+        for z in [0.0, 2.0, 4.0] {
+            let x = k + z * (2.0 * k).sqrt();
+            let v = 2.0 / (9.0 * k);
+            let zw = ((x / k).cbrt() - (1.0 - v)) / v.sqrt();
+            let wh = 0.5 * erfc(zw / std::f64::consts::SQRT_2);
+            assert!(
+                rel(chi2_sf(x, k), wh) < 1e-3,
+                "z {z}: {} vs {wh}",
+                chi2_sf(x, k)
+            );
+        }
         assert_eq!(chi2_sf(f64::INFINITY, 3.0), 0.0);
     }
 
