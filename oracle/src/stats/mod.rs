@@ -10,7 +10,8 @@
 //! | [`moments`] | running mean / variance (Welford, mergeable) |
 //! | [`ztest`] | one-sample z-test; pooled z-test over cells (bias and Σz²) |
 //! | [`ttest`] | Student one-sample and Welch two-sample t-tests |
-//! | [`binomial`] | exact binomial test; Clopper–Pearson and Wilson intervals |
+//! | [`binomial`] | binomial pmf/tails (Loader), exact two-sided binomial test |
+//! | [`interval`] | Clopper–Pearson and Wilson intervals for a proportion |
 //! | [`chi2`] | χ² goodness of fit with pooling of cells whose expected count is < 5 |
 //! | [`multiple`] | family budget (Šidák, Bonferroni), Holm and Holm–Šidák step-down |
 //! | [`regression`] | log–log least squares of error on sample count; slope CI checks |
@@ -47,6 +48,7 @@
 pub mod binomial;
 pub mod chi2;
 pub mod error;
+pub mod interval;
 pub mod ks;
 pub mod moments;
 pub mod multiple;
@@ -55,14 +57,12 @@ pub mod special;
 pub mod ttest;
 pub mod ztest;
 
-pub use binomial::{
-    BinomialTest, Interval, binomial_cdf, binomial_ln_pmf, binomial_sf, binomial_test,
-    clopper_pearson, wilson,
-};
+pub use binomial::{BinomialTest, binomial_cdf, binomial_ln_pmf, binomial_sf, binomial_test};
 pub use chi2::{
     Chi2Cell, Chi2Test, DEFAULT_MIN_EXPECTED, chi2_gof, chi2_gof_pooled, chi2_gof_probs,
 };
 pub use error::StatsError;
+pub use interval::{Interval, clopper_pearson, wilson};
 pub use ks::{KS_EXACT_MAX_N, KsMethod, KsTest, ks_p_value, ks_uniform};
 pub use moments::RunningMoments;
 pub use multiple::{FamilyBudget, HolmResult, StepDown, holm};
