@@ -1,9 +1,19 @@
 //! Acceleration: an obvhs compressed wide BVH (CWBVH, Ylitie et al. 2017) over every bounded
-//! primitive, with unbounded planes kept aside and tested linearly. Nearest-hit and any-hit
-//! traversal; a small `Copy` hit record, and the full surface point only for the nearest hit.
+//! primitive, with unbounded ones (planes, unbounded CSG) kept aside and tested linearly.
+//! Nearest-hit and any-hit traversal; a small `Copy` hit record, and the full surface point only
+//! for the nearest hit. Instances hold a shared definition (its own `Accel`, behind an `Arc`),
+//! so the top level is a BVH over instance bounds and memory grows with definitions, not
+//! instances.
 
+mod csg;
+mod hit;
+mod instance;
+pub mod intervals;
 mod prim;
 
+pub use csg::{CSG_TOLERANCE, Csg, CsgNode};
+pub use hit::{Hit, MAX_LEVELS};
+pub use instance::Instance;
 pub use prim::{Prim, Shape};
 
 use crate::geometry::{Aabb, SurfacePoint, WatertightRay};
@@ -11,17 +21,6 @@ use crate::math::{Interval, Ray};
 use obvhs::BvhBuildParams;
 use obvhs::cwbvh::{CwBvh, builder::build_cwbvh};
 use std::time::Duration;
-
-/// The nearest hit found by traversal: which primitive, where along the ray, and the
-/// barycentrics for triangles. Cheap to copy; [`Accel::surface`] expands it.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Hit {
-    pub t: f32,
-    /// Index into the accelerator's primitive list ([`Accel::prim`]).
-    pub prim: u32,
-    pub b1: f32,
-    pub b2: f32,
-}
 
 /// A set of primitives with a BVH over the bounded ones.
 #[derive(Debug)]
@@ -31,17 +30,36 @@ pub struct Accel {
     prims: Vec<Prim>,
     bounded: usize,
     bounds: Aabb,
+    instances: Vec<Instance>,
+    csgs: Vec<Csg>,
 }
 
 impl Accel {
-    /// Build over `prims` (any order; the list is reordered to the BVH's leaf order).
+    /// Build over leaf primitives only.
     pub fn build(prims: Vec<Prim>) -> Self {
-        let (mut bounded, unbounded): (Vec<Prim>, Vec<Prim>) =
-            prims.into_iter().partition(|p| p.shape.bounds().is_some());
-        let aabbs: Vec<Aabb> = bounded
-            .iter()
-            .map(|p| pad(p.shape.bounds().expect("partitioned")))
-            .collect();
+        Self::with_parts(prims, Vec::new(), Vec::new())
+    }
+
+    /// Build over `prims`, whose `Shape::Instance(i)` and `Shape::Csg(i)` index `instances`
+    /// and `csgs`. The list is reordered to the BVH's leaf order.
+    pub fn with_parts(prims: Vec<Prim>, instances: Vec<Instance>, csgs: Vec<Csg>) -> Self {
+        let bound = |p: &Prim| match p.shape {
+            Shape::Instance(i) => instances[i as usize].bounds(),
+            Shape::Csg(i) => csgs[i as usize].bounds(),
+            s => s.leaf_bounds(),
+        };
+        let mut bounded = Vec::new();
+        let mut aabbs = Vec::new();
+        let mut unbounded = Vec::new();
+        for p in prims {
+            match bound(&p) {
+                Some(b) => {
+                    bounded.push(p);
+                    aabbs.push(pad(b));
+                }
+                None => unbounded.push(p),
+            }
+        }
         let mut bounds = Aabb::empty();
         for b in &aabbs {
             bounds = bounds.union(b);
@@ -49,16 +67,8 @@ impl Accel {
         let bvh = if bounded.is_empty() {
             None
         } else {
-            let bvh = build_cwbvh(
-                &aabbs,
-                BvhBuildParams::fast_build(),
-                &mut Duration::default(),
-            );
-            let mut ordered = Vec::with_capacity(bounded.len());
-            for &i in &bvh.primitive_indices {
-                ordered.push(bounded[i as usize]);
-            }
-            bounded = ordered;
+            let bvh = build_cwbvh(&aabbs, BvhBuildParams::fast_build(), &mut Duration::default());
+            bounded = bvh.primitive_indices.iter().map(|&i| bounded[i as usize]).collect();
             Some(bvh)
         };
         let n_bounded = bounded.len();
@@ -68,10 +78,12 @@ impl Accel {
             prims: bounded,
             bounded: n_bounded,
             bounds,
+            instances,
+            csgs,
         }
     }
 
-    /// The primitive a hit refers to.
+    /// The primitive at `index` of this accelerator.
     pub fn prim(&self, index: u32) -> &Prim {
         &self.prims[index as usize]
     }
@@ -80,60 +92,68 @@ impl Accel {
         &self.prims
     }
 
+    pub fn instances(&self) -> &[Instance] {
+        &self.instances
+    }
+
+    pub fn csgs(&self) -> &[Csg] {
+        &self.csgs
+    }
+
     /// Bounds of the bounded primitives (empty if there are none).
     pub fn bounds(&self) -> Aabb {
         self.bounds
     }
 
+    /// Bounds of everything, or `None` if any primitive is unbounded.
+    pub fn total_bounds(&self) -> Option<Aabb> {
+        (self.bounded == self.prims.len() && self.bounded > 0).then_some(self.bounds)
+    }
+
+    /// Nearest hit of primitive `k` strictly inside `range`; path relative to the primitive.
+    #[inline]
+    fn hit_prim(&self, k: usize, ray: &Ray, wr: &WatertightRay, range: Interval) -> Option<Hit> {
+        match self.prims[k].shape {
+            Shape::Instance(i) => {
+                let inst = &self.instances[i as usize];
+                inst.def.intersect(&inst.ray_to_object(ray), range)
+            }
+            Shape::Csg(i) => self.csgs[i as usize].intersect(ray, range),
+            s => s.intersect_leaf(ray, wr, range),
+        }
+    }
+
     /// Nearest hit with t strictly inside `range`.
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<Hit> {
         let wr = WatertightRay::new(ray);
-        let mut best = Hit {
-            t: range.max,
-            prim: u32::MAX,
-            b1: 0.0,
-            b2: 0.0,
-        };
-        for (k, p) in self.prims[self.bounded..].iter().enumerate() {
-            let r = Interval::new(range.min, best.t);
-            if let Some(h) = p.shape.intersect(ray, &wr, r) {
-                best = Hit {
-                    prim: (self.bounded + k) as u32,
-                    ..h
-                };
+        let mut best: Option<Hit> = None;
+        let mut t_max = range.max;
+        for k in self.bounded..self.prims.len() {
+            if let Some(h) = self.hit_prim(k, ray, &wr, Interval::new(range.min, t_max)) {
+                t_max = h.t;
+                best = Some(h.prepend(k as u32));
             }
         }
         if let Some(bvh) = &self.bvh {
-            let oray = obvhs::ray::Ray::new(ray.origin, ray.dir, range.min, best.t);
+            let oray = obvhs::ray::Ray::new(ray.origin, ray.dir, range.min, t_max);
             let mut rh = obvhs::ray::RayHit::none();
-            let mut found = best;
             bvh.ray_traverse(oray, &mut rh, |r, id| {
-                match self.prims[id]
-                    .shape
-                    .intersect(ray, &wr, Interval::new(range.min, r.tmax))
-                {
+                match self.hit_prim(id, ray, &wr, Interval::new(range.min, r.tmax)) {
                     Some(h) => {
-                        found = Hit {
-                            prim: id as u32,
-                            ..h
-                        };
+                        best = Some(h.prepend(id as u32));
                         h.t
                     }
                     None => f32::INFINITY,
                 }
             });
-            best = found;
         }
-        (best.prim != u32::MAX).then_some(best)
+        best
     }
 
-    /// Whether anything blocks the ray within `range` (any-hit traversal: stops at the first).
+    /// Whether anything blocks the ray within `range` (any-hit: stops at the first).
     pub fn occluded(&self, ray: &Ray, range: Interval) -> bool {
         let wr = WatertightRay::new(ray);
-        if self.prims[self.bounded..]
-            .iter()
-            .any(|p| p.shape.intersect(ray, &wr, range).is_some())
-        {
+        if (self.bounded..self.prims.len()).any(|k| self.hit_prim(k, ray, &wr, range).is_some()) {
             return true;
         }
         match &self.bvh {
@@ -141,18 +161,92 @@ impl Accel {
             Some(bvh) => {
                 let oray = obvhs::ray::Ray::new(ray.origin, ray.dir, range.min, range.max);
                 !bvh.ray_traverse_miss(oray, |_, id| {
-                    self.prims[id]
-                        .shape
-                        .intersect(ray, &wr, range)
-                        .map_or(f32::INFINITY, |h| h.t)
+                    self.hit_prim(id, ray, &wr, range).map_or(f32::INFINITY, |h| h.t)
                 })
             }
         }
     }
 
-    /// The surface point of a hit found by [`Accel::intersect`] for the same ray.
-    pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
-        self.prim(hit.prim).shape.surface_point(ray, hit)
+    /// Every boundary crossing `(t, entering, hit)` of this accelerator's solids along the whole
+    /// line through the ray (negative t included), for CSG. Triangles count as entering when
+    /// the ray meets their front (outward, counter-clockwise) side.
+    pub fn crossings(&self, ray: &Ray, out: &mut Vec<(f32, bool, Hit)>) {
+        for k in 0..self.prims.len() {
+            let mut local = Vec::new();
+            match self.prims[k].shape {
+                Shape::Instance(i) => {
+                    let inst = &self.instances[i as usize];
+                    inst.def.crossings(&inst.ray_to_object(ray), &mut local);
+                }
+                Shape::Csg(i) => self.csgs[i as usize].crossings(ray, &mut local),
+                Shape::Triangle(_) => continue,
+                s => s.leaf_crossings(ray, &mut local),
+            }
+            out.extend(local.into_iter().map(|(t, e, h)| (t, e, h.prepend(k as u32))));
+        }
+        self.triangle_crossings(ray, out);
+    }
+
+    /// Triangle crossings along the whole line: the origin is moved back before the bounds
+    /// (the watertight test only reports t > 0), and t is shifted back afterwards.
+    fn triangle_crossings(&self, ray: &Ray, out: &mut Vec<(f32, bool, Hit)>) {
+        let Some(bvh) = &self.bvh else { return };
+        if !self.prims[..self.bounded]
+            .iter()
+            .any(|p| matches!(p.shape, Shape::Triangle(_)))
+        {
+            return;
+        }
+        let b = self.bounds;
+        let d = ray.dir.as_dvec3();
+        let o = ray.origin.as_dvec3();
+        let mut t_lo = f64::INFINITY;
+        for c in [b.min.as_dvec3(), b.max.as_dvec3()] {
+            for axis in 0..3 {
+                if d[axis] != 0.0 {
+                    t_lo = t_lo.min((c[axis] - o[axis]) / d[axis]);
+                }
+            }
+        }
+        let extent = (b.max - b.min).length() as f64 / d.length().max(f64::MIN_POSITIVE);
+        let shift = if t_lo.is_finite() { t_lo.min(0.0) - extent - 1.0 } else { 0.0 };
+        let shifted = Ray::new((o + shift * d).as_vec3a(), ray.dir).with_time(ray.time);
+        let wr = WatertightRay::new(&shifted);
+        let oray = obvhs::ray::Ray::new(shifted.origin, shifted.dir, 0.0, f32::INFINITY);
+        bvh.ray_traverse_anyhit(oray, |_, id| {
+            if let Shape::Triangle(tri) = self.prims[id].shape {
+                if let Some(h) = tri.intersect(&wr, f32::INFINITY) {
+                    let t = (h.t as f64 + shift) as f32;
+                    let entering = tri.cross().dot(ray.dir) < 0.0;
+                    out.push((t, entering, Hit::leaf(t, h.b1, h.b2).prepend(id as u32)));
+                }
+            }
+        });
+    }
+
+    /// The surface point and material of a hit found by [`Accel::intersect`] for this ray.
+    pub fn surface(&self, ray: &Ray, hit: &Hit) -> (SurfacePoint, u32) {
+        let (mut sp, m) = self.surface_at(ray, hit, 0);
+        if hit.flip {
+            sp.n = -sp.n;
+        }
+        (sp, m)
+    }
+
+    fn surface_at(&self, ray: &Ray, hit: &Hit, level: usize) -> (SurfacePoint, u32) {
+        let prim = &self.prims[hit.at(level) as usize];
+        match prim.shape {
+            Shape::Instance(i) => {
+                let inst = &self.instances[i as usize];
+                let (sp, m) = inst.def.surface_at(&inst.ray_to_object(ray), hit, level + 1);
+                (inst.surface_to_world(sp), m)
+            }
+            Shape::Csg(i) => {
+                let csg = &self.csgs[i as usize];
+                csg.leaves[hit.at(level + 1) as usize].surface_at(ray, hit, level + 2)
+            }
+            s => (s.surface_point(ray, hit), prim.material),
+        }
     }
 }
 

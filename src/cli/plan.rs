@@ -29,6 +29,9 @@ pub fn run(path: &Path) -> Result<(), CliError> {
             Shape::Box(_) => "boxes",
             Shape::Parallelogram(_) => "parallelograms",
             Shape::Plane(_) => "planes (unbounded, outside the BVH)",
+            Shape::MovingSphere(_) => "moving spheres",
+            Shape::Instance(_) => "instances",
+            Shape::Csg(_) => "CSG solids",
         };
         *kinds.entry(k).or_default() += 1;
     }

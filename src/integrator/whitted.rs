@@ -39,8 +39,8 @@ impl<'a> Integrator<'a> {
         let Some(hit) = hit else {
             return scene.background;
         };
-        let sp = scene.accel.surface(ray, &hit);
-        let material = scene.materials[scene.accel.prim(hit.prim).material as usize];
+        let (sp, material) = scene.accel.surface(ray, &hit);
+        let material = scene.materials[material as usize];
         self.shade(ray, &hit, &sp, material, depth, ctx)
     }
 

@@ -7,6 +7,7 @@
 //! geometry) cannot overflow.
 
 mod objects;
+pub(crate) use objects::closed_mesh;
 mod transforms;
 
 use super::desc::{

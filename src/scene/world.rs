@@ -2,15 +2,19 @@
 //! built from a validated [`SceneDesc`].
 
 use super::SceneError;
-use super::desc::{ObjectDesc, SamplerKind, SceneDesc};
+use super::desc::{CsgOp, ObjectDesc, SamplerKind, SceneDesc};
+use super::transform::compose;
+use super::validate::closed_mesh;
 use super::mesh::{self, MeshData};
-use crate::accel::{Accel, Prim, Shape};
+use crate::accel::intervals::SetOp;
+use crate::accel::{Accel, Csg, CsgNode, Instance, Prim, Shape};
 use crate::camera::Camera;
-use crate::geometry::{AaBox, Parallelogram, Plane, Sphere, Triangle};
+use crate::geometry::{AaBox, MovingSphere, Parallelogram, Plane, Sphere, Triangle};
 use crate::light::Light;
 use crate::material::Material;
-use glam::{DVec3, Vec3};
-use std::collections::BTreeMap;
+use glam::{DAffine3, DMat4, DVec3, Vec3};
+use std::collections::{BTreeMap, HashMap};
+use std::sync::Arc;
 use std::path::Path;
 
 /// Render settings after command-line overrides.
@@ -33,8 +37,10 @@ pub struct Scene {
     pub background: Vec3,
     pub camera: Camera,
     pub settings: Settings,
-    /// Number of triangles, for `snell plan` and benchmarks.
+    /// Number of triangles stored (each shared definition counted once).
     pub triangles: usize,
+    /// Number of shared definitions (`shapes` entries in use).
+    pub definitions: usize,
 }
 
 impl Scene {
@@ -49,18 +55,23 @@ impl Scene {
             .map(|(i, n)| (n, i as u32))
             .collect();
         let materials = desc.materials.values().map(Material::from_desc).collect();
+        let shutter = desc.camera.shutter.map_or([0.0, 0.0], |[a, b]| [a as f32, b as f32]);
         let mut b = Builder {
             base,
             materials: &index,
-            prims: Vec::new(),
+            shapes: &desc.shapes,
+            shutter,
+            defs: HashMap::new(),
             triangles: 0,
         };
+        let mut parts = Parts::default();
         for (i, obj) in desc.objects.iter().enumerate() {
-            b.object(obj, i as u32, &format!("objects[{i}]"))?;
+            b.object(&mut parts, obj, i as u32, &format!("objects[{i}]"), false)?;
         }
         let r = &desc.render;
         Ok(Scene {
-            accel: Accel::build(b.prims),
+            accel: parts.into_accel(),
+            definitions: b.defs.len(),
             materials,
             material_names,
             lights: desc.lights.iter().map(Light::from_desc).collect(),
@@ -79,10 +90,36 @@ impl Scene {
     }
 }
 
+/// Primitives with the instance and CSG tables they index, for one accelerator.
+#[derive(Default)]
+struct Parts {
+    prims: Vec<Prim>,
+    instances: Vec<Instance>,
+    csgs: Vec<Csg>,
+}
+
+impl Parts {
+    fn push(&mut self, shape: Shape, material: u32, object: u32, index: u32) {
+        self.prims.push(Prim {
+            shape,
+            material,
+            object,
+            index,
+        });
+    }
+
+    fn into_accel(self) -> Accel {
+        Accel::with_parts(self.prims, self.instances, self.csgs)
+    }
+}
+
 struct Builder<'a> {
     base: &'a Path,
     materials: &'a BTreeMap<&'a str, u32>,
-    prims: Vec<Prim>,
+    shapes: &'a BTreeMap<String, ObjectDesc>,
+    shutter: [f32; 2],
+    /// Definitions built so far, shared by every instance of them.
+    defs: HashMap<String, Arc<Accel>>,
     triangles: usize,
 }
 
@@ -96,16 +133,52 @@ impl Builder<'_> {
         })
     }
 
-    fn push(&mut self, shape: Shape, material: u32, object: u32, index: u32) {
-        self.prims.push(Prim {
-            shape,
-            material,
-            object,
-            index,
-        });
+    fn mesh(
+        &self,
+        obj: &Option<String>,
+        positions: &Option<Vec<[f64; 3]>>,
+        indices: &Option<Vec<[u32; 3]>>,
+        place: &str,
+    ) -> Result<MeshData, SceneError> {
+        match (obj, positions, indices) {
+            (Some(file), None, None) => {
+                mesh::load_obj(&self.base.join(file), &format!("{place}.obj"))
+            }
+            (None, Some(p), Some(i)) => Ok(MeshData {
+                positions: p.iter().map(|v| DVec3::from(*v).as_vec3a()).collect(),
+                indices: i.clone(),
+            }),
+            _ => Err(SceneError::new(
+                place,
+                "a mesh needs either \"obj\" or both \"positions\" and \"indices\"",
+            )),
+        }
     }
 
-    fn object(&mut self, obj: &ObjectDesc, id: u32, place: &str) -> Result<(), SceneError> {
+    /// The shared accelerator of `shapes[name]`, built once.
+    fn def(&mut self, name: &str, place: &str) -> Result<Arc<Accel>, SceneError> {
+        if let Some(d) = self.defs.get(name) {
+            return Ok(d.clone());
+        }
+        let obj = self.shapes.get(name).ok_or_else(|| {
+            SceneError::new(format!("{place}.of"), format!("unknown shape \"{name}\""))
+        })?;
+        let mut parts = Parts::default();
+        self.object(&mut parts, obj, 0, &format!("shapes.{name}"), false)?;
+        let accel = Arc::new(parts.into_accel());
+        self.defs.insert(name.to_owned(), accel.clone());
+        Ok(accel)
+    }
+
+    /// Add `obj`'s primitives to `parts`. `solid` demands a closed solid (CSG operands).
+    fn object(
+        &mut self,
+        parts: &mut Parts,
+        obj: &ObjectDesc,
+        id: u32,
+        place: &str,
+        solid: bool,
+    ) -> Result<(), SceneError> {
         match obj {
             ObjectDesc::Sphere {
                 center,
@@ -113,21 +186,26 @@ impl Builder<'_> {
                 material,
             } => {
                 let m = self.material(material, place)?;
-                self.push(
-                    Shape::Sphere(Sphere::new((*center).into(), *radius)),
-                    m,
-                    id,
-                    0,
-                );
+                parts.push(Shape::Sphere(Sphere::new((*center).into(), *radius)), m, id, 0);
+            }
+            ObjectDesc::MovingSphere {
+                center0,
+                center1,
+                radius,
+                material,
+            } => {
+                let m = self.material(material, place)?;
+                let s = MovingSphere {
+                    center0: (*center0).into(),
+                    center1: (*center1).into(),
+                    radius: *radius,
+                    shutter: self.shutter,
+                };
+                parts.push(Shape::MovingSphere(s), m, id, 0);
             }
             ObjectDesc::Box { min, max, material } => {
                 let m = self.material(material, place)?;
-                self.push(
-                    Shape::Box(AaBox::new((*min).into(), (*max).into())),
-                    m,
-                    id,
-                    0,
-                );
+                parts.push(Shape::Box(AaBox::new((*min).into(), (*max).into())), m, id, 0);
             }
             ObjectDesc::Plane {
                 point,
@@ -135,12 +213,7 @@ impl Builder<'_> {
                 material,
             } => {
                 let m = self.material(material, place)?;
-                self.push(
-                    Shape::Plane(Plane::new((*point).into(), (*normal).into())),
-                    m,
-                    id,
-                    0,
-                );
+                parts.push(Shape::Plane(Plane::new((*point).into(), (*normal).into())), m, id, 0);
             }
             ObjectDesc::Parallelogram {
                 corner,
@@ -150,45 +223,78 @@ impl Builder<'_> {
             } => {
                 let m = self.material(material, place)?;
                 let p = Parallelogram::new((*corner).into(), (*edge_a).into(), (*edge_b).into());
-                self.push(Shape::Parallelogram(p), m, id, 0);
+                parts.push(Shape::Parallelogram(p), m, id, 0);
             }
             ObjectDesc::Mesh {
-                obj,
+                obj: file,
                 positions,
                 indices,
                 material,
             } => {
                 let m = self.material(material, place)?;
-                let data = match (obj, positions, indices) {
-                    (Some(file), None, None) => {
-                        mesh::load_obj(&self.base.join(file), &format!("{place}.obj"))?
-                    }
-                    (None, Some(p), Some(i)) => MeshData {
-                        positions: p.iter().map(|v| DVec3::from(*v).as_vec3a()).collect(),
-                        indices: i.clone(),
-                    },
-                    _ => {
-                        return Err(SceneError::new(
-                            place,
-                            "a mesh needs either \"obj\" or both \"positions\" and \"indices\"",
-                        ));
-                    }
-                };
+                let data = self.mesh(file, positions, indices, place)?;
+                if solid {
+                    closed_mesh(data.positions.len(), &data.indices).map_err(|e| {
+                        SceneError::new(place, format!("{e}; CSG operands must be closed solids"))
+                    })?;
+                }
                 for (k, t) in data.indices.iter().enumerate() {
                     let [a, b, c] = t.map(|i| data.positions[i as usize]);
-                    self.push(Shape::Triangle(Triangle::new(a, b, c)), m, id, k as u32);
+                    parts.push(Shape::Triangle(Triangle::new(a, b, c)), m, id, k as u32);
                 }
                 self.triangles += data.indices.len();
             }
-            ObjectDesc::MovingSphere { .. }
-            | ObjectDesc::Instance { .. }
-            | ObjectDesc::Csg { .. } => {
-                return Err(SceneError::new(
-                    place,
-                    "this object type is not supported by this build of snell yet",
-                ));
+            ObjectDesc::Instance { of, transform } => {
+                let def = self.def(of, place)?;
+                let m = compose(transform);
+                let affine = DAffine3::from_mat4(DMat4::from_cols_array_2d(&m).transpose());
+                parts.instances.push(Instance::new(def, affine));
+                let i = (parts.instances.len() - 1) as u32;
+                parts.push(Shape::Instance(i), 0, id, 0);
+            }
+            ObjectDesc::Csg { .. } => {
+                let mut nodes = Vec::new();
+                let mut leaves = Vec::new();
+                let root = self.csg_node(obj, id, place, &mut nodes, &mut leaves)?;
+                parts.csgs.push(Csg::new(nodes, root, leaves));
+                let i = (parts.csgs.len() - 1) as u32;
+                parts.push(Shape::Csg(i), 0, id, 0);
             }
         }
         Ok(())
+    }
+
+    fn csg_node(
+        &mut self,
+        obj: &ObjectDesc,
+        id: u32,
+        place: &str,
+        nodes: &mut Vec<CsgNode>,
+        leaves: &mut Vec<Accel>,
+    ) -> Result<u32, SceneError> {
+        let node = match obj {
+            ObjectDesc::Csg { op, left, right } => {
+                let l = self.csg_node(left, id, &format!("{place}.left"), nodes, leaves)?;
+                let r = self.csg_node(right, id, &format!("{place}.right"), nodes, leaves)?;
+                let op = match op {
+                    CsgOp::Union => SetOp::Union,
+                    CsgOp::Intersection => SetOp::Intersection,
+                    CsgOp::Difference => SetOp::Difference,
+                };
+                CsgNode::Op {
+                    op,
+                    left: l,
+                    right: r,
+                }
+            }
+            leaf => {
+                let mut parts = Parts::default();
+                self.object(&mut parts, leaf, id, place, true)?;
+                leaves.push(parts.into_accel());
+                CsgNode::Leaf((leaves.len() - 1) as u32)
+            }
+        };
+        nodes.push(node);
+        Ok((nodes.len() - 1) as u32)
     }
 }

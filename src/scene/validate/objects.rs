@@ -321,7 +321,7 @@ fn solid(cx: &Cx, path: &str, operand: &ObjectDesc) -> Result<(), SceneError> {
 }
 
 /// An inline mesh is closed when every edge i→j is matched by exactly one edge j→i.
-fn closed_mesh(n: usize, indices: &[[u32; 3]]) -> Result<(), String> {
+pub(crate) fn closed_mesh(n: usize, indices: &[[u32; 3]]) -> Result<(), String> {
     let mut count: HashMap<(u32, u32), u32> = HashMap::new();
     for [a, b, c] in indices {
         for e in [(*a, *b), (*b, *c), (*c, *a)] {
