@@ -23,7 +23,11 @@ pub const CSG_TOLERANCE: f32 = 1e-5;
 pub enum CsgNode {
     /// Operand `leaves[i]`.
     Leaf(u32),
-    Op { op: SetOp, left: u32, right: u32 },
+    Op {
+        op: SetOp,
+        left: u32,
+        right: u32,
+    },
 }
 
 #[derive(Debug)]
@@ -47,7 +51,12 @@ impl Csg {
         };
         c.bounds = c.node_bounds(root);
         let scale = match c.bounds {
-            Some(b) => b.min.abs().max(b.max.abs()).max_element().max((b.max - b.min).max_element()),
+            Some(b) => b
+                .min
+                .abs()
+                .max(b.max.abs())
+                .max_element()
+                .max((b.max - b.min).max_element()),
             None => c
                 .leaves
                 .iter()

@@ -36,7 +36,10 @@ impl Hit {
     /// The same hit seen one level up, through primitive `index`.
     #[inline]
     pub fn prepend(mut self, index: u32) -> Self {
-        assert!((self.len as usize) < MAX_LEVELS, "nesting deeper than MAX_LEVELS");
+        assert!(
+            (self.len as usize) < MAX_LEVELS,
+            "nesting deeper than MAX_LEVELS"
+        );
         self.path.copy_within(0..self.len as usize, 1);
         self.path[0] = index;
         self.len += 1;

@@ -76,7 +76,8 @@ impl Instance {
         let m = self.to_world.matrix3;
         let abs = DMat3::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
         let p32 = p.as_vec3a();
-        let err = (abs * sp.err.as_dvec3()).as_vec3a() + gamma(2) * p32.abs()
+        let err = (abs * sp.err.as_dvec3()).as_vec3a()
+            + gamma(2) * p32.abs()
             + Vec3A::splat(f32::MIN_POSITIVE);
         SurfacePoint {
             p: p32,

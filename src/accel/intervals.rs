@@ -54,7 +54,12 @@ pub fn from_crossings<T: Copy>(crossings: &mut [(f32, bool, T)]) -> Vec<Span<T>>
             open = Some((t, Some(b)));
         } else if before && !after {
             let (t0, b0) = open.take().expect("open interval");
-            out.push(Span { t0, t1: t, b0, b1: Some(b) });
+            out.push(Span {
+                t0,
+                t1: t,
+                b0,
+                b1: Some(b),
+            });
         }
     }
     if let Some((t0, b0)) = open {
@@ -96,7 +101,12 @@ pub fn combine<T: Copy>(op: SetOp, a: &[Span<T>], b: &[Span<T>]) -> Vec<Span<T>>
             open = Some((t, bnd));
         } else if before && !after {
             let (t0, b0) = open.take().expect("open interval");
-            out.push(Span { t0, t1: t, b0, b1: bnd });
+            out.push(Span {
+                t0,
+                t1: t,
+                b0,
+                b1: bnd,
+            });
         }
     }
     out
@@ -204,7 +214,10 @@ mod tests {
         assert_eq!(run(Intersection, &tail, &seg), vec![(3.0, 4.0)]);
         assert_eq!(run(Difference, &tail, &seg), vec![(4.0, INF)]);
         assert_eq!(run(Union, &[(-INF, INF)], &seg), vec![(-INF, INF)]);
-        assert_eq!(run(Difference, &[(-INF, INF)], &seg), vec![(-INF, 1.0), (4.0, INF)]);
+        assert_eq!(
+            run(Difference, &[(-INF, INF)], &seg),
+            vec![(-INF, 1.0), (4.0, INF)]
+        );
     }
 
     #[test]
@@ -217,15 +230,29 @@ mod tests {
             let r = run(op, &a, &b);
             for k in 0..1000 {
                 let t = -0.5 + k as f32 * 0.01 + 0.003;
-                assert_eq!(inside(&r, t), op.inside(inside(&a, t), inside(&b, t)), "{op:?} at {t}");
+                assert_eq!(
+                    inside(&r, t),
+                    op.inside(inside(&a, t), inside(&b, t)),
+                    "{op:?} at {t}"
+                );
             }
         }
     }
 
     #[test]
     fn boundaries_follow_the_operand_that_made_them() {
-        let a = [Span { t0: 1.0, t1: 3.0, b0: Some(10), b1: Some(11) }];
-        let b = [Span { t0: 2.0, t1: 4.0, b0: Some(20), b1: Some(21) }];
+        let a = [Span {
+            t0: 1.0,
+            t1: 3.0,
+            b0: Some(10),
+            b1: Some(11),
+        }];
+        let b = [Span {
+            t0: 2.0,
+            t1: 4.0,
+            b0: Some(20),
+            b1: Some(21),
+        }];
         let d = combine(Difference, &a, &b);
         assert_eq!((d[0].b0, d[0].b1), (Some(10), Some(20)));
         let i = combine(Intersection, &a, &b);
@@ -242,7 +269,12 @@ mod tests {
         let mut enter_only = vec![(3.0, true, 1u32)];
         assert_eq!(ends(&from_crossings(&mut enter_only)), vec![(3.0, INF)]);
         // Two overlapping components of one mesh merge.
-        let mut two = vec![(1.0, true, 0u32), (3.0, false, 0), (2.0, true, 0), (4.0, false, 0)];
+        let mut two = vec![
+            (1.0, true, 0u32),
+            (3.0, false, 0),
+            (2.0, true, 0),
+            (4.0, false, 0),
+        ];
         assert_eq!(ends(&from_crossings(&mut two)), vec![(1.0, 4.0)]);
     }
 

@@ -67,8 +67,16 @@ impl Accel {
         let bvh = if bounded.is_empty() {
             None
         } else {
-            let bvh = build_cwbvh(&aabbs, BvhBuildParams::fast_build(), &mut Duration::default());
-            bounded = bvh.primitive_indices.iter().map(|&i| bounded[i as usize]).collect();
+            let bvh = build_cwbvh(
+                &aabbs,
+                BvhBuildParams::fast_build(),
+                &mut Duration::default(),
+            );
+            bounded = bvh
+                .primitive_indices
+                .iter()
+                .map(|&i| bounded[i as usize])
+                .collect();
             Some(bvh)
         };
         let n_bounded = bounded.len();
@@ -161,7 +169,8 @@ impl Accel {
             Some(bvh) => {
                 let oray = obvhs::ray::Ray::new(ray.origin, ray.dir, range.min, range.max);
                 !bvh.ray_traverse_miss(oray, |_, id| {
-                    self.hit_prim(id, ray, &wr, range).map_or(f32::INFINITY, |h| h.t)
+                    self.hit_prim(id, ray, &wr, range)
+                        .map_or(f32::INFINITY, |h| h.t)
                 })
             }
         }
@@ -182,7 +191,11 @@ impl Accel {
                 Shape::Triangle(_) => continue,
                 s => s.leaf_crossings(ray, &mut local),
             }
-            out.extend(local.into_iter().map(|(t, e, h)| (t, e, h.prepend(k as u32))));
+            out.extend(
+                local
+                    .into_iter()
+                    .map(|(t, e, h)| (t, e, h.prepend(k as u32))),
+            );
         }
         self.triangle_crossings(ray, out);
     }
@@ -209,7 +222,11 @@ impl Accel {
             }
         }
         let extent = (b.max - b.min).length() as f64 / d.length().max(f64::MIN_POSITIVE);
-        let shift = if t_lo.is_finite() { t_lo.min(0.0) - extent - 1.0 } else { 0.0 };
+        let shift = if t_lo.is_finite() {
+            t_lo.min(0.0) - extent - 1.0
+        } else {
+            0.0
+        };
         let shifted = Ray::new((o + shift * d).as_vec3a(), ray.dir).with_time(ray.time);
         let wr = WatertightRay::new(&shifted);
         let oray = obvhs::ray::Ray::new(shifted.origin, shifted.dir, 0.0, f32::INFINITY);
@@ -238,7 +255,9 @@ impl Accel {
         match prim.shape {
             Shape::Instance(i) => {
                 let inst = &self.instances[i as usize];
-                let (sp, m) = inst.def.surface_at(&inst.ray_to_object(ray), hit, level + 1);
+                let (sp, m) = inst
+                    .def
+                    .surface_at(&inst.ray_to_object(ray), hit, level + 1);
                 (inst.surface_to_world(sp), m)
             }
             Shape::Csg(i) => {

@@ -2,7 +2,7 @@
 
 use super::Hit;
 use crate::geometry::{
-    Aabb, AaBox, MovingSphere, Parallelogram, Plane, Sphere, SurfacePoint, Triangle, WatertightRay,
+    AaBox, Aabb, MovingSphere, Parallelogram, Plane, Sphere, SurfacePoint, Triangle, WatertightRay,
 };
 use crate::math::{Interval, Ray};
 

@@ -62,8 +62,14 @@ mod tests {
         assert_eq!(m.at(2.0).center, DVec3::new(1.0, 0.0, 0.0));
         assert_eq!(m.at(3.0).center, DVec3::new(2.0, 0.0, 0.0));
         let r = Ray::new(vec3a(2.0, 0.0, 5.0), vec3a(0.0, 0.0, -1.0));
-        assert!(m.intersect(&r.with_time(1.0), Interval::forward()).is_none());
-        assert_eq!(m.intersect(&r.with_time(3.0), Interval::forward()), Some(4.5));
+        assert!(
+            m.intersect(&r.with_time(1.0), Interval::forward())
+                .is_none()
+        );
+        assert_eq!(
+            m.intersect(&r.with_time(3.0), Interval::forward()),
+            Some(4.5)
+        );
     }
 
     #[test]

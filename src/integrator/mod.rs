@@ -6,7 +6,7 @@ mod optics;
 mod whitted;
 
 pub use optics::{fresnel_exact, reflect, refract, schlick};
-pub use whitted::Integrator;
+pub use whitted::{Integrator, glossy_direction};
 
 use crate::sampling::{PixelSampler, dim};
 use glam::Vec2;

@@ -15,6 +15,16 @@ use std::f32::consts::FRAC_1_PI;
 /// point itself is not an occluder.
 const SHADOW_EPSILON: f32 = 1e-4;
 
+/// The glossy direction of FCG 13.4.4: the unit mirror direction `r` perturbed over a square of
+/// side `blur` perpendicular to it, `r' = r + (ξ1 − ½)·blur·u + (ξ2 − ½)·blur·v` with `(u, v, r)`
+/// orthonormal, or `None` when `r'` points below the surface of unit normal `n` (the ray is
+/// then black).
+pub fn glossy_direction(r: Vec3A, n: Vec3A, blur: f32, xi: glam::Vec2) -> Option<Vec3A> {
+    let f = Frame::from_w(r);
+    let rp = r + (xi.x - 0.5) * blur * f.u + (xi.y - 0.5) * blur * f.v;
+    (rp.dot(n) > 0.0).then_some(rp)
+}
+
 /// Radiance along rays of one scene.
 pub struct Integrator<'a> {
     pub scene: &'a Scene,
@@ -82,13 +92,11 @@ impl<'a> Integrator<'a> {
             }
             Material::Glossy { reflectance, blur } => {
                 let r = reflect(ray.dir.normalize(), facing);
-                let f = Frame::from_w(r);
                 let xi = ctx.get(ctx.glossy_dim(depth));
-                let rp = r + (xi.x - 0.5) * blur * f.u + (xi.y - 0.5) * blur * f.v;
-                if rp.dot(facing) <= 0.0 {
-                    return Vec3::ZERO;
+                match glossy_direction(r, facing, blur, xi) {
+                    Some(rp) => reflectance * self.spawn(ray, sp, rp, depth, ctx),
+                    None => Vec3::ZERO,
                 }
-                reflectance * self.spawn(ray, sp, rp, depth, ctx)
             }
             Material::Dielectric {
                 ior,

@@ -3,9 +3,9 @@
 
 use super::SceneError;
 use super::desc::{CsgOp, ObjectDesc, SamplerKind, SceneDesc};
+use super::mesh::{self, MeshData};
 use super::transform::compose;
 use super::validate::closed_mesh;
-use super::mesh::{self, MeshData};
 use crate::accel::intervals::SetOp;
 use crate::accel::{Accel, Csg, CsgNode, Instance, Prim, Shape};
 use crate::camera::Camera;
@@ -14,8 +14,8 @@ use crate::light::Light;
 use crate::material::Material;
 use glam::{DAffine3, DMat4, DVec3, Vec3};
 use std::collections::{BTreeMap, HashMap};
-use std::sync::Arc;
 use std::path::Path;
+use std::sync::Arc;
 
 /// Render settings after command-line overrides.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -55,7 +55,10 @@ impl Scene {
             .map(|(i, n)| (n, i as u32))
             .collect();
         let materials = desc.materials.values().map(Material::from_desc).collect();
-        let shutter = desc.camera.shutter.map_or([0.0, 0.0], |[a, b]| [a as f32, b as f32]);
+        let shutter = desc
+            .camera
+            .shutter
+            .map_or([0.0, 0.0], |[a, b]| [a as f32, b as f32]);
         let mut b = Builder {
             base,
             materials: &index,
@@ -186,7 +189,12 @@ impl Builder<'_> {
                 material,
             } => {
                 let m = self.material(material, place)?;
-                parts.push(Shape::Sphere(Sphere::new((*center).into(), *radius)), m, id, 0);
+                parts.push(
+                    Shape::Sphere(Sphere::new((*center).into(), *radius)),
+                    m,
+                    id,
+                    0,
+                );
             }
             ObjectDesc::MovingSphere {
                 center0,
@@ -205,7 +213,12 @@ impl Builder<'_> {
             }
             ObjectDesc::Box { min, max, material } => {
                 let m = self.material(material, place)?;
-                parts.push(Shape::Box(AaBox::new((*min).into(), (*max).into())), m, id, 0);
+                parts.push(
+                    Shape::Box(AaBox::new((*min).into(), (*max).into())),
+                    m,
+                    id,
+                    0,
+                );
             }
             ObjectDesc::Plane {
                 point,
@@ -213,7 +226,12 @@ impl Builder<'_> {
                 material,
             } => {
                 let m = self.material(material, place)?;
-                parts.push(Shape::Plane(Plane::new((*point).into(), (*normal).into())), m, id, 0);
+                parts.push(
+                    Shape::Plane(Plane::new((*point).into(), (*normal).into())),
+                    m,
+                    id,
+                    0,
+                );
             }
             ObjectDesc::Parallelogram {
                 corner,
