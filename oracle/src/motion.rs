@@ -107,7 +107,7 @@ pub fn pixel_average_coverage(pixel: Rect, c0: [f64; 2], c1: [f64; 2], r: f64) -
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::quadrature::splitmix;
+    use crate::quadrature::{integrate_2d_breaks, splitmix};
 
     #[test]
     fn hand_computed_crossing_static_and_tangent_cases() {
@@ -217,18 +217,33 @@ mod tests {
         let rule = GaussLegendre::new(8);
         for &(c0, c1, r) in &[
             ([-0.8, 0.3], [1.9, 0.7], 0.6),
-            ([0.5, 0.5], [0.5, 0.5], 0.4),
+            ([0.5, 1.2], [0.4, 1.3], 0.4),
             ([0.2, -0.5], [0.9, 1.6], 0.35),
         ] {
             let px = Rect::new(0.0, 0.0, 1.0, 1.0);
             let exact = pixel_average_coverage(px, c0, c1, r);
-            // second method: integrate the pointwise shutter fraction over the pixel
-            let pointwise = integrate_adaptive(&rule, 0.0, 1.0, 4, 1e-10, 20, |x| {
-                integrate_adaptive(&rule, 0.0, 1.0, 4, 1e-10, 20, |y| {
+            // second method: integrate the pointwise shutter fraction over the pixel on a
+            // 96 × 96 panel grid; its sqrt-type kinks limit this to ~1e-7)
+            let cuts: Vec<f64> = (1..96).map(|k| k as f64 / 96.0).collect();
+            let pointwise =
+                integrate_2d_breaks(&rule, [0.0, 1.0], [0.0, 1.0], &cuts, &cuts, |x, y| {
                     coverage_fraction([x, y], c0, c1, r)
+                });
+            assert!((exact - pointwise).abs() < 1e-6, "{exact} vs {pointwise}");
+            // the Fubini form by a fine midpoint rule in time instead of Gauss–Legendre
+            let n = 20_000;
+            let mid = (0..n)
+                .map(|k| {
+                    let t = (k as f64 + 0.5) / n as f64;
+                    rect_disk_area(
+                        px,
+                        [c0[0] + t * (c1[0] - c0[0]), c0[1] + t * (c1[1] - c0[1])],
+                        r,
+                    )
                 })
-            });
-            assert!((exact - pointwise).abs() < 1e-7, "{exact} vs {pointwise}");
+                .sum::<f64>()
+                / n as f64;
+            assert!((exact - mid).abs() < 1e-9, "{exact} vs {mid}");
             // third method: midpoint grid over pixel × time
             let m = 50;
             let mut k = 0usize;
