@@ -75,7 +75,7 @@ fn spawned_rays_never_rehit_the_surface_they_leave_at_any_scale() {
                         continue;
                     };
                     hits += 1;
-                    let sp = accel.surface(&ray, &h);
+                    let (sp, _) = accel.surface(&ray, &h);
                     // Leave on the side the ray came from (reflection-like) and, for the
                     // open shapes, the far side (transmission-like).
                     let out = if ray.dir.dot(sp.n) < 0.0 { sp.n } else { -sp.n };
@@ -124,7 +124,7 @@ fn rays_spawned_inward_in_a_sphere_hit_the_far_side_not_the_near_one() {
             let Some(h) = accel.intersect(&ray, Interval::forward()) else {
                 continue;
             };
-            let sp = accel.surface(&ray, &h);
+            let (sp, _) = accel.surface(&ray, &h);
             let w = ray.dir.normalize();
             let o2 = offset_ray_origin(sp.p, sp.err, sp.n, w);
             let h2 = accel
