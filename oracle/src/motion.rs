@@ -223,7 +223,7 @@ mod tests {
             let px = Rect::new(0.0, 0.0, 1.0, 1.0);
             let exact = pixel_average_coverage(px, c0, c1, r);
             // second method: integrate the pointwise shutter fraction over the pixel on a
-            // 96 × 96 panel grid; its sqrt-type kinks limit this to ~1e-7)
+            // 96 × 96 panel grid (its sqrt-type kinks limit this to ~1e-7)
             let cuts: Vec<f64> = (1..96).map(|k| k as f64 / 96.0).collect();
             let pointwise =
                 integrate_2d_breaks(&rule, [0.0, 1.0], [0.0, 1.0], &cuts, &cuts, |x, y| {
