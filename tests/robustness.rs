@@ -62,7 +62,7 @@ fn spawned_rays_never_rehit_the_surface_they_leave_at_any_scale() {
             for (k, shape) in shapes(s, offset).into_iter().enumerate() {
                 let accel = Accel::build(vec![prim(shape)]);
                 let mut rng = SampleRng::new(k as u64, s.to_bits(), offset as u32);
-                let target = match shape.bounds() {
+                let target = match shape.leaf_bounds() {
                     Some(b) => b.center(),
                     None => (DVec3::new(0.3, -0.2, 0.5) * s * offset).as_vec3a(),
                 };

@@ -2,7 +2,7 @@
 //! only for the nearest hit, by walking the record's path back down.
 
 /// Deepest chain of nested primitives (instances, CSG nodes) a hit can record.
-pub const MAX_LEVELS: usize = 16;
+pub const MAX_LEVELS: usize = 8;
 
 /// Where along the ray, and which primitive: `path[0]` indexes the top accelerator's
 /// primitives; for an instance the next entry indexes its definition's primitives, for a CSG
@@ -30,6 +30,21 @@ impl Hit {
             flip: false,
             len: 0,
             path: [0; MAX_LEVELS],
+        }
+    }
+
+    /// A hit on leaf primitive `index` of the top accelerator (path `[index]`).
+    #[inline]
+    pub fn top(t: f32, b1: f32, b2: f32, index: u32) -> Self {
+        let mut path = [0; MAX_LEVELS];
+        path[0] = index;
+        Hit {
+            t,
+            b1,
+            b2,
+            flip: false,
+            len: 1,
+            path,
         }
     }
 

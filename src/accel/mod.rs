@@ -16,11 +16,19 @@ pub use hit::{Hit, MAX_LEVELS};
 pub use instance::Instance;
 pub use prim::{Prim, Shape};
 
-use crate::geometry::{Aabb, SurfacePoint, WatertightRay};
+use crate::geometry::{Aabb, SurfacePoint, TriangleHit, WatertightRay};
 use crate::math::{Interval, Ray};
 use obvhs::BvhBuildParams;
 use obvhs::cwbvh::{CwBvh, builder::build_cwbvh};
 use std::time::Duration;
+
+/// The best hit so far during traversal: primitive index, and either a small leaf hit or a
+/// nested hit with its path.
+struct Best {
+    k: usize,
+    leaf: TriangleHit,
+    nested: Option<Hit>,
+}
 
 /// A set of primitives with a BVH over the bounded ones.
 #[derive(Debug)]
@@ -118,60 +126,106 @@ impl Accel {
         (self.bounded == self.prims.len() && self.bounded > 0).then_some(self.bounds)
     }
 
-    /// Nearest hit of primitive `k` strictly inside `range`; path relative to the primitive.
-    #[inline]
-    fn hit_prim(&self, k: usize, ray: &Ray, wr: &WatertightRay, range: Interval) -> Option<Hit> {
+    /// Nearest hit of instance or CSG primitive `k` strictly inside `range`, with the path
+    /// below `k`.
+    #[cold]
+    fn hit_nested(&self, k: usize, ray: &Ray, range: Interval) -> Option<Hit> {
         match self.prims[k].shape {
             Shape::Instance(i) => {
                 let inst = &self.instances[i as usize];
                 inst.def.intersect(&inst.ray_to_object(ray), range)
             }
             Shape::Csg(i) => self.csgs[i as usize].intersect(ray, range),
-            s => s.intersect_leaf(ray, wr, range),
+            _ => unreachable!("leaf shapes are handled inline"),
+        }
+    }
+
+    /// Test primitive `k`; on a hit record it in `best` and return its t (else ∞). Leaf hits
+    /// stay small (`TriangleHit`); only nested ones carry a path.
+    #[inline]
+    fn test_prim(
+        &self,
+        k: usize,
+        ray: &Ray,
+        wr: &WatertightRay,
+        range: Interval,
+        best: &mut Best,
+    ) -> f32 {
+        let shape = &self.prims[k].shape;
+        let found = match shape {
+            Shape::Instance(_) | Shape::Csg(_) => self.hit_nested(k, ray, range).map(|h| {
+                best.nested = Some(h);
+                h.t
+            }),
+            s => s.intersect_leaf(ray, wr, range).map(|h| {
+                best.nested = None;
+                best.leaf = h;
+                h.t
+            }),
+        };
+        match found {
+            Some(t) => {
+                best.k = k;
+                t
+            }
+            None => f32::INFINITY,
         }
     }
 
     /// Nearest hit with t strictly inside `range`.
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<Hit> {
         let wr = WatertightRay::new(ray);
-        let mut best: Option<Hit> = None;
+        let mut best = Best {
+            k: usize::MAX,
+            leaf: TriangleHit {
+                t: range.max,
+                b1: 0.0,
+                b2: 0.0,
+            },
+            nested: None,
+        };
         let mut t_max = range.max;
         for k in self.bounded..self.prims.len() {
-            if let Some(h) = self.hit_prim(k, ray, &wr, Interval::new(range.min, t_max)) {
-                t_max = h.t;
-                best = Some(h.prepend(k as u32));
-            }
+            let t = self.test_prim(k, ray, &wr, Interval::new(range.min, t_max), &mut best);
+            t_max = t_max.min(t);
         }
         if let Some(bvh) = &self.bvh {
             let oray = obvhs::ray::Ray::new(ray.origin, ray.dir, range.min, t_max);
             let mut rh = obvhs::ray::RayHit::none();
             bvh.ray_traverse(oray, &mut rh, |r, id| {
-                match self.hit_prim(id, ray, &wr, Interval::new(range.min, r.tmax)) {
-                    Some(h) => {
-                        best = Some(h.prepend(id as u32));
-                        h.t
-                    }
-                    None => f32::INFINITY,
-                }
+                self.test_prim(id, ray, &wr, Interval::new(range.min, r.tmax), &mut best)
             });
         }
-        best
+        if best.k == usize::MAX {
+            return None;
+        }
+        Some(match best.nested {
+            Some(h) => h.prepend(best.k as u32),
+            None => Hit::top(best.leaf.t, best.leaf.b1, best.leaf.b2, best.k as u32),
+        })
+    }
+
+    /// t of any hit of primitive `k` inside `range` (∞ if none), for any-hit queries.
+    #[inline]
+    fn any_t(&self, k: usize, ray: &Ray, wr: &WatertightRay, range: Interval) -> f32 {
+        match &self.prims[k].shape {
+            Shape::Instance(_) | Shape::Csg(_) => self.hit_nested(k, ray, range).map(|h| h.t),
+            s => s.intersect_leaf(ray, wr, range).map(|h| h.t),
+        }
+        .unwrap_or(f32::INFINITY)
     }
 
     /// Whether anything blocks the ray within `range` (any-hit: stops at the first).
     pub fn occluded(&self, ray: &Ray, range: Interval) -> bool {
         let wr = WatertightRay::new(ray);
-        if (self.bounded..self.prims.len()).any(|k| self.hit_prim(k, ray, &wr, range).is_some()) {
+        if (self.bounded..self.prims.len()).any(|k| self.any_t(k, ray, &wr, range).is_finite()) {
             return true;
         }
         match &self.bvh {
             None => false,
             Some(bvh) => {
                 let oray = obvhs::ray::Ray::new(ray.origin, ray.dir, range.min, range.max);
-                !bvh.ray_traverse_miss(oray, |_, id| {
-                    self.hit_prim(id, ray, &wr, range)
-                        .map_or(f32::INFINITY, |h| h.t)
-                })
+                !bvh.ray_traverse_miss(oray, |_, id| self.any_t(id, ray, &wr, range))
             }
         }
     }
@@ -231,18 +285,23 @@ impl Accel {
         let wr = WatertightRay::new(&shifted);
         let oray = obvhs::ray::Ray::new(shifted.origin, shifted.dir, 0.0, f32::INFINITY);
         bvh.ray_traverse_anyhit(oray, |_, id| {
-            if let Shape::Triangle(tri) = self.prims[id].shape {
-                if let Some(h) = tri.intersect(&wr, f32::INFINITY) {
-                    let t = (h.t as f64 + shift) as f32;
-                    let entering = tri.cross().dot(ray.dir) < 0.0;
-                    out.push((t, entering, Hit::leaf(t, h.b1, h.b2).prepend(id as u32)));
-                }
+            if let Shape::Triangle(tri) = self.prims[id].shape
+                && let Some(h) = tri.intersect(&wr, f32::INFINITY)
+            {
+                let t = (h.t as f64 + shift) as f32;
+                let entering = tri.cross().dot(ray.dir) < 0.0;
+                out.push((t, entering, Hit::leaf(t, h.b1, h.b2).prepend(id as u32)));
             }
         });
     }
 
     /// The surface point and material of a hit found by [`Accel::intersect`] for this ray.
+    #[inline]
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> (SurfacePoint, u32) {
+        let prim = &self.prims[hit.prim() as usize];
+        if hit.path().len() == 1 && !matches!(prim.shape, Shape::Instance(_) | Shape::Csg(_)) {
+            return (prim.shape.surface_point(ray, hit), prim.material);
+        }
         let (mut sp, m) = self.surface_at(ray, hit, 0);
         if hit.flip {
             sp.n = -sp.n;

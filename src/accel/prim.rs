@@ -2,7 +2,8 @@
 
 use super::Hit;
 use crate::geometry::{
-    AaBox, Aabb, MovingSphere, Parallelogram, Plane, Sphere, SurfacePoint, Triangle, WatertightRay,
+    AaBox, Aabb, MovingSphere, Parallelogram, Plane, Sphere, SurfacePoint, Triangle, TriangleHit,
+    WatertightRay,
 };
 use crate::math::{Interval, Ray};
 
@@ -45,15 +46,21 @@ impl Shape {
         }
     }
 
-    /// The nearest hit of a leaf shape strictly inside `range`, with an empty path.
+    /// The nearest hit of a leaf shape strictly inside `range`: t and triangle barycentrics.
     #[inline]
-    pub fn intersect_leaf(&self, ray: &Ray, wr: &WatertightRay, range: Interval) -> Option<Hit> {
-        let only_t = |t: f32| Hit::leaf(t, 0.0, 0.0);
+    pub fn intersect_leaf(
+        &self,
+        ray: &Ray,
+        wr: &WatertightRay,
+        range: Interval,
+    ) -> Option<TriangleHit> {
+        let only_t = |t: f32| TriangleHit {
+            t,
+            b1: 0.0,
+            b2: 0.0,
+        };
         match self {
-            Shape::Triangle(tri) => {
-                let h = tri.intersect(wr, range.max)?;
-                (h.t > range.min).then(|| Hit::leaf(h.t, h.b1, h.b2))
-            }
+            Shape::Triangle(tri) => tri.intersect(wr, range.max).filter(|h| h.t > range.min),
             Shape::Sphere(s) => s.intersect(ray, range).map(only_t),
             Shape::MovingSphere(s) => s.intersect(ray, range).map(only_t),
             Shape::Box(b) => b.intersect(ray, range).map(only_t),
