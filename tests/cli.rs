@@ -129,3 +129,36 @@ fn plan_describes_what_the_scene_needs_and_skips() {
     assert!(text.contains("81921 triangles"), "{text}");
     assert!(text.contains("pinhole (no lens samples)"), "{text}");
 }
+
+#[test]
+fn instance_nesting_deeper_than_a_hit_can_record_is_a_clear_error() {
+    let mut shapes = vec![
+        r#""s0": {"type": "sphere", "center": [0,0,0], "radius": 1, "material": "m"}"#.to_string(),
+    ];
+    for k in 1..12 {
+        shapes.push(format!(
+            r#""s{k}": {{"type": "instance", "of": "s{}", "transform": [{{"scale": 1.1}}]}}"#,
+            k - 1
+        ));
+    }
+    let json = format!(
+        r#"{{"camera": {{"eye": [0,0,5], "look_at": [0,0,0]}}, "materials": {{"m": {{"type": "diffuse", "albedo": [1,1,1]}}}},
+        "shapes": {{{}}}, "objects": [{{"type": "instance", "of": "s11"}}]}}"#,
+        shapes.join(",")
+    );
+    let scene = tmp("deep.json");
+    std::fs::write(&scene, json).unwrap();
+    let out = tmp("deep.exr");
+    let o = snell()
+        .args(["render"])
+        .arg(&scene)
+        .arg("-o")
+        .arg(&out)
+        .arg("--quiet")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let msg = String::from_utf8_lossy(&o.stderr);
+    assert!(msg.contains("levels deep"), "{msg}");
+    assert!(!out.exists());
+}

@@ -7,7 +7,7 @@ use super::mesh::{self, MeshData};
 use super::transform::compose;
 use super::validate::closed_mesh;
 use crate::accel::intervals::SetOp;
-use crate::accel::{Accel, Csg, CsgNode, Instance, Prim, Shape};
+use crate::accel::{Accel, Csg, CsgNode, Instance, MAX_LEVELS, Prim, Shape};
 use crate::camera::Camera;
 use crate::geometry::{AaBox, MovingSphere, Parallelogram, Plane, Sphere, Triangle};
 use crate::light::Light;
@@ -121,8 +121,8 @@ struct Builder<'a> {
     materials: &'a BTreeMap<&'a str, u32>,
     shapes: &'a BTreeMap<String, ObjectDesc>,
     shutter: [f32; 2],
-    /// Definitions built so far, shared by every instance of them.
-    defs: HashMap<String, Arc<Accel>>,
+    /// Definitions built so far, shared by every instance of them, with their nesting depth.
+    defs: HashMap<String, (Arc<Accel>, usize)>,
     triangles: usize,
 }
 
@@ -158,8 +158,8 @@ impl Builder<'_> {
         }
     }
 
-    /// The shared accelerator of `shapes[name]`, built once.
-    fn def(&mut self, name: &str, place: &str) -> Result<Arc<Accel>, SceneError> {
+    /// The shared accelerator of `shapes[name]`, built once, and its nesting depth.
+    fn def(&mut self, name: &str, place: &str) -> Result<(Arc<Accel>, usize), SceneError> {
         if let Some(d) = self.defs.get(name) {
             return Ok(d.clone());
         }
@@ -167,13 +167,15 @@ impl Builder<'_> {
             SceneError::new(format!("{place}.of"), format!("unknown shape \"{name}\""))
         })?;
         let mut parts = Parts::default();
-        self.object(&mut parts, obj, 0, &format!("shapes.{name}"), false)?;
+        let levels = self.object(&mut parts, obj, 0, &format!("shapes.{name}"), false)?;
         let accel = Arc::new(parts.into_accel());
-        self.defs.insert(name.to_owned(), accel.clone());
-        Ok(accel)
+        self.defs.insert(name.to_owned(), (accel.clone(), levels));
+        Ok((accel, levels))
     }
 
     /// Add `obj`'s primitives to `parts`. `solid` demands a closed solid (CSG operands).
+    /// Returns the nesting depth a hit on it records: 1 for a leaf shape, one more per
+    /// instance level, two more per CSG node (the node and the operand).
     fn object(
         &mut self,
         parts: &mut Parts,
@@ -181,7 +183,8 @@ impl Builder<'_> {
         id: u32,
         place: &str,
         solid: bool,
-    ) -> Result<(), SceneError> {
+    ) -> Result<usize, SceneError> {
+        let mut levels = 1;
         match obj {
             ObjectDesc::Sphere {
                 center,
@@ -263,7 +266,8 @@ impl Builder<'_> {
                 self.triangles += data.indices.len();
             }
             ObjectDesc::Instance { of, transform } => {
-                let def = self.def(of, place)?;
+                let (def, inner) = self.def(of, place)?;
+                levels = 1 + inner;
                 let m = compose(transform);
                 let affine = DAffine3::from_mat4(DMat4::from_cols_array_2d(&m).transpose());
                 parts.instances.push(Instance::new(def, affine));
@@ -273,13 +277,22 @@ impl Builder<'_> {
             ObjectDesc::Csg { .. } => {
                 let mut nodes = Vec::new();
                 let mut leaves = Vec::new();
-                let root = self.csg_node(obj, id, place, &mut nodes, &mut leaves)?;
+                let (root, inner) = self.csg_node(obj, id, place, &mut nodes, &mut leaves)?;
+                levels = 2 + inner;
                 parts.csgs.push(Csg::new(nodes, root, leaves));
                 let i = (parts.csgs.len() - 1) as u32;
                 parts.push(Shape::Csg(i), 0, id, 0);
             }
         }
-        Ok(())
+        if levels > MAX_LEVELS {
+            return Err(SceneError::new(
+                place,
+                format!(
+                    "instances and CSG nodes nest {levels} levels deep here; at most {MAX_LEVELS} are supported"
+                ),
+            ));
+        }
+        Ok(levels)
     }
 
     fn csg_node(
@@ -289,11 +302,13 @@ impl Builder<'_> {
         place: &str,
         nodes: &mut Vec<CsgNode>,
         leaves: &mut Vec<Accel>,
-    ) -> Result<u32, SceneError> {
+    ) -> Result<(u32, usize), SceneError> {
+        let levels;
         let node = match obj {
             ObjectDesc::Csg { op, left, right } => {
-                let l = self.csg_node(left, id, &format!("{place}.left"), nodes, leaves)?;
-                let r = self.csg_node(right, id, &format!("{place}.right"), nodes, leaves)?;
+                let (l, a) = self.csg_node(left, id, &format!("{place}.left"), nodes, leaves)?;
+                let (r, b) = self.csg_node(right, id, &format!("{place}.right"), nodes, leaves)?;
+                levels = a.max(b);
                 let op = match op {
                     CsgOp::Union => SetOp::Union,
                     CsgOp::Intersection => SetOp::Intersection,
@@ -307,12 +322,12 @@ impl Builder<'_> {
             }
             leaf => {
                 let mut parts = Parts::default();
-                self.object(&mut parts, leaf, id, place, true)?;
+                levels = self.object(&mut parts, leaf, id, place, true)?;
                 leaves.push(parts.into_accel());
                 CsgNode::Leaf((leaves.len() - 1) as u32)
             }
         };
         nodes.push(node);
-        Ok((nodes.len() - 1) as u32)
+        Ok(((nodes.len() - 1) as u32, levels))
     }
 }
