@@ -87,7 +87,7 @@ impl fmt::Display for Plan {
             "  glossy sets:   {}",
             yn(self.glossy, "one per bounce", "none")
         )?;
-        write!(
+        writeln!(
             f,
             "  dielectric:    {}",
             yn(
@@ -95,6 +95,10 @@ impl fmt::Display for Plan {
                 "stochastic split (one branch per sample)",
                 "deterministic split or none"
             )
+        )?;
+        write!(
+            f,
+            "  shadow rays:   any-hit (every occluder is opaque to shadow rays; dielectrics cast shadows)"
         )
     }
 }
