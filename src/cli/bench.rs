@@ -20,6 +20,8 @@ pub struct BenchArgs {
 
 #[derive(Debug, Subcommand)]
 pub enum BenchKind {
+    /// Run time against error for each sampler and strategy (CSV and SVG plot).
+    Error(super::bench_error::ErrorArgs),
     /// Mrays/s of nearest-hit and any-hit queries on one thread.
     Rays {
         /// Mesh to trace (OBJ).
@@ -37,6 +39,7 @@ pub enum BenchKind {
 pub fn run(a: BenchArgs) -> Result<(), CliError> {
     match a.what {
         BenchKind::Rays { mesh, rays, repeat } => rays_bench(&mesh, rays, repeat.max(1)),
+        BenchKind::Error(args) => super::bench_error::run(args),
     }
 }
 

@@ -2,6 +2,7 @@
 //! 1 a check failed, 2 bad input or usage.
 
 mod bench;
+mod bench_error;
 mod plan;
 mod render;
 
