@@ -4,6 +4,7 @@
 mod bench;
 mod plan;
 mod render;
+mod validate;
 
 use clap::{Parser, Subcommand};
 use std::fmt;
@@ -32,6 +33,8 @@ pub enum Command {
     },
     /// Benchmarks: ray throughput of the BVH.
     Bench(bench::BenchArgs),
+    /// The validation suite: every estimator checked against exact answers (exit 1 on failure).
+    Validate(validate::ValidateArgs),
 }
 
 /// A failure with its exit status.
@@ -85,6 +88,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Render(args) => render::run(args),
         Command::Plan { scene } => plan::run(&scene),
         Command::Bench(args) => bench::run(args),
+        Command::Validate(args) => validate::run_cmd(args),
     }
 }
 

@@ -1,0 +1,96 @@
+//! Building the suite's small scenes through the tracer's own loader types, and sampling them
+//! through its real code paths (camera → `render_pixel`, or a given ray → the integrator with
+//! the pixel sampler's per-dimension sets, exactly as `render_pixel` drives them).
+
+use crate::integrator::{Integrator, SampleCtx};
+use crate::light::Light;
+use crate::math::Ray;
+use crate::render::{Film, PixelStats, Plan, render, render_pixel};
+use crate::sampling::PixelSampler;
+use crate::scene::{Scene, SceneDesc};
+use glam::DVec3;
+use serde_json::Value;
+use std::path::Path;
+
+/// Build a scene from its JSON description (DESIGN.md's scene format). The suite's scenes are
+/// fixed and valid, so a failure here is a bug in the suite: panic with the message.
+pub fn build(v: Value) -> Scene {
+    let desc: SceneDesc = serde_json::from_value(v).expect("suite scene parses");
+    Scene::build(&desc, Path::new(".")).expect("suite scene builds")
+}
+
+/// A parallelogram light as JSON (two-sided, distribution shadows).
+pub fn light(corner: [f64; 3], a: [f64; 3], b: [f64; 3], radiance: f64) -> Value {
+    serde_json::json!({"type": "parallelogram", "corner": corner, "edge_a": a, "edge_b": b,
+                       "radiance": [radiance, radiance, radiance], "two_sided": true})
+}
+
+/// Render the whole image.
+pub fn render_all(scene: &Scene) -> Film {
+    render(scene, &|| {})
+}
+
+/// A scene plus what `render_pixel` needs, to estimate chosen pixels only.
+pub struct Pixels<'a> {
+    pub scene: &'a Scene,
+    integrator: Integrator<'a>,
+    plan: Plan,
+    area_lights: u32,
+}
+
+impl<'a> Pixels<'a> {
+    pub fn new(scene: &'a Scene) -> Self {
+        Pixels {
+            scene,
+            integrator: Integrator::new(scene),
+            plan: Plan::of(scene),
+            area_lights: area_lights(scene),
+        }
+    }
+
+    /// `render_pixel` of pixel `(i, j)`.
+    pub fn pixel(&self, i: u32, j: u32) -> PixelStats {
+        render_pixel(
+            self.scene,
+            &self.integrator,
+            &self.plan,
+            self.area_lights,
+            i,
+            j,
+        )
+    }
+
+    /// The mean of `scene.settings.spp` samples along one fixed ray, with the sample sets of
+    /// pixel number `pixel` (so different `pixel` values are independent streams). This is
+    /// `render_pixel` with the camera replaced by the given ray: the integrator, sample sets
+    /// and dimension bookkeeping are the tracer's.
+    pub fn along(&self, ray: &Ray, pixel: u64) -> DVec3 {
+        let s = self.scene.settings;
+        let sampler = PixelSampler {
+            kind: s.sampler,
+            spp: s.spp,
+            seed: s.seed,
+            pixel,
+        };
+        let mut ctx = SampleCtx::new(&sampler, self.area_lights);
+        let mut sum = DVec3::ZERO;
+        for k in 0..s.spp as usize {
+            ctx.k = k;
+            sum += self.integrator.li(ray, 0, &mut ctx).as_dvec3();
+        }
+        sum / s.spp as f64
+    }
+}
+
+fn area_lights(scene: &Scene) -> u32 {
+    scene
+        .lights
+        .iter()
+        .filter(|l| matches!(l, Light::Area(_)))
+        .count() as u32
+}
+
+/// Mean of the three channels.
+pub fn grey(v: DVec3) -> f64 {
+    (v.x + v.y + v.z) / 3.0
+}

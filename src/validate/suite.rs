@@ -1,0 +1,254 @@
+//! The registry of cases, the `--only` filter, profiles and seeds, and the run loop.
+
+use super::budget::{FAMILY_ALPHA, sidak};
+use super::case::Case;
+use super::report::{Report, Summary};
+use std::time::Instant;
+
+/// How much work each case does. `quick` is the default and CI's profile (under 60 s on two
+/// cores); `full` uses more samples and adds cases (under 15 minutes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Profile {
+    Quick,
+    Full,
+}
+
+impl Profile {
+    pub fn name(self) -> &'static str {
+        match self {
+            Profile::Quick => "quick",
+            Profile::Full => "full",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Profile> {
+        match s {
+            "quick" => Some(Profile::Quick),
+            "full" => Some(Profile::Full),
+            _ => None,
+        }
+    }
+}
+
+/// What a case's verdict means for the false-alarm budget.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// A test of a null hypothesis the correct tracer satisfies: can raise a false alarm with
+    /// probability `alpha`, which is its share of the family budget.
+    Null,
+    /// Deterministic (tolerance): cannot raise a false alarm; `alpha` is 0.
+    Deterministic,
+    /// A known-wrong estimator must be rejected at the case's `alpha` (power, not budgeted).
+    Power,
+}
+
+/// What a case function gets: the profile, its own seed and its α.
+#[derive(Debug, Clone, Copy)]
+pub struct Ctx {
+    pub profile: Profile,
+    /// This case's seed: the suite seed mixed with the case id, so cases are independent.
+    pub seed: u64,
+    pub alpha: f64,
+}
+
+impl Ctx {
+    /// `quick` in the quick profile, `full` otherwise.
+    pub fn pick<T>(&self, quick: T, full: T) -> T {
+        match self.profile {
+            Profile::Quick => quick,
+            Profile::Full => full,
+        }
+    }
+
+    /// A seed derived from this case's seed for sub-render `k` (replicates, sample counts).
+    pub fn sub_seed(&self, k: u64) -> u64 {
+        mix(self.seed ^ mix(k.wrapping_add(0x51ed_270b_2736_97d5)))
+    }
+}
+
+/// A registered case.
+#[derive(Clone, Copy)]
+pub struct CaseDef {
+    pub id: &'static str,
+    pub area: &'static str,
+    pub kind: Kind,
+    /// Run only in the full profile.
+    pub full_only: bool,
+    pub run: fn(&Ctx) -> Case,
+}
+
+impl CaseDef {
+    pub const fn new(id: &'static str, area: &'static str, kind: Kind, run: fn(&Ctx) -> Case) -> Self {
+        CaseDef {
+            id,
+            area,
+            kind,
+            full_only: false,
+            run,
+        }
+    }
+
+    pub const fn full_only(mut self) -> Self {
+        self.full_only = true;
+        self
+    }
+}
+
+/// Every case, in report order.
+pub fn registry() -> Vec<CaseDef> {
+    use super::areas::*;
+    [
+        fresnel::cases(),
+        beer::cases(),
+        refraction::cases(),
+        instancing::cases(),
+        csg::cases(),
+        antialiasing::cases(),
+        soft_shadows::cases(),
+        depth_of_field::cases(),
+        glossy::cases(),
+        motion_blur::cases(),
+        bvh::cases(),
+        convergence::cases(),
+        stability::cases(),
+    ]
+    .concat()
+}
+
+/// The cases a run executes: those of the profile, filtered by `only` — a glob (`*`, `?`) when
+/// it contains one, else a substring of the id.
+pub fn select(profile: Profile, only: Option<&str>) -> Vec<CaseDef> {
+    registry()
+        .into_iter()
+        .filter(|c| profile == Profile::Full || !c.full_only)
+        .filter(|c| only.is_none_or(|p| matches(p, c.id)))
+        .collect()
+}
+
+/// `--only` matching: glob if the pattern has `*` or `?`, otherwise substring.
+pub fn matches(pattern: &str, id: &str) -> bool {
+    if pattern.contains(['*', '?']) {
+        glob(pattern.as_bytes(), id.as_bytes())
+    } else {
+        id.contains(pattern)
+    }
+}
+
+fn glob(p: &[u8], s: &[u8]) -> bool {
+    match (p.first(), s.first()) {
+        (None, None) => true,
+        (Some(b'*'), _) => glob(&p[1..], s) || (!s.is_empty() && glob(p, &s[1..])),
+        (Some(b'?'), Some(_)) => glob(&p[1..], &s[1..]),
+        (Some(a), Some(b)) if a == b => glob(&p[1..], &s[1..]),
+        _ => false,
+    }
+}
+
+/// Options of one suite run.
+#[derive(Debug, Clone)]
+pub struct Options {
+    pub profile: Profile,
+    pub seed: u64,
+    pub only: Option<String>,
+}
+
+/// Run the selected cases in order; `progress(i, id)` is called before case `i` starts.
+pub fn run(opts: &Options, progress: &dyn Fn(usize, &str)) -> Report {
+    let start = Instant::now();
+    let defs = select(opts.profile, opts.only.as_deref());
+    let budgeted = defs.iter().filter(|d| d.kind != Kind::Deterministic).count();
+    let alpha = sidak(FAMILY_ALPHA, budgeted);
+    let mut cases = Vec::with_capacity(defs.len());
+    for (i, d) in defs.iter().enumerate() {
+        progress(i, d.id);
+        cases.push(run_one(d, opts, alpha));
+    }
+    let passed = cases.iter().filter(|c| c.pass).count();
+    Report {
+        snell_version: env!("CARGO_PKG_VERSION").to_string(),
+        profile: opts.profile.name().to_string(),
+        seed: opts.seed,
+        duration_s: start.elapsed().as_secs_f64(),
+        summary: Summary {
+            total: cases.len(),
+            passed,
+            failed: cases.len() - passed,
+            family_alpha: FAMILY_ALPHA,
+        },
+        cases,
+    }
+}
+
+/// Run one case with its seed and α, and stamp id, area and time on the result.
+pub fn run_one(d: &CaseDef, opts: &Options, alpha: f64) -> Case {
+    let ctx = Ctx {
+        profile: opts.profile,
+        seed: mix(opts.seed ^ fnv1a(d.id)),
+        alpha: if d.kind == Kind::Deterministic {
+            0.0
+        } else {
+            alpha
+        },
+    };
+    let t = Instant::now();
+    let mut c = (d.run)(&ctx);
+    c.time_s = t.elapsed().as_secs_f64();
+    c.id = d.id.to_string();
+    c.area = d.area.to_string();
+    c.alpha = ctx.alpha;
+    c
+}
+
+/// FNV-1a of a string (stable across Rust versions, unlike `DefaultHasher`).
+fn fnv1a(s: &str) -> u64 {
+    s.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// SplitMix64 finaliser.
+fn mix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_is_a_glob_with_wildcards_and_a_substring_without() {
+        assert!(matches("fresnel.*", "fresnel.schlick.deterministic"));
+        assert!(!matches("fresnel.*", "beer.slab"));
+        assert!(matches("*.jittered", "antialiasing.edge.jittered"));
+        assert!(matches("schlick", "fresnel.schlick.stochastic"));
+        assert!(matches("f?esnel*", "fresnel.x"));
+    }
+
+    #[test]
+    fn case_ids_are_unique_and_areas_are_designs() {
+        const AREAS: [&str; 13] = [
+            "fresnel",
+            "beer",
+            "refraction",
+            "instancing",
+            "csg",
+            "antialiasing",
+            "soft_shadows",
+            "depth_of_field",
+            "glossy",
+            "motion_blur",
+            "bvh",
+            "convergence",
+            "stability",
+        ];
+        let r = registry();
+        let mut ids: Vec<_> = r.iter().map(|c| c.id).collect();
+        ids.sort();
+        ids.dedup();
+        assert_eq!(ids.len(), r.len());
+        assert!(r.iter().all(|c| AREAS.contains(&c.area) && c.id.starts_with(c.area)));
+    }
+}
