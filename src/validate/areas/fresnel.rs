@@ -58,7 +58,8 @@ pub fn cases() -> Vec<CaseDef> {
 }
 
 /// A dielectric plane `y = 0` seen from air along a direction at `theta` from the normal. The
-/// view is small (0.01 wide) and 20 units away, so even at 89° no ray starts below the plane.
+/// view is small (0.01 wide) and 5 units away (below the light), so even at 89° no ray starts
+/// below the plane.
 fn scene(fresnel: &str, split: &str, ior: f64, theta_deg: f64, size: u32, seed: u64) -> Scene {
     let (s, c) = theta_deg.to_radians().sin_cos();
     let dir = [s, -c, 0.0];
@@ -66,7 +67,7 @@ fn scene(fresnel: &str, split: &str, ior: f64, theta_deg: f64, size: u32, seed: 
     build(json!({
         "render": {"width": size, "height": size, "spp": 1, "sampler": "random", "seed": seed,
                    "max_depth": 1},
-        "camera": {"projection": "orthographic", "eye": [-20.0 * dir[0], -20.0 * dir[1], 0.0],
+        "camera": {"projection": "orthographic", "eye": [-5.0 * dir[0], -5.0 * dir[1], 0.0],
                    "look_at": [0, 0, 0], "up": [0, 0, 1], "height": 0.01},
         "background": [0, 0, 0],
         "materials": {"glass": {"type": "dielectric", "ior": ior, "fresnel": fresnel,
