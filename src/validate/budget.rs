@@ -9,11 +9,11 @@ pub const FAMILY_ALPHA: f64 = 0.01;
 /// `α = 1 − (1 − α_family)^{1/m}` (Šidák 1967), so that `1 − (1 − α)^m = α_family` exactly.
 /// Cases use independent seeds, so independence holds; under dependence Šidák is still valid
 /// for the positively dependent tests used here and never below Bonferroni's `α_family/m`.
+/// (The formula lives in `snell_oracle::stats::FamilyBudget`.)
 pub fn sidak(family: f64, m: usize) -> f64 {
-    if m == 0 {
-        return family;
-    }
-    -((-family).ln_1p() / m as f64).exp_m1()
+    snell_oracle::stats::FamilyBudget::new(family, m.max(1))
+        .expect("0 < family α < 1")
+        .sidak()
 }
 
 #[cfg(test)]

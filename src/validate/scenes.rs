@@ -7,15 +7,17 @@ use crate::light::Light;
 use crate::math::Ray;
 use crate::render::{Film, PixelStats, Plan, render, render_pixel};
 use crate::sampling::PixelSampler;
-use crate::scene::{Scene, SceneDesc};
+use crate::scene::{Scene, SceneDesc, parse_and_validate};
 use glam::DVec3;
 use serde_json::Value;
 use std::path::Path;
 
-/// Build a scene from its JSON description (DESIGN.md's scene format). The suite's scenes are
-/// fixed and valid, so a failure here is a bug in the suite: panic with the message.
+/// Build a scene from its JSON description (DESIGN.md's scene format), through the loader's
+/// own parser and validator. The suite's scenes are fixed and valid, so a failure here is a bug
+/// in the suite: panic with the loader's message.
 pub fn build(v: Value) -> Scene {
-    let desc: SceneDesc = serde_json::from_value(v).expect("suite scene parses");
+    let desc: SceneDesc = parse_and_validate(&v.to_string())
+        .unwrap_or_else(|e| panic!("suite scene is invalid: {e}"));
     Scene::build(&desc, Path::new(".")).expect("suite scene builds")
 }
 

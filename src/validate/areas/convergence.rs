@@ -55,21 +55,25 @@ pub fn slope(ctx: &Ctx, sampler: &str, theory: f64, rival: f64) -> Case {
         total += n as u64 * list.len() as u64;
         pixels = list.len();
     }
-    let x: Vec<f64> = points.iter().map(|p| p.0.ln()).collect();
-    let y: Vec<f64> = points.iter().map(|p| p.1.ln()).collect();
-    let fit = stat::ols(&x, &y);
-    let t = (fit.slope - theory) / fit.slope_se;
-    let p = stat::t_two_sided_p(t, fit.df);
-    let half = stat::t_quantile_upper(ctx.alpha / 2.0, fit.df) * fit.slope_se;
-    let (lo, hi) = (fit.slope - half, fit.slope + half);
-    let contains = lo <= theory && theory <= hi;
-    let excludes = !(lo <= rival && rival <= hi);
+    let counts: Vec<f64> = points.iter().map(|p| p.0).collect();
+    let errors: Vec<f64> = points.iter().map(|p| p.1).collect();
+    let fit = stat::loglog(&counts, &errors);
+    let check = fit
+        .slope_check(1.0 - ctx.alpha, theory, rival)
+        .expect("α in (0, 1)");
+    let t = fit.slope_test(theory);
+    let (lo, hi, contains, excludes) = (
+        check.lower,
+        check.upper,
+        check.contains_theory,
+        check.excludes_other,
+    );
     let mut c = Case::custom(test::SLOPE_CI);
     c.oracle = theory;
     c.estimate = fit.slope;
-    c.stderr = fit.slope_se;
-    c.statistic = t;
-    c.p_value = p;
+    c.stderr = fit.slope_std_error;
+    c.statistic = t.statistic;
+    c.p_value = t.p_value;
     c.alpha = ctx.alpha;
     c.pass = contains && excludes;
     c.samples(total)
