@@ -25,7 +25,8 @@ mod tests {
         for m in [1usize, 2, 10, 40] {
             let a = sidak(FAMILY_ALPHA, m);
             let family = 1.0 - (1.0 - a).powi(m as i32);
-            assert!((family - FAMILY_ALPHA).abs() < 1e-15);
+            // Recomposing with powi rounds m times: allow a few ulps per factor.
+            assert!((family - FAMILY_ALPHA).abs() < 1e-14 * m as f64);
             assert!(a >= FAMILY_ALPHA / m as f64);
         }
     }
