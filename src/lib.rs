@@ -3,6 +3,7 @@
 pub mod accel;
 pub mod camera;
 pub mod cli;
+pub mod diff;
 pub mod geometry;
 pub mod integrator;
 pub mod light;

@@ -2,7 +2,11 @@
 //! 1 a check failed, 2 bad input or usage.
 
 mod bench;
+mod diff;
+mod fixtures;
+mod fixtures_check;
 mod plan;
+mod provenance;
 mod render;
 
 use clap::{Parser, Subcommand};
@@ -32,6 +36,10 @@ pub enum Command {
     },
     /// Benchmarks: ray throughput of the BVH.
     Bench(bench::BenchArgs),
+    /// Compare a render against a reference: statistics, FLIP and idiff-style thresholds.
+    Diff(diff::DiffArgs),
+    /// Write (generate) or re-check (check) the reference renders in fixtures/.
+    Fixtures(fixtures::FixturesArgs),
 }
 
 /// A failure with its exit status.
@@ -85,6 +93,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Render(args) => render::run(args),
         Command::Plan { scene } => plan::run(&scene),
         Command::Bench(args) => bench::run(args),
+        Command::Diff(args) => diff::run(args),
+        Command::Fixtures(args) => fixtures::run(args),
     }
 }
 

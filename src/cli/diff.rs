@@ -1,0 +1,197 @@
+//! `snell diff REF TEST [--fail X ...] [--map OUT.png] [--json FILE]`.
+//!
+//! Exit status: 0 pass (warnings printed), 1 fail, 2 bad input (unreadable file, size or
+//! channel mismatch, bad option).
+
+use super::CliError;
+use crate::diff::{
+    DiffImage, DiffOptions, DiffReport, FlipMode, Thresholds, Verdict, VerdictMode, diff,
+    flip::write_error_map,
+};
+use crate::output::write_atomically;
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Args)]
+pub struct DiffArgs {
+    /// Reference image (.exr with optional variance channels, or .png).
+    pub reference: PathBuf,
+    /// Test image (.exr or .png).
+    pub test: PathBuf,
+    /// idiff: a value fails if its absolute difference exceeds this (and the relative one
+    /// exceeds --failrelative). Default 1e-6.
+    #[arg(long)]
+    pub fail: Option<f64>,
+    /// idiff: relative failure threshold, against the mean of |REF| and |TEST|. Default 0.
+    #[arg(long)]
+    pub failrelative: Option<f64>,
+    /// idiff: the image fails if more than this percentage of pixels fail. Default 0.
+    #[arg(long)]
+    pub failpercent: Option<f64>,
+    /// idiff: the image fails if any value differs by more than this. Default infinite.
+    #[arg(long)]
+    pub hardfail: Option<f64>,
+    /// idiff: this many failing pixels are allowed whatever the percentage. Default 0.
+    #[arg(long)]
+    pub allowfailures: Option<u64>,
+    /// idiff: warning threshold (absolute). Default 1e-6.
+    #[arg(long)]
+    pub warn: Option<f64>,
+    /// idiff: relative warning threshold. Default 0.
+    #[arg(long)]
+    pub warnrelative: Option<f64>,
+    /// idiff: warn if more than this percentage of pixels warn. Default 0.
+    #[arg(long)]
+    pub warnpercent: Option<f64>,
+    /// idiff: warn if any value differs by more than this. Default infinite.
+    #[arg(long)]
+    pub hardwarn: Option<f64>,
+    /// Which checks decide.
+    #[arg(long, value_enum, default_value_t = VerdictMode::Auto)]
+    pub verdict: VerdictMode,
+    /// Which FLIP to compute.
+    #[arg(long, value_enum, default_value_t = FlipMode::Auto)]
+    pub flip: FlipMode,
+    /// Pin the HDR-FLIP exposure range, in stops: START:STOP.
+    #[arg(long, value_parser = parse_exposure, allow_hyphen_values = true)]
+    pub exposure: Option<(f64, f64)>,
+    /// Fail if the FLIP mean exceeds this.
+    #[arg(long)]
+    pub flip_fail: Option<f64>,
+    /// Write the FLIP error map (magma colour map) to this PNG.
+    #[arg(long)]
+    pub map: Option<PathBuf>,
+    /// Write every figure to this JSON file.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+}
+
+/// `START:STOP` in stops.
+pub fn parse_exposure(s: &str) -> Result<(f64, f64), String> {
+    let (a, b) = s
+        .split_once(':')
+        .ok_or_else(|| format!("\"{s}\": expected START:STOP, e.g. -3.5:2"))?;
+    let p = |x: &str| {
+        x.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("\"{x}\" is not a finite number"))
+    };
+    let (a, b) = (p(a)?, p(b)?);
+    if a > b {
+        return Err(format!("START {a} is above STOP {b}"));
+    }
+    Ok((a, b))
+}
+
+fn non_negative(name: &str, v: Option<f64>) -> Result<(), CliError> {
+    match v {
+        Some(x) if x.is_nan() || x < 0.0 => Err(CliError::Input(format!(
+            "--{name} must be a non-negative number, got {x}"
+        ))),
+        _ => Ok(()),
+    }
+}
+
+impl DiffArgs {
+    /// The options this command line asks for.
+    pub fn options(&self) -> Result<DiffOptions, CliError> {
+        let d = Thresholds::default();
+        for (n, v) in [
+            ("fail", self.fail),
+            ("failrelative", self.failrelative),
+            ("failpercent", self.failpercent),
+            ("hardfail", self.hardfail),
+            ("warn", self.warn),
+            ("warnrelative", self.warnrelative),
+            ("warnpercent", self.warnpercent),
+            ("hardwarn", self.hardwarn),
+            ("flip-fail", self.flip_fail),
+        ] {
+            non_negative(n, v)?;
+        }
+        let thresholds = Thresholds {
+            fail: self.fail.unwrap_or(d.fail),
+            fail_relative: self.failrelative.unwrap_or(d.fail_relative),
+            fail_percent: self.failpercent.unwrap_or(d.fail_percent),
+            hard_fail: self.hardfail.unwrap_or(d.hard_fail),
+            allow_failures: self.allowfailures.unwrap_or(d.allow_failures),
+            warn: self.warn.unwrap_or(d.warn),
+            warn_relative: self.warnrelative.unwrap_or(d.warn_relative),
+            warn_percent: self.warnpercent.unwrap_or(d.warn_percent),
+            hard_warn: self.hardwarn.unwrap_or(d.hard_warn),
+        };
+        let classic_explicit = self.fail.is_some()
+            || self.failrelative.is_some()
+            || self.failpercent.is_some()
+            || self.hardfail.is_some()
+            || self.allowfailures.is_some()
+            || self.warn.is_some()
+            || self.warnrelative.is_some()
+            || self.warnpercent.is_some()
+            || self.hardwarn.is_some();
+        Ok(DiffOptions {
+            thresholds,
+            classic_explicit,
+            verdict: self.verdict,
+            flip: self.flip,
+            exposure: self.exposure,
+            flip_fail: self.flip_fail,
+        })
+    }
+}
+
+/// Write a serialisable value as pretty JSON, atomically.
+pub fn write_json(path: &Path, value: &impl serde::Serialize) -> Result<(), CliError> {
+    let text = serde_json::to_string_pretty(value)
+        .map_err(|e| CliError::Input(format!("cannot encode JSON: {e}")))?;
+    write_atomically(path, |tmp| std::fs::write(tmp, text.as_bytes() as &[u8]))
+        .map_err(|e| CliError::Input(format!("cannot write {}: {e}", path.display())))
+}
+
+#[derive(serde::Serialize)]
+struct JsonOut<'a> {
+    reference: String,
+    test: String,
+    #[serde(flatten)]
+    report: &'a DiffReport,
+}
+
+pub fn run(a: DiffArgs) -> Result<(), CliError> {
+    let opts = a.options()?;
+    if a.map.is_some() && opts.flip == FlipMode::Off {
+        return Err(CliError::Input("--map needs FLIP (not --flip off)".into()));
+    }
+    let input = |e: crate::diff::DiffError| CliError::Input(e.to_string());
+    let reference = DiffImage::load(&a.reference).map_err(input)?;
+    let test = DiffImage::load(&a.test).map_err(input)?;
+    let outcome = diff(&reference, &test, &opts).map_err(input)?;
+    let report = &outcome.report;
+    if let (Some(path), Some(map)) = (&a.map, &outcome.flip_map) {
+        write_error_map(path, report.width, report.height, map).map_err(input)?;
+    }
+    if let Some(path) = &a.json {
+        let out = JsonOut {
+            reference: a.reference.display().to_string(),
+            test: a.test.display().to_string(),
+            report,
+        };
+        write_json(path, &out)?;
+    }
+    for n in &report.notes {
+        eprintln!("snell: note: {n}");
+    }
+    println!("{}", report.summary_line());
+    match report.verdict {
+        Verdict::Fail => Err(CliError::Failed(format!(
+            "diff failed: {}",
+            report.reasons.join("; ")
+        ))),
+        Verdict::Warn => {
+            eprintln!("snell: warning: {}", report.reasons.join("; "));
+            Ok(())
+        }
+        Verdict::Pass => Ok(()),
+    }
+}

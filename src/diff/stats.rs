@@ -1,0 +1,194 @@
+//! Statistical diff of two Monte Carlo renders, from their variance-of-the-mean channels.
+//!
+//! Model: each pixel value is an independent, unbiased estimate with the variance its channel
+//! states. In snell renders this holds across pixels because every pixel draws from its own
+//! random streams, seeded by (seed, pixel, dimension), and pixels share no samples (box
+//! filter). REF and TEST must come from different seeds (or different renderers).
+//!
+//! - Per value (pixel × channel): `d = t − r`, `v = var_r + var_t`, `z = d / √v`.
+//! - **Pooled bias test**: `Z = Σd / √(Σv)`, over all values, and per channel. The sum is
+//!   unweighted on purpose: inverse-variance weights would correlate with `d` (a dark,
+//!   low-variance sample mean is also a low one) and bias the test. With independent pixels,
+//!   `Var(Σd) = Σv`, so `Z` is standard normal under H0 by the CLT; a uniform loss of a
+//!   fraction `f` shifts it by about `f·Σr/√(Σv)`, which grows like √(pixels) — a bias far
+//!   below any one pixel's noise is found.
+//! - **Max-|z| test** for local differences: the largest `|z|` against a Šidák-corrected
+//!   two-sided threshold, so that the whole image has false-alarm rate `MAX_Z_ALPHA`.
+//! - `χ²/dof = mean(z²)` is reported, not tested: with estimated variances `z` is only
+//!   approximately normal (Student-like tails, and jittered sampling makes `s²/n` overestimate
+//!   the variance), so a χ² test of many thousand values would be decided by those
+//!   approximations, not by the images.
+//!
+//! Zero variance: a value with `v = 0` is exact in both images as far as they say (a constant
+//! background, say). If `|d| ≤ ZERO_VARIANCE_TOLERANCE·max(|r|, |t|, 1e-30)` it is skipped;
+//! otherwise it is an unexplained difference and fails the diff by itself. Such values are
+//! counted and excluded from `Z` and from the max-|z| test.
+//!
+//! If TEST has no variance channels it is treated as exact (`var_t = 0`): right for a converged
+//! or deterministic image, too strict for a noisy one — the report says which was used.
+//! Statistics are computed with `statrs` (the `snell-oracle` statistics library has no
+//! z-test API yet).
+
+use super::DiffImage;
+use serde::Serialize;
+use statrs::distribution::{ContinuousCDF, Normal};
+
+/// Family-wise false-alarm rate of the pooled bias tests (overall + R, G, B; Bonferroni over
+/// the four, each two-sided). 1e-3 keeps `fixtures check` over dozens of scenes quiet (about one
+/// false alarm per thousand diffs) while a 2 % loss on 64×64 at 64 spp still gives |Z| ≫ 4.
+pub const POOLED_ALPHA: f64 = 1e-3;
+/// Number of pooled tests sharing `POOLED_ALPHA`.
+pub const POOLED_TESTS: usize = 4;
+/// Family-wise false-alarm rate of the max-|z| test, Šidák-corrected over all tested values.
+pub const MAX_Z_ALPHA: f64 = 1e-3;
+/// Relative size of a difference that a zero-variance value may have and still match
+/// (f32 rounding of equal estimates).
+pub const ZERO_VARIANCE_TOLERANCE: f64 = 1e-6;
+
+/// All figures of the statistical diff.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StatsReport {
+    /// Whether TEST's own variance channels were used (otherwise TEST is taken as exact).
+    pub test_variance_used: bool,
+    /// Values (pixel × channel) in the tests.
+    pub values: u64,
+    /// Values with zero variance that matched and were skipped.
+    pub zero_variance_matched: u64,
+    /// Values with zero variance and a real difference (each one fails the diff).
+    pub zero_variance_mismatched: u64,
+    /// Pooled bias test over all channels.
+    pub pooled_z: f64,
+    pub pooled_p: f64,
+    /// Per channel R, G, B.
+    pub pooled_z_rgb: [f64; 3],
+    pub pooled_p_rgb: [f64; 3],
+    /// |Z| above which a pooled test fails.
+    pub pooled_critical: f64,
+    /// Mean difference per value and its standard error; `relative_bias` = mean diff / mean ref.
+    pub mean_diff: f64,
+    pub mean_diff_stderr: f64,
+    pub relative_bias: f64,
+    pub max_abs_z: f64,
+    pub max_z_at: (usize, usize, String),
+    /// Šidák-adjusted p-value of the largest |z|.
+    pub max_z_p: f64,
+    pub max_z_critical: f64,
+    pub chi2_per_dof: f64,
+    /// Values with |z| > 3 and > 5.
+    pub over_3_sigma: u64,
+    pub over_5_sigma: u64,
+    pub pass_pooled: bool,
+    pub pass_max_z: bool,
+    pub pass: bool,
+}
+
+/// Two-sided p-value of a standard normal statistic.
+pub fn two_sided_p(z: f64) -> f64 {
+    let n = Normal::standard();
+    (2.0 * n.sf(z.abs())).min(1.0)
+}
+
+/// The |z| that a two-sided test at level `alpha` rejects above.
+pub fn two_sided_critical(alpha: f64) -> f64 {
+    Normal::standard().inverse_cdf(1.0 - alpha / 2.0)
+}
+
+/// Šidák per-test level for `m` tests with family level `alpha`: `1 − (1 − α)^(1/m)`.
+pub fn sidak_level(alpha: f64, m: u64) -> f64 {
+    -((-alpha).ln_1p() / m.max(1) as f64).exp_m1()
+}
+
+/// The statistical diff. `None` if REF has no variance channels.
+pub fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<StatsReport> {
+    let var_r = reference.variance.as_ref()?;
+    let var_t = test.variance.as_ref();
+    let names = ["R", "G", "B"];
+    let (mut sd, mut sv) = ([0.0f64; 3], [0.0f64; 3]);
+    let (mut sum_r, mut sum_z2) = (0.0f64, 0.0f64);
+    let (mut values, mut zmatch, mut zmismatch, mut over3, mut over5) = (0u64, 0, 0, 0, 0);
+    let (mut max_z, mut max_at) = (0.0f64, (0usize, 0usize, 0usize));
+    for i in 0..reference.pixels() {
+        for c in 0..3 {
+            let r = reference.rgb[i][c] as f64;
+            let t = test.rgb[i][c] as f64;
+            if !t.is_finite() {
+                continue; // counted and failed by the caller
+            }
+            let v = var_r[i][c].max(0.0) as f64 + var_t.map_or(0.0, |vt| vt[i][c].max(0.0) as f64);
+            let d = t - r;
+            if !(v > 0.0) || !v.is_finite() {
+                if d.abs() <= ZERO_VARIANCE_TOLERANCE * r.abs().max(t.abs()).max(1e-30) {
+                    zmatch += 1;
+                } else {
+                    zmismatch += 1;
+                }
+                continue;
+            }
+            let z = d / v.sqrt();
+            values += 1;
+            sd[c] += d;
+            sv[c] += v;
+            sum_r += r;
+            sum_z2 += z * z;
+            over3 += (z.abs() > 3.0) as u64;
+            over5 += (z.abs() > 5.0) as u64;
+            if z.abs() > max_z {
+                max_z = z.abs();
+                max_at = (i % reference.width, i / reference.width, c);
+            }
+        }
+    }
+    let z_of = |d: f64, v: f64| if v > 0.0 { d / v.sqrt() } else { 0.0 };
+    let (d_all, v_all) = (sd.iter().sum::<f64>(), sv.iter().sum::<f64>());
+    let pooled_z = z_of(d_all, v_all);
+    let pooled_z_rgb = [0, 1, 2].map(|c| z_of(sd[c], sv[c]));
+    let pooled_critical = two_sided_critical(POOLED_ALPHA / POOLED_TESTS as f64);
+    let pass_pooled = pooled_z.abs() <= pooled_critical
+        && pooled_z_rgb.iter().all(|z| z.abs() <= pooled_critical);
+    let max_z_critical = two_sided_critical(sidak_level(MAX_Z_ALPHA, values));
+    let p_max = two_sided_p(max_z);
+    let max_z_p = -(values as f64 * (-p_max).ln_1p()).exp_m1();
+    let pass_max_z = max_z <= max_z_critical;
+    let n = values.max(1) as f64;
+    let mean_diff = d_all / n;
+    Some(StatsReport {
+        test_variance_used: var_t.is_some(),
+        values,
+        zero_variance_matched: zmatch,
+        zero_variance_mismatched: zmismatch,
+        pooled_z,
+        pooled_p: two_sided_p(pooled_z),
+        pooled_z_rgb,
+        pooled_p_rgb: pooled_z_rgb.map(two_sided_p),
+        pooled_critical,
+        mean_diff,
+        mean_diff_stderr: v_all.sqrt() / n,
+        relative_bias: if sum_r != 0.0 { d_all / sum_r } else { 0.0 },
+        max_abs_z: max_z,
+        max_z_at: (max_at.0, max_at.1, names[max_at.2].to_string()),
+        max_z_p: max_z_p.clamp(0.0, 1.0),
+        max_z_critical,
+        chi2_per_dof: sum_z2 / n,
+        over_3_sigma: over3,
+        over_5_sigma: over5,
+        pass_pooled,
+        pass_max_z,
+        pass: pass_pooled && pass_max_z && zmismatch == 0,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn critical_values_match_tables() {
+        assert!((two_sided_critical(0.05) - 1.959_964).abs() < 1e-5);
+        assert!((two_sided_critical(1e-3) - 3.290_527).abs() < 1e-5);
+        assert!((two_sided_p(1.959_964) - 0.05).abs() < 1e-6);
+        // Šidák for one test is the level itself; for many, close to Bonferroni.
+        assert!((sidak_level(1e-3, 1) - 1e-3).abs() < 1e-15);
+        let s = sidak_level(1e-3, 10_000);
+        assert!((s / 1e-7 - 1.0).abs() < 1e-3, "{s}");
+    }
+}
