@@ -24,6 +24,14 @@
 //! otherwise it is an unexplained difference and fails the diff by itself. Such values are
 //! counted and excluded from `Z` and from the max-|z| test.
 //!
+//! TEST's variance floor: a per-pixel sample variance from few samples is itself very noisy,
+//! and small exactly when the samples missed a rare bright feature — the same event that
+//! makes `d` large — so `z` computed with it has heavy tails (at 64 spp, max |z| over a
+//! 160×120 image reached 8.5 on honest re-renders). REF's variance, from many more samples,
+//! predicts TEST's at every pixel once scaled by the global ratio `k = Σvar_t / Σvar_r`
+//! (≈ spp_ref / spp_test); we use `var_t ← max(var_t, k·var_r)`, which keeps any genuinely
+//! larger TEST variance and only ever makes the tests more conservative.
+//!
 //! If TEST has no variance channels it is treated as exact (`var_t = 0`): right for a converged
 //! or deterministic image, too strict for a noisy one — the report says which was used.
 //! Statistics are computed with `statrs` (the `snell-oracle` statistics library has no
@@ -98,10 +106,24 @@ pub fn sidak_level(alpha: f64, m: u64) -> f64 {
     -((-alpha).ln_1p() / m.max(1) as f64).exp_m1()
 }
 
+/// `Σ var_t / Σ var_r` over values where both are finite and positive: how much noisier TEST
+/// is than REF overall (≈ spp_ref / spp_test for two renders of one scene).
+pub fn variance_ratio(var_r: &[[f32; 3]], var_t: &[[f32; 3]]) -> f64 {
+    let (mut sr, mut st) = (0.0f64, 0.0f64);
+    for (r, t) in var_r.iter().flatten().zip(var_t.iter().flatten()) {
+        if *r > 0.0 && *t > 0.0 && r.is_finite() && t.is_finite() {
+            sr += *r as f64;
+            st += *t as f64;
+        }
+    }
+    if sr > 0.0 { st / sr } else { 0.0 }
+}
+
 /// The statistical diff. `None` if REF has no variance channels.
 pub fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<StatsReport> {
     let var_r = reference.variance.as_ref()?;
     let var_t = test.variance.as_ref();
+    let k = var_t.map_or(0.0, |vt| variance_ratio(var_r, vt));
     let names = ["R", "G", "B"];
     let (mut sd, mut sv) = ([0.0f64; 3], [0.0f64; 3]);
     let (mut sum_r, mut sum_z2) = (0.0f64, 0.0f64);
@@ -114,7 +136,8 @@ pub fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<StatsRepor
             if !t.is_finite() {
                 continue; // counted and failed by the caller
             }
-            let v = var_r[i][c].max(0.0) as f64 + var_t.map_or(0.0, |vt| vt[i][c].max(0.0) as f64);
+            let vr = var_r[i][c].max(0.0) as f64;
+            let v = vr + var_t.map_or(0.0, |vt| (vt[i][c].max(0.0) as f64).max(k * vr));
             let d = t - r;
             if !(v > 0.0) || !v.is_finite() {
                 if d.abs() <= ZERO_VARIANCE_TOLERANCE * r.abs().max(t.abs()).max(1e-30) {

@@ -1,0 +1,227 @@
+//! `snell diff` on rendered and synthetic pairs: identical, re-rendered, biased, shifted,
+//! blurred, NaN; the statistical power requirement; insta snapshots of rounded summaries.
+
+use snell::diff::{DiffImage, DiffOptions, DiffReport, Thresholds, Verdict, VerdictMode, diff};
+use snell::render::render;
+use snell::scene::{Scene, load_and_validate};
+use std::path::Path;
+
+const SCENE: &str = "tests/scenes/soft_shadow_64.json";
+
+/// Render the 64×64 soft-shadow scene at `spp` and `seed`.
+fn rendered(spp: u32, seed: u64) -> DiffImage {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(SCENE);
+    let mut desc = load_and_validate(&path).unwrap();
+    desc.render.spp = spp;
+    desc.render.seed = seed;
+    let scene = Scene::build(&desc, path.parent().unwrap()).unwrap();
+    let film = render(&scene, &|| {});
+    assert_eq!(film.non_finite, 0);
+    DiffImage::from_film(&film)
+}
+
+fn reference() -> &'static DiffImage {
+    static REF: std::sync::OnceLock<DiffImage> = std::sync::OnceLock::new();
+    REF.get_or_init(|| rendered(1024, 0))
+}
+
+fn stats_diff(r: &DiffImage, t: &DiffImage) -> DiffReport {
+    diff(r, t, &DiffOptions::default()).unwrap().report
+}
+
+/// Multiply radiance by `s` (variance by `s²`): a uniform energy change.
+fn scaled(img: &DiffImage, s: f32) -> DiffImage {
+    let mut o = img.clone();
+    o.rgb.iter_mut().flatten().for_each(|v| *v *= s);
+    if let Some(var) = o.variance.as_mut() {
+        var.iter_mut().flatten().for_each(|v| *v *= s * s);
+    }
+    o
+}
+
+/// Shift right by one pixel (the left column repeats).
+fn shifted(img: &DiffImage) -> DiffImage {
+    let mut o = img.clone();
+    for y in 0..img.height {
+        for x in 1..img.width {
+            o.rgb[y * img.width + x] = img.rgb[y * img.width + x - 1];
+        }
+    }
+    o
+}
+
+/// 3×3 box blur (clamped at the border).
+fn blurred(img: &DiffImage) -> DiffImage {
+    let mut o = img.clone();
+    let (w, h) = (img.width as i64, img.height as i64);
+    for y in 0..h {
+        for x in 0..w {
+            let mut acc = [0.0f32; 3];
+            for (dx, dy) in (-1..=1).flat_map(|a| (-1..=1).map(move |b| (a, b))) {
+                let (xx, yy) = ((x + dx).clamp(0, w - 1), (y + dy).clamp(0, h - 1));
+                let p = img.rgb[(yy * w + xx) as usize];
+                (0..3).for_each(|c| acc[c] += p[c] / 9.0);
+            }
+            o.rgb[(y * w + x) as usize] = acc;
+        }
+    }
+    o
+}
+
+#[test]
+fn identical_images_pass_every_check() {
+    let r = reference();
+    let rep = stats_diff(r, r);
+    assert_eq!(rep.verdict, Verdict::Pass);
+    assert_eq!(rep.classic.verdict, Verdict::Pass);
+    assert_eq!(rep.flip.unwrap().mean, 0.0);
+    assert_eq!(rep.stats.unwrap().pooled_z, 0.0);
+}
+
+#[test]
+fn pooled_test_catches_a_two_percent_loss_and_passes_re_renders() {
+    let r = reference();
+    let mut passed = Vec::new();
+    for seed in [1, 2, 3] {
+        let t = rendered(64, seed);
+        let rep = stats_diff(r, &t);
+        let s = rep.stats.as_ref().unwrap();
+        eprintln!(
+            "re-render seed {seed}: pooled z {:+.3}, max|z| {:.2}",
+            s.pooled_z, s.max_abs_z
+        );
+        assert_eq!(rep.verdict, Verdict::Pass, "{}", rep.summary_line());
+        passed.push(t);
+    }
+    for t in &passed {
+        let lossy = scaled(t, 0.98);
+        let rep = stats_diff(r, &lossy);
+        let s = rep.stats.as_ref().unwrap();
+        eprintln!(
+            "2% loss: pooled z {:+.3} (crit {:.2}), max|z| {:.2} (crit {:.2}), relative bias {:+.4}",
+            s.pooled_z, s.pooled_critical, s.max_abs_z, s.max_z_critical, s.relative_bias
+        );
+        assert_eq!(rep.verdict, Verdict::Fail);
+        assert!(!s.pass_pooled && s.pass_max_z, "the pooled test, not a pixel, must catch it");
+        assert!((s.relative_bias + 0.02).abs() < 0.005, "{}", s.relative_bias);
+    }
+}
+
+#[test]
+fn shifted_and_blurred_images_fail_on_local_z_and_flip() {
+    let r = reference();
+    let t = rendered(64, 1);
+    let base_flip = stats_diff(r, &t).flip.unwrap().mean;
+    for (what, img) in [("shift", shifted(&t)), ("blur", blurred(&t))] {
+        let rep = stats_diff(r, &img);
+        let s = rep.stats.as_ref().unwrap();
+        eprintln!("{what}: {}", rep.summary_line());
+        assert_eq!(rep.verdict, Verdict::Fail, "{what}");
+        assert!(!s.pass_max_z, "{what}: a local difference");
+        assert!(rep.flip.unwrap().mean > base_flip, "{what}: FLIP sees it");
+    }
+}
+
+#[test]
+fn nan_in_test_fails_whatever_the_mode() {
+    let r = reference();
+    let mut t = rendered(64, 1);
+    t.rgb[100][1] = f32::NAN;
+    t.rgb[200][0] = f32::INFINITY;
+    for verdict in [VerdictMode::Auto, VerdictMode::Classic, VerdictMode::Stats] {
+        let opts = DiffOptions {
+            verdict,
+            thresholds: Thresholds {
+                fail: 1.0,
+                warn: 1.0,
+                ..Thresholds::default()
+            },
+            ..DiffOptions::default()
+        };
+        let rep = diff(r, &t, &opts).unwrap().report;
+        assert_eq!(rep.verdict, Verdict::Fail);
+        assert_eq!(rep.non_finite_test, 2);
+    }
+}
+
+#[test]
+fn size_and_channel_mismatches_are_errors() {
+    let r = reference();
+    let mut small = r.clone();
+    small.width = 32;
+    small.height = 128;
+    assert!(diff(r, &small, &DiffOptions::default()).is_err());
+    let mut rgba = r.clone();
+    rgba.layout.push("A".into());
+    rgba.alpha = Some(vec![1.0; r.pixels()]);
+    let e = diff(r, &rgba, &DiffOptions::default()).unwrap_err();
+    assert!(e.to_string().contains("channel mismatch"), "{e}");
+}
+
+#[test]
+fn classic_thresholds_decide_without_variance_or_when_given() {
+    let mut r = reference().clone();
+    let t = scaled(&r, 1.001);
+    let opts = DiffOptions {
+        thresholds: Thresholds {
+            fail: 0.01,
+            ..Thresholds::default()
+        },
+        classic_explicit: true,
+        ..DiffOptions::default()
+    };
+    let rep = diff(&r, &t, &opts).unwrap().report;
+    assert_eq!(rep.deciding, vec!["stats", "classic"]);
+    // 0.1 % is far below 0.01 absolute, but above the default warn of 1e-6: a warning.
+    assert_eq!(rep.classic.verdict, Verdict::Warn);
+    r.variance = None;
+    let rep = diff(&r, &t, &DiffOptions::default()).unwrap().report;
+    assert_eq!(rep.deciding, vec!["classic"]);
+    assert!(rep.stats.is_none());
+    assert_eq!(rep.verdict, Verdict::Fail);
+}
+
+/// Round every float to 4 significant digits, for stable snapshots.
+fn rounded(v: serde_json::Value) -> serde_json::Value {
+    use serde_json::Value;
+    match v {
+        Value::Number(n) if n.is_f64() => {
+            let x = n.as_f64().unwrap();
+            if x == 0.0 {
+                return Value::from(0.0);
+            }
+            let digits = 3 - x.abs().log10().floor() as i32;
+            let m = 10f64.powi(digits);
+            Value::from((x * m).round() / m)
+        }
+        Value::Array(a) => Value::Array(a.into_iter().map(rounded).collect()),
+        Value::Object(o) => Value::Object(o.into_iter().map(|(k, x)| (k, rounded(x))).collect()),
+        other => other,
+    }
+}
+
+fn summary(rep: &DiffReport) -> serde_json::Value {
+    let s = rep.stats.as_ref();
+    let f = rep.flip.as_ref();
+    rounded(serde_json::json!({
+        "verdict": rep.verdict,
+        "deciding": rep.deciding,
+        "classic": {"verdict": rep.classic.verdict, "rmse": rep.classic.rmse,
+                    "mean_abs": rep.classic.mean_abs, "max_abs": rep.classic.max_abs,
+                    "relmse": rep.classic.relmse, "percent_failed": rep.classic.percent_failed},
+        "stats": s.map(|s| serde_json::json!({"pooled_z": s.pooled_z, "max_abs_z": s.max_abs_z,
+                    "pass_pooled": s.pass_pooled, "pass_max_z": s.pass_max_z,
+                    "relative_bias": s.relative_bias})),
+        "flip": f.map(|f| serde_json::json!({"mode": f.mode, "mean": f.mean, "p95": f.p95,
+                    "exposure": f.exposure})),
+    }))
+}
+
+#[test]
+fn snapshots_of_fixed_pairs() {
+    let r = reference();
+    let t = rendered(64, 1);
+    insta::assert_json_snapshot!("rerender_seed1", summary(&stats_diff(r, &t)));
+    insta::assert_json_snapshot!("loss_2pct", summary(&stats_diff(r, &scaled(&t, 0.98))));
+    insta::assert_json_snapshot!("shift_1px", summary(&stats_diff(r, &shifted(&t))));
+}
