@@ -102,8 +102,15 @@ fn pooled_test_catches_a_two_percent_loss_and_passes_re_renders() {
             s.pooled_z, s.pooled_critical, s.max_abs_z, s.max_z_critical, s.relative_bias
         );
         assert_eq!(rep.verdict, Verdict::Fail);
-        assert!(!s.pass_pooled && s.pass_max_z, "the pooled test, not a pixel, must catch it");
-        assert!((s.relative_bias + 0.02).abs() < 0.005, "{}", s.relative_bias);
+        assert!(
+            !s.pass_pooled && s.pass_max_z,
+            "the pooled test, not a pixel, must catch it"
+        );
+        assert!(
+            (s.relative_bias + 0.02).abs() < 0.005,
+            "{}",
+            s.relative_bias
+        );
     }
 }
 

@@ -89,7 +89,8 @@ pub fn scenes(dir: &Path, only: Option<&str>) -> Result<Vec<(String, PathBuf)>, 
     if v.is_empty() {
         return Err(CliError::Input(format!(
             "no scenes{} in {}",
-            only.map(|o| format!(" matching \"{o}\"")).unwrap_or_default(),
+            only.map(|o| format!(" matching \"{o}\""))
+                .unwrap_or_default(),
             sdir.display()
         )));
     }
@@ -143,7 +144,9 @@ pub fn run(a: FixturesArgs) -> Result<(), CliError> {
             spp,
             allow_stale,
             ref json,
-        } => super::fixtures_check::check(&a.dir, &list, spp, allow_stale, json.as_deref(), a.quiet),
+        } => {
+            super::fixtures_check::check(&a.dir, &list, spp, allow_stale, json.as_deref(), a.quiet)
+        }
     })
 }
 
@@ -167,7 +170,10 @@ fn generate(
     std::fs::create_dir_all(&ref_dir)
         .map_err(|e| CliError::Input(format!("{}: {e}", ref_dir.display())))?;
     let start = Instant::now();
-    println!("{:<24} {:>9} {:>6} {:>9} {:>10}", "scene", "size", "spp", "time s", "EXR KiB");
+    println!(
+        "{:<24} {:>9} {:>6} {:>9} {:>10}",
+        "scene", "size", "spp", "time s", "EXR KiB"
+    );
     for (name, path) in list {
         let prov_path = ref_dir.join(format!("{name}.json"));
         let old = Provenance::load(&prov_path).ok();
@@ -187,7 +193,10 @@ fn generate(
         let mean: Vec<[f32; 3]> = DiffImage::from_film(&film).rgb;
         let (scene_sha256, inputs_sha256) = hashes(path)?;
         let prov = Provenance {
-            scene: format!("scenes/{}", path.file_name().unwrap_or_default().to_string_lossy()),
+            scene: format!(
+                "scenes/{}",
+                path.file_name().unwrap_or_default().to_string_lossy()
+            ),
             scene_sha256,
             inputs_sha256,
             width: s.width,
@@ -223,7 +232,11 @@ fn generate(
 }
 
 /// Statistical diff of a fresh render against a stored reference at the pinned exposures.
-pub fn diff_against(reference: &DiffImage, film: &Film, prov: &Provenance) -> Result<DiffReport, CliError> {
+pub fn diff_against(
+    reference: &DiffImage,
+    film: &Film,
+    prov: &Provenance,
+) -> Result<DiffReport, CliError> {
     let opts = DiffOptions {
         verdict: VerdictMode::Stats,
         exposure: Some((prov.exposure.start, prov.exposure.stop)),
@@ -244,6 +257,12 @@ pub fn render_for_check(
     name: &str,
 ) -> Result<(Film, f64), CliError> {
     check_square(spp)?;
-    let (film, secs, _) = render_at(path, spp.unwrap_or(prov.check_spp), Some(prov.check_seed), quiet, name)?;
+    let (film, secs, _) = render_at(
+        path,
+        spp.unwrap_or(prov.check_spp),
+        Some(prov.check_seed),
+        quiet,
+        name,
+    )?;
     Ok((film, secs))
 }

@@ -59,7 +59,12 @@ fn check_one(dir: &Path, name: &str, path: &Path, spp: Option<u32>, quiet: bool)
     };
     match hashes(path) {
         Ok((_, inputs)) if inputs != prov.inputs_sha256 => {
-            return row(name, "STALE", "scene or mesh changed since the reference", secs());
+            return row(
+                name,
+                "STALE",
+                "scene or mesh changed since the reference",
+                secs(),
+            );
         }
         Err(e) => return row(name, "ERROR", e.to_string(), secs()),
         Ok(_) => {}
@@ -74,7 +79,12 @@ fn check_one(dir: &Path, name: &str, path: &Path, spp: Option<u32>, quiet: bool)
         Err(e) => return row(name, "ERROR", e.to_string(), secs()),
     };
     if (film.width as usize, film.height as usize) != (reference.width, reference.height) {
-        return row(name, "STALE", "reference size differs from the scene's", secs());
+        return row(
+            name,
+            "STALE",
+            "reference size differs from the scene's",
+            secs(),
+        );
     }
     let report = match diff_against(&reference, &film, &prov) {
         Ok(r) => r,
@@ -153,8 +163,12 @@ pub fn check(
         )?;
     }
     let count = |s: &str| rows.iter().filter(|r| r.status == s).count();
-    let (fail, stale, missing, error) =
-        (count("FAIL"), count("STALE"), count("MISSING"), count("ERROR"));
+    let (fail, stale, missing, error) = (
+        count("FAIL"),
+        count("STALE"),
+        count("MISSING"),
+        count("ERROR"),
+    );
     println!(
         "{} scene(s): {} passed, {} failed, {} stale, {} missing, {} error(s) in {:.1} s",
         rows.len(),
@@ -194,8 +208,7 @@ pub fn check(
     }
     if stale + missing > 0 && !allow_stale {
         return Err(CliError::Failed(
-            "fixtures check: stale or missing references (use --allow-stale to report only)"
-                .into(),
+            "fixtures check: stale or missing references (use --allow-stale to report only)".into(),
         ));
     }
     Ok(())

@@ -47,7 +47,11 @@ impl ExposureRange {
     /// `N = max(2, ⌈stop − start⌉)` exposures (at most [`MAX_EXPOSURES`]).
     pub fn new(start: f64, stop: f64) -> ExposureRange {
         let n = (stop - start).ceil();
-        let count = if n.is_finite() { n.max(2.0) as usize } else { 2 };
+        let count = if n.is_finite() {
+            n.max(2.0) as usize
+        } else {
+            2
+        };
         ExposureRange {
             start,
             stop,
@@ -61,7 +65,7 @@ impl ExposureRange {
     pub fn from_reference(rgb: &[[f32; 3]]) -> ExposureRange {
         let mut y: Vec<f64> = rgb
             .iter()
-            .map(|p| luminance(p))
+            .map(luminance)
             .filter(|&y| y > 0.0 && y.is_finite())
             .collect();
         if y.is_empty() {
@@ -97,7 +101,11 @@ pub fn tone_map(x: f64) -> f64 {
 /// The larger root of `t(x) = 0.85`.
 fn tone_map_inverse_085() -> f64 {
     let t = 0.85;
-    let (a, b, c) = (ACES[0] - t * ACES[3], ACES[1] - t * ACES[4], ACES[2] - t * ACES[5]);
+    let (a, b, c) = (
+        ACES[0] - t * ACES[3],
+        ACES[1] - t * ACES[4],
+        ACES[2] - t * ACES[5],
+    );
     let disc = (b * b - 4.0 * a * c).max(0.0).sqrt();
     let (r1, r2) = ((-b + disc) / (2.0 * a), (-b - disc) / (2.0 * a));
     r1.max(r2)

@@ -95,12 +95,7 @@ pub struct DiffOutcome {
 
 /// Count NaN/Inf values in an image's colour and alpha channels.
 pub fn count_non_finite(img: &DiffImage) -> u64 {
-    let rgb = img
-        .rgb
-        .iter()
-        .flatten()
-        .filter(|v| !v.is_finite())
-        .count();
+    let rgb = img.rgb.iter().flatten().filter(|v| !v.is_finite()).count();
     let a = img
         .alpha
         .as_ref()

@@ -67,7 +67,8 @@ pub fn assemble(
         match &stats {
             None => {
                 verdict = Verdict::Fail;
-                reasons.push("statistical verdict asked for, but REF has no variance channels".into());
+                reasons
+                    .push("statistical verdict asked for, but REF has no variance channels".into());
             }
             Some(s) => {
                 if !s.pass_pooled {
@@ -163,7 +164,11 @@ pub fn assemble(
 impl DiffReport {
     /// One line: verdict, deciding checks, headline figures, first reason.
     pub fn summary_line(&self) -> String {
-        let mut parts = vec![format!("{} [{}]", self.verdict.name(), self.deciding.join("+"))];
+        let mut parts = vec![format!(
+            "{} [{}]",
+            self.verdict.name(),
+            self.deciding.join("+")
+        )];
         if let Some(s) = &self.stats {
             parts.push(format!(
                 "pooled z {:+.2} (p {:.2e}), max|z| {:.2}/{:.2}",
@@ -171,7 +176,10 @@ impl DiffReport {
             ));
         }
         if let Some(f) = &self.flip {
-            parts.push(format!("{}-FLIP mean {:.4} p95 {:.4}", f.mode, f.mean, f.p95));
+            parts.push(format!(
+                "{}-FLIP mean {:.4} p95 {:.4}",
+                f.mode, f.mean, f.p95
+            ));
         }
         let c = &self.classic;
         parts.push(format!(

@@ -139,7 +139,7 @@ pub fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<StatsRepor
             let vr = var_r[i][c].max(0.0) as f64;
             let v = vr + var_t.map_or(0.0, |vt| (vt[i][c].max(0.0) as f64).max(k * vr));
             let d = t - r;
-            if !(v > 0.0) || !v.is_finite() {
+            if v <= 0.0 || !v.is_finite() {
                 if d.abs() <= ZERO_VARIANCE_TOLERANCE * r.abs().max(t.abs()).max(1e-30) {
                     zmatch += 1;
                 } else {
