@@ -37,6 +37,9 @@ step "OpenImageIO reads what snell writes"
 step "snell validate"
 target/release/snell validate --quiet
 
+step "snell fixtures check (references in fixtures/ref)"
+target/release/snell fixtures check --quiet
+
 # The plain closing line CI counts: every step above passed.
 passed=$(grep -hoE 'test result: ok\. [0-9]+ passed' target/cargo-test.log | awk '{s+=$4} END {print s+0}')
 echo "tools/test.sh: ${passed} passed, 0 failed"
