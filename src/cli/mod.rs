@@ -3,7 +3,11 @@
 
 mod bench;
 mod bench_error;
+mod diff;
+mod fixtures;
+mod fixtures_check;
 mod plan;
+mod provenance;
 mod render;
 mod validate;
 
@@ -36,6 +40,10 @@ pub enum Command {
     Bench(bench::BenchArgs),
     /// The validation suite: every estimator checked against exact answers (exit 1 on failure).
     Validate(validate::ValidateArgs),
+    /// Compare a render against a reference: statistics, FLIP and idiff-style thresholds.
+    Diff(diff::DiffArgs),
+    /// Write (generate) or re-check (check) the reference renders in fixtures/.
+    Fixtures(fixtures::FixturesArgs),
 }
 
 /// A failure with its exit status.
@@ -90,6 +98,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Plan { scene } => plan::run(&scene),
         Command::Bench(args) => bench::run(args),
         Command::Validate(args) => validate::run_cmd(args),
+        Command::Diff(args) => diff::run(args),
+        Command::Fixtures(args) => fixtures::run(args),
     }
 }
 
