@@ -1,7 +1,110 @@
-//! (cases being written)
+//! Motion blur (FCG 13.4.5): a black sphere (mirror of reflectance 0) moving linearly during
+//! the shutter, seen orthographically on a white background. A pixel's expected value is
+//! `1 −` the exact pixel-and-shutter average coverage by the moving disk
+//! (`snell_oracle::motion::pixel_average_coverage`).
 
-use crate::validate::suite::CaseDef;
+use crate::validate::case::{Case, Panel};
+use crate::validate::scenes::{build, render_all};
+use crate::validate::suite::{CaseDef, Ctx, Kind};
+use rayon::prelude::*;
+use serde_json::json;
+use snell_oracle::antialias::Rect;
+use snell_oracle::antialias::rect_disk_area;
+use snell_oracle::quadrature::{GaussLegendre, integrate_panels};
+
+const SIZE: u32 = 64;
+const VIEW: f64 = 2.0;
 
 pub fn cases() -> Vec<CaseDef> {
-    Vec::new()
+    vec![CaseDef::new(
+        "motion_blur.sphere.coverage",
+        "motion_blur",
+        Kind::Null,
+        |c| coverage(c, 0.0),
+    )]
+}
+
+/// Pooled z over every pixel the moving silhouette touches. `perturb` scales the oracle.
+pub fn coverage(ctx: &Ctx, perturb: f64) -> Case {
+    let spp = ctx.pick(16, 64);
+    let reps = ctx.pick(2u64, 8);
+    let px = VIEW / SIZE as f64;
+    // Raster-space motion: centre from c0 to c1 (pixels), radius r (pixels).
+    let (c0, c1, r) = ([20.3, 30.7], [41.9, 35.2], 11.6);
+    let world = |c: [f64; 2]| {
+        [
+            (c[0] - SIZE as f64 / 2.0) * px,
+            (SIZE as f64 / 2.0 - c[1]) * px,
+            0.0,
+        ]
+    };
+    let want: Vec<f64> = (0..SIZE * SIZE)
+        .into_par_iter()
+        .map(|k| {
+            let (i, j) = (k % SIZE, k / SIZE);
+            // Pixels farther than r + half a diagonal from the swept segment are never covered.
+            if segment_distance([i as f64 + 0.5, j as f64 + 0.5], c0, c1) > r + 0.75 {
+                return 1.0;
+            }
+            1.0 - shutter_average(Rect::pixel(i, j), c0, c1, r)
+        })
+        .collect();
+    let mut est = Vec::new();
+    let mut orc = Vec::new();
+    let mut panel = None;
+    for rep in 0..reps {
+        let scene = build(json!({
+            "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
+                       "seed": ctx.sub_seed(rep), "max_depth": 1},
+            "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
+                       "height": VIEW, "shutter": [0.0, 1.0]},
+            "background": [1, 1, 1],
+            "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
+            "objects": [{"type": "moving_sphere", "center0": world(c0), "center1": world(c1),
+                         "radius": r * px, "material": "black"}]
+        }));
+        let film = render_all(&scene);
+        let img: Vec<f64> = film.mean.iter().map(|p| p.x).collect();
+        for (k, &w) in want.iter().enumerate() {
+            if w > 1e-9 && w < 1.0 - 1e-9 {
+                est.push(img[k]);
+                orc.push(w);
+            }
+        }
+        if panel.is_none() {
+            panel = Some(Panel {
+                title: format!("moving sphere, jittered {spp} spp"),
+                width: SIZE,
+                height: SIZE,
+                render: img,
+                oracle: want.clone(),
+            });
+        }
+    }
+    let n = est.len();
+    super::antialiasing::pooled(&est, &orc, 1.0 + perturb, ctx.alpha)
+        .samples(n as u64 * spp as u64)
+        .note(format!("{n} partly covered pixels × {spp} spp"))
+        .panel(panel.expect("one replicate"))
+}
+
+/// Shutter panels for [`shutter_average`].
+const PANELS: usize = 128;
+
+/// `(1/|pixel|) ∫_0^1 |pixel ∩ disk(c(s), r)| ds` (Fubini, as in
+/// `snell_oracle::motion::pixel_average_coverage`) by composite 8-point Gauss–Legendre on
+/// [`PANELS`] panels. The integrand is C¹ with `(s − s_k)^{3/2}` contact points, so the error is
+/// O(h^{2.5}) ≈ 1e-6 — far below the test's standard error (~3e-4). (The oracle's adaptive
+/// version at tolerance 1e-13 is too slow for thousands of pixels.)
+fn shutter_average(pixel: Rect, c0: [f64; 2], c1: [f64; 2], r: f64) -> f64 {
+    let rule = GaussLegendre::new(8);
+    let at = |s: f64| [c0[0] + s * (c1[0] - c0[0]), c0[1] + s * (c1[1] - c0[1])];
+    integrate_panels(&rule, 0.0, 1.0, PANELS, |s| rect_disk_area(pixel, at(s), r)) / pixel.area()
+}
+
+/// Distance from `p` to the segment `a b`.
+fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let t = (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+    (p[0] - a[0] - t * dx).hypot(p[1] - a[1] - t * dy)
 }
