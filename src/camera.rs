@@ -100,7 +100,11 @@ impl Camera {
             ray.dir = focus - ray.origin;
         }
         if let Some([t0, t1]) = self.shutter {
-            ray.time = t0 + time * (t1 - t0);
+            ray.time = if crate::mutant::active(crate::mutant::Mutant::ShutterUnscaled) {
+                time
+            } else {
+                t0 + time * (t1 - t0)
+            };
         }
         ray
     }

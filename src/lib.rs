@@ -9,6 +9,7 @@ pub mod integrator;
 pub mod light;
 pub mod material;
 pub mod math;
+pub mod mutant;
 pub mod output;
 pub mod render;
 pub mod sampling;

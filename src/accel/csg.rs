@@ -4,16 +4,18 @@
 //! tree combines them, and the nearest boundary in range is the hit. Its material and normal
 //! come from the operand hit; the right operand of a difference has its normals flipped.
 //!
-//! Precision rule: after each operation, intervals no longer than `tol` are dropped, with
+//! Precision rule: after each operation, intervals no longer than `tol` are dropped and gaps
+//! no longer than `tol` between intervals are closed, with
 //! `tol = CSG_TOLERANCE · scale / |d|` in t units, where `scale` is the largest coordinate
 //! magnitude or extent of the node's bounds. Abutting and coincident operands thus leave no
-//! slivers of rounding-error width (no speckle), while any feature thicker than
+//! slivers or cracks of rounding-error width (no speckle), while any feature thicker than
 //! `CSG_TOLERANCE · scale` survives.
 
-use super::intervals::{SetOp, Span, combine, drop_thin, from_crossings};
+use super::intervals::{SetOp, Span, close_gaps, combine, drop_thin, from_crossings};
 use super::{Accel, Hit};
 use crate::geometry::Aabb;
 use crate::math::{Interval, Ray};
+use crate::mutant::{self, Mutant};
 
 /// Relative thickness below which a CSG interval is treated as rounding noise: about 170 f32
 /// ulps, far above the error of f32 hit points and far below any modelled feature.
@@ -64,7 +66,11 @@ impl Csg {
                 .map(|b| b.min.abs().max(b.max.abs()).max_element())
                 .fold(1.0f32, f32::max),
         };
-        c.tol_len = CSG_TOLERANCE * scale;
+        c.tol_len = if mutant::active(Mutant::NoCsgTolerance) {
+            0.0
+        } else {
+            CSG_TOLERANCE * scale
+        };
         c
     }
 
@@ -108,13 +114,13 @@ impl Csg {
             CsgNode::Op { op, left, right } => {
                 let a = self.spans(left, ray, tol);
                 let mut b = self.spans(right, ray, tol);
-                if op == SetOp::Difference {
+                if op == SetOp::Difference && !mutant::active(Mutant::CsgNoFlip) {
                     for s in &mut b {
                         s.b0 = s.b0.map(Hit::flipped);
                         s.b1 = s.b1.map(Hit::flipped);
                     }
                 }
-                drop_thin(combine(op, &a, &b), tol)
+                close_gaps(drop_thin(combine(op, &a, &b), tol), tol)
             }
         }
     }

@@ -5,6 +5,7 @@
 use super::Accel;
 use crate::geometry::{Aabb, SurfacePoint, aabb_from_f64};
 use crate::math::{Ray, gamma};
+use crate::mutant::{self, Mutant};
 use glam::{DAffine3, DMat3, DVec3, Vec3A};
 use std::sync::Arc;
 
@@ -54,7 +55,10 @@ impl Instance {
     #[inline]
     pub fn ray_to_object(&self, ray: &Ray) -> Ray {
         let o = self.to_object.transform_point3(ray.origin.as_dvec3());
-        let d = self.to_object.transform_vector3(ray.dir.as_dvec3());
+        let mut d = self.to_object.transform_vector3(ray.dir.as_dvec3());
+        if mutant::active(Mutant::InstanceNormalizedDir) {
+            d = d.normalize();
+        }
         Ray {
             origin: o.as_vec3a(),
             dir: d.as_vec3a(),
@@ -67,7 +71,11 @@ impl Instance {
     /// result (`γ(2)|p|`, covering the f64 arithmetic too).
     pub fn surface_to_world(&self, sp: SurfacePoint) -> SurfacePoint {
         let p = self.to_world.transform_point3(sp.p.as_dvec3());
-        let n = self.normal * sp.n.as_dvec3();
+        let n = if mutant::active(Mutant::NormalByM) {
+            self.to_world.matrix3 * sp.n.as_dvec3()
+        } else {
+            self.normal * sp.n.as_dvec3()
+        };
         let n = if n.length_squared() > 0.0 {
             n.normalize()
         } else {

@@ -119,6 +119,24 @@ pub fn drop_thin<T>(spans: Vec<Span<T>>, tol: f32) -> Vec<Span<T>> {
     spans.into_iter().filter(|s| s.t1 - s.t0 > tol).collect()
 }
 
+/// Merge consecutive intervals separated by a gap no longer than `tol`: the other half of the
+/// precision rule. Abutting operands of a union (a shared face computed by two different
+/// routines) otherwise leave a crack of rounding width, and a ray starting inside the union
+/// stops at the shared face.
+pub fn close_gaps<T>(spans: Vec<Span<T>>, tol: f32) -> Vec<Span<T>> {
+    let mut out: Vec<Span<T>> = Vec::with_capacity(spans.len());
+    for s in spans {
+        match out.last_mut() {
+            Some(last) if s.t0 - last.t1 <= tol => {
+                last.t1 = s.t1;
+                last.b1 = s.b1;
+            }
+            _ => out.push(s),
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -136,6 +154,19 @@ mod tests {
 
     fn ends(v: &[Span<u32>]) -> Vec<(f32, f32)> {
         v.iter().map(|x| (x.t0, x.t1)).collect()
+    }
+
+    #[test]
+    fn close_gaps_merges_cracks_up_to_tol_and_keeps_wider_gaps() {
+        let v = vec![s(0.0, 1.0), s(1.0 + 1e-6, 2.0), s(2.5, 3.0), s(3.0, INF)];
+        let c = close_gaps(v, 1e-5);
+        assert_eq!(ends(&c), vec![(0.0, 2.0), (2.5, INF)]);
+        assert_eq!(c[0].b1, Some(2));
+        assert_eq!(c[1].b1, None);
+        assert!(close_gaps(Vec::<Span<u32>>::new(), 1.0).is_empty());
+        // A gap exactly tol wide closes; one just wider does not.
+        assert_eq!(close_gaps(vec![s(0.0, 1.0), s(1.5, 2.0)], 0.5).len(), 1);
+        assert_eq!(close_gaps(vec![s(0.0, 1.0), s(1.5, 2.0)], 0.499).len(), 2);
     }
 
     fn run(op: SetOp, a: &[(f32, f32)], b: &[(f32, f32)]) -> Vec<(f32, f32)> {

@@ -18,6 +18,7 @@ pub use prim::{Prim, Shape};
 
 use crate::geometry::{Aabb, SurfacePoint, TriangleHit, WatertightRay};
 use crate::math::{Interval, Ray};
+use glam::Vec3A;
 use obvhs::BvhBuildParams;
 use obvhs::cwbvh::{CwBvh, builder::build_cwbvh};
 use std::time::Duration;
@@ -190,7 +191,7 @@ impl Accel {
             t_max = t_max.min(t);
         }
         if let Some(bvh) = &self.bvh {
-            let oray = obvhs::ray::Ray::new(ray.origin, ray.dir, range.min, t_max);
+            let oray = bvh_ray(ray, range.min, t_max);
             let mut rh = obvhs::ray::RayHit::none();
             bvh.ray_traverse(oray, &mut rh, |r, id| {
                 self.test_prim(id, ray, &wr, Interval::new(range.min, r.tmax), &mut best)
@@ -224,7 +225,7 @@ impl Accel {
         match &self.bvh {
             None => false,
             Some(bvh) => {
-                let oray = obvhs::ray::Ray::new(ray.origin, ray.dir, range.min, range.max);
+                let oray = bvh_ray(ray, range.min, range.max);
                 !bvh.ray_traverse_miss(oray, |_, id| self.any_t(id, ray, &wr, range))
             }
         }
@@ -283,7 +284,7 @@ impl Accel {
         };
         let shifted = Ray::new((o + shift * d).as_vec3a(), ray.dir).with_time(ray.time);
         let wr = WatertightRay::new(&shifted);
-        let oray = obvhs::ray::Ray::new(shifted.origin, shifted.dir, 0.0, f32::INFINITY);
+        let oray = bvh_ray(&shifted, 0.0, f32::INFINITY);
         bvh.ray_traverse_anyhit(oray, |_, id| {
             if let Shape::Triangle(tri) = self.prims[id].shape
                 && let Some(h) = tri.intersect(&wr, f32::INFINITY)
@@ -327,6 +328,37 @@ impl Accel {
         }
     }
 }
+
+/// The ray obvhs traverses. obvhs's own `Ray::new` replaces direction components with
+/// `|c| ≤ f32::EPSILON` by `±f32::EPSILON` (absolute, not relative to `|d|`): for a short
+/// direction vector that is a real slope, and rays far from a primitive drifted out of boxes
+/// they never leave (a unit sphere 1e4 away along a direction of length 0.01 was missed). Here
+/// a component below `2⁻⁴⁰ max|dᵢ|` gets the inverse `±2⁴⁰ / max|dᵢ|`: a drift far below the
+/// boxes' padding, and still finite. Its sign follows obvhs's slab choice (`c < 0`), so `−0`
+/// counts as positive.
+#[inline]
+fn bvh_ray(ray: &Ray, tmin: f32, tmax: f32) -> obvhs::ray::Ray {
+    let floor = (ray.dir.abs().max_element() * TINY_SLOPE).max(f32::MIN_POSITIVE);
+    let inv = |c: f32| {
+        if c.abs() > floor {
+            1.0 / c
+        } else if c < 0.0 {
+            -1.0 / floor
+        } else {
+            1.0 / floor
+        }
+    };
+    obvhs::ray::Ray {
+        origin: ray.origin,
+        direction: ray.dir,
+        inv_direction: Vec3A::new(inv(ray.dir.x), inv(ray.dir.y), inv(ray.dir.z)),
+        tmin,
+        tmax,
+    }
+}
+
+/// Relative size below which a direction component is treated as zero by the traversal.
+const TINY_SLOPE: f32 = 1.0 / 1_099_511_627_776.0;
 
 /// Grow a box by a few ulps of its coordinates so that f32 slab tests, which round, never cull
 /// a primitive lying exactly on the box's face (axis-aligned triangles of a mesh cube).

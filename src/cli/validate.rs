@@ -1,9 +1,11 @@
 //! `snell validate [--profile quick|full] [--seed N] [--only PATTERN] [--json FILE]
-//! [--html FILE] [--quiet]`, and `--calibrate --seeds K`.
+//! [--html FILE] [--quiet]`, `--calibrate --seeds K`, and the mutant catalogue:
+//! `--mutant NAME` (the suite with one bug injected) and `--mutants` (every mutant in turn).
 
 use super::{CliError, progress_bar};
 use crate::validate::calibrate::calibrate;
 use crate::validate::html::write_html;
+use crate::validate::mutants::{run_catalogue, table};
 use crate::validate::suite::{Options, Profile, run, select};
 use clap::Args;
 use std::path::PathBuf;
@@ -34,6 +36,15 @@ pub struct ValidateArgs {
     /// Number of seeds for `--calibrate`.
     #[arg(long, default_value_t = 50, requires = "calibrate")]
     pub seeds: u64,
+    /// Inject one bug of the mutant catalogue (`--mutant list` names them) and run the suite:
+    /// it must fail (exit 1).
+    #[arg(long, conflicts_with_all = ["mutants", "calibrate"])]
+    pub mutant: Option<String>,
+    /// Run the unmodified suite, then the suite under every mutant in turn; print mutant,
+    /// catching case and p-value. Exit 0 only if the unmodified tracer passes and every mutant
+    /// is caught.
+    #[arg(long, conflicts_with = "calibrate")]
+    pub mutants: bool,
 }
 
 fn parse_profile(s: &str) -> Result<Profile, String> {
@@ -53,6 +64,24 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
             args.only.unwrap_or_default()
         )));
     }
+    if args.mutant.as_deref() == Some("list") {
+        for m in crate::mutant::ALL {
+            println!("{}", m.name());
+        }
+        return Ok(());
+    }
+    let mutant = match args.mutant.as_deref() {
+        None => None,
+        Some(name) => Some(crate::mutant::Mutant::parse(name).ok_or_else(|| {
+            CliError::Input(format!(
+                "--mutant {name:?}: unknown mutant (`--mutant list` names them)"
+            ))
+        })?),
+    };
+    if args.mutants {
+        return run_catalogue_cmd(&opts, n, args.quiet);
+    }
+    crate::mutant::select(mutant);
     if args.calibrate {
         let pb = progress_bar(args.seeds, args.quiet, "calibrate");
         let c = calibrate(&opts, args.seeds, &|s| pb.set_position(s));
@@ -76,6 +105,21 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
     if let Some(p) = &args.html {
         write_html(&report, p).map_err(|e| io("HTML page", p, e))?;
     }
+    if let Some(m) = mutant {
+        return if report.all_passed() {
+            Err(CliError::Failed(format!(
+                "mutant {} was NOT caught: every case passed",
+                m.name()
+            )))
+        } else {
+            Err(CliError::Failed(format!(
+                "mutant {} caught by {} of {} cases",
+                m.name(),
+                report.summary.failed,
+                report.summary.total
+            )))
+        };
+    }
     if report.all_passed() {
         Ok(())
     } else {
@@ -83,5 +127,30 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
             "validation failed: {} of {} cases",
             report.summary.failed, report.summary.total
         )))
+    }
+}
+
+/// `--mutants`: the catalogue table on stdout.
+fn run_catalogue_cmd(opts: &Options, n: usize, quiet: bool) -> Result<(), CliError> {
+    let list = crate::mutant::ALL;
+    let pb = progress_bar(((list.len() + 1) * n) as u64, quiet, "mutants");
+    let rows = run_catalogue(&list, opts, &|r, i, id| {
+        pb.set_position((r * n + i) as u64);
+        pb.set_message(id.to_string());
+    });
+    pb.finish_and_clear();
+    print!("{}", table(&rows));
+    let bad: Vec<String> = rows
+        .iter()
+        .filter(|r| !r.ok())
+        .map(|r| {
+            r.mutant
+                .map_or("the unmodified tracer failed".into(), |m| m.name().into())
+        })
+        .collect();
+    if bad.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Failed(format!("not caught: {}", bad.join(", "))))
     }
 }

@@ -31,6 +31,9 @@ impl MovingSphere {
     /// intermediate sphere because the path is a segment and boxes are convex.
     pub fn bounds(&self) -> Aabb {
         let a = Sphere::new(self.center0, self.radius).bounds();
+        if crate::mutant::active(crate::mutant::Mutant::MotionBoundsT0) {
+            return a;
+        }
         let b = Sphere::new(self.center1, self.radius).bounds();
         a.union(&b)
     }

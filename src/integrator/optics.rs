@@ -1,5 +1,6 @@
 //! Reflection, refraction and Fresnel reflectance in f32 (FCG 4.8, 13.1).
 
+use crate::mutant::{self, Mutant};
 use glam::Vec3A;
 
 /// Mirror reflection `r = d − 2(d·n)n` about unit normal `n`; keeps `|d|`.
@@ -17,7 +18,10 @@ pub fn refract(d: Vec3A, n: Vec3A, eta: f32) -> Option<Vec3A> {
     let c = d.dot(n);
     let radicand = 1.0 - eta * eta * (1.0 - c * c);
     if radicand < 0.0 {
-        return None;
+        if !mutant::active(Mutant::NoTir) {
+            return None;
+        }
+        return Some(eta * (d - n * c) - n * (-radicand).sqrt());
     }
     Some(eta * (d - n * c) - n * radicand.sqrt())
 }

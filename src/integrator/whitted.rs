@@ -6,6 +6,7 @@ use crate::geometry::SurfacePoint;
 use crate::light::{AreaLight, Light};
 use crate::material::Material;
 use crate::math::{Frame, Interval, Ray, offset_ray_origin};
+use crate::mutant::{self, Mutant};
 use crate::scene::Scene;
 use crate::scene::desc::SplitKind;
 use glam::{Vec3, Vec3A};
@@ -22,7 +23,7 @@ const SHADOW_EPSILON: f32 = 1e-4;
 pub fn glossy_direction(r: Vec3A, n: Vec3A, blur: f32, xi: glam::Vec2) -> Option<Vec3A> {
     let f = Frame::from_w(r);
     let rp = r + (xi.x - 0.5) * blur * f.u + (xi.y - 0.5) * blur * f.v;
-    (rp.dot(n) > 0.0).then_some(rp)
+    (rp.dot(n) > 0.0 || mutant::active(Mutant::GlossyBelowKept)).then_some(rp)
 }
 
 /// Radiance along rays of one scene.
@@ -105,7 +106,7 @@ impl<'a> Integrator<'a> {
                 split,
             } => {
                 // Beer's law on the segment just travelled inside the solid.
-                let k = if entering {
+                let k = if entering != mutant::active(Mutant::BeerEntering) {
                     Vec3::ONE
                 } else {
                     let s = hit.t * ray.dir.length();
@@ -122,11 +123,19 @@ impl<'a> Integrator<'a> {
                     None => (1.0, None),
                     Some(t) => {
                         let cos_t = -t.dot(facing);
-                        let cos_air = if entering { cos_i } else { cos_t };
+                        let cos_air = if entering || mutant::active(Mutant::SchlickInsideCosine) {
+                            cos_i
+                        } else {
+                            cos_t
+                        };
                         let r = match fresnel {
                             crate::scene::desc::FresnelKind::Schlick => schlick(cos_air, ior),
                             crate::scene::desc::FresnelKind::Exact => {
-                                fresnel_exact(cos_i, cos_t, n_i, n_t)
+                                if mutant::active(Mutant::FresnelCosinesSwapped) {
+                                    fresnel_exact(cos_t, cos_i, n_i, n_t)
+                                } else {
+                                    fresnel_exact(cos_i, cos_t, n_i, n_t)
+                                }
                             }
                         };
                         (r, Some(t))
@@ -140,7 +149,12 @@ impl<'a> Integrator<'a> {
                             + (1.0 - reflectance) * self.spawn(ray, sp, t, depth, ctx)
                     }
                     (Some(t), SplitKind::Stochastic) => {
-                        if ctx.get(ctx.split_dim(depth)).x < reflectance {
+                        let p_reflect = if mutant::active(Mutant::SplitCoinFlip) {
+                            0.5
+                        } else {
+                            reflectance
+                        };
+                        if ctx.get(ctx.split_dim(depth)).x < p_reflect {
                             self.spawn(ray, sp, r_dir, depth, ctx)
                         } else {
                             self.spawn(ray, sp, t, depth, ctx)
@@ -193,9 +207,12 @@ impl<'a> Integrator<'a> {
                         None => {
                             let xi = ctx.get(ctx.light_dim(depth, area_index));
                             let q = a.shape.point_at(xi.x as f64, xi.y as f64).as_vec3a();
-                            sum += a.radiance
-                                * self.area_term(ray, sp, n, a, q)
-                                * a.shape.area() as f32;
+                            let area = if mutant::active(Mutant::NoLightArea) {
+                                1.0
+                            } else {
+                                a.shape.area() as f32
+                            };
+                            sum += a.radiance * self.area_term(ray, sp, n, a, q) * area;
                         }
                         Some(g) => {
                             let w = a.shape.area() as f32 / (g * g) as f32;
@@ -244,7 +261,11 @@ impl<'a> Integrator<'a> {
         if cos <= 0.0 || !a.emits_toward(-wi) {
             return 0.0;
         }
-        let cos_l = a.shape.normal().as_vec3a().dot(wi).abs() / r;
+        let cos_l = if mutant::active(Mutant::NoLightCosine) {
+            1.0
+        } else {
+            a.shape.normal().as_vec3a().dot(wi).abs() / r
+        };
         if self.blocked(ray, sp, q) {
             return 0.0;
         }

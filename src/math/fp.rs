@@ -35,6 +35,10 @@ pub fn next_float_down(v: f32) -> f32 {
 /// so that the rounding of the addition itself cannot bring the origin back inside the box.
 #[inline]
 pub fn offset_ray_origin(p: Vec3A, err: Vec3A, n: Vec3A, w: Vec3A) -> Vec3A {
+    if crate::mutant::active(crate::mutant::Mutant::FixedEpsilon) {
+        let side = if w.dot(n) < 0.0 { -1.0 } else { 1.0 };
+        return p + side * 1e-4 * n;
+    }
     let d = n.abs().dot(err);
     let mut offset = d * n;
     if w.dot(n) < 0.0 {

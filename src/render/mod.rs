@@ -71,7 +71,11 @@ pub fn render_pixel(
     let mut non_finite = 0;
     for (k, p) in pixel_set.iter().enumerate() {
         ctx.k = k;
-        let lens = lens_set.as_ref().map_or(Vec2::ZERO, |v| v[k]);
+        let lens = match &lens_set {
+            Some(_) if crate::mutant::active(crate::mutant::Mutant::LensCorrelated) => *p,
+            Some(v) => v[k],
+            None => Vec2::ZERO,
+        };
         let time = time_set.as_ref().map_or(0.0, |v| v[k].x);
         let ray = scene.camera.ray(i as f32 + p.x, j as f32 + p.y, lens, time);
         let l = integrator.li(&ray, 0, &mut ctx).as_dvec3();

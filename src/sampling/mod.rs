@@ -54,7 +54,9 @@ impl PixelSampler {
             SamplerKind::Random
         };
         let mut set = pattern(kind, self.spp, &mut rng);
-        shuffle(&mut set, &mut rng);
+        if !crate::mutant::active(crate::mutant::Mutant::Unshuffled) {
+            shuffle(&mut set, &mut rng);
+        }
         set
     }
 }

@@ -24,7 +24,11 @@ pub fn pattern(kind: SamplerKind, n: u32, rng: &mut SampleRng) -> Vec<Vec2> {
             for q in 0..side {
                 for p in 0..side {
                     let (jx, jy) = if kind == SamplerKind::Regular {
-                        (0.5, 0.5)
+                        if crate::mutant::active(crate::mutant::Mutant::RegularCorner) {
+                            (0.0, 0.0)
+                        } else {
+                            (0.5, 0.5)
+                        }
                     } else {
                         (rng.next_f32(), rng.next_f32())
                     };

@@ -89,5 +89,7 @@ fn brute_force(ctx: &Ctx) -> Case {
         .sum();
     Case::tolerance(0.0, mismatches as f64, mismatches as f64, 0.0)
         .samples(2 * n_rays)
-        .note(format!("{n_prims} prims, {n_rays} rays: nearest t and any-hit"))
+        .note(format!(
+            "{n_prims} prims, {n_rays} rays: nearest t and any-hit"
+        ))
 }

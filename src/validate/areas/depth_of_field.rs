@@ -19,12 +19,18 @@ const DEPTH: f64 = 5.0;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new("depth_of_field.edge.disk", "depth_of_field", Kind::Null, |c| {
-            edge(c, "disk", 0.0)
-        }),
-        CaseDef::new("depth_of_field.edge.square", "depth_of_field", Kind::Null, |c| {
-            edge(c, "square", 0.0)
-        }),
+        CaseDef::new(
+            "depth_of_field.edge.disk",
+            "depth_of_field",
+            Kind::Null,
+            |c| edge(c, "disk", 0.0),
+        ),
+        CaseDef::new(
+            "depth_of_field.edge.square",
+            "depth_of_field",
+            Kind::Null,
+            |c| edge(c, "square", 0.0),
+        ),
     ]
 }
 
@@ -102,6 +108,9 @@ pub fn edge(ctx: &Ctx, shape: &str, perturb: f64) -> Case {
     let n = est.len();
     super::antialiasing::pooled(&est, &orc, 1.0 + perturb, ctx.alpha)
         .samples(n as u64 * spp as u64)
-        .note(format!("{} blurred columns, {n} pixels × {spp} spp", cols.len()))
+        .note(format!(
+            "{} blurred columns, {n} pixels × {spp} spp",
+            cols.len()
+        ))
         .panel(panel.expect("one replicate"))
 }

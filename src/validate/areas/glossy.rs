@@ -6,9 +6,9 @@
 
 use crate::integrator::reflect;
 use crate::math::Frame;
+use crate::validate::case::Case;
 use crate::validate::scenes::{build, render_all};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
-use crate::validate::case::Case;
 use glam::Vec3A;
 use serde_json::json;
 use snell_oracle::glossy::{glossy_expected, glossy_fraction_vectors};
@@ -56,5 +56,7 @@ pub fn glossy(ctx: &Ctx, blur: f64, theta_deg: f64, perturb: f64) -> Case {
     let orc = vec![want; est.len()];
     super::antialiasing::pooled(&est, &orc, 1.0 + perturb, ctx.alpha)
         .samples(est.len() as u64 * spp as u64)
-        .note(format!("blur {blur}, θ {theta_deg}°: surviving fraction {frac:.4}"))
+        .note(format!(
+            "blur {blur}, θ {theta_deg}°: surviving fraction {frac:.4}"
+        ))
 }
