@@ -50,8 +50,10 @@ pub enum Mutant {
     RegularCorner,
     /// The naive f32 sphere quadratic `(−b ± √(b² − 4ac))/2a` instead of the stable f64 one.
     SphereNaive,
-    /// The exact Fresnel equations with the incident and transmitted cosines swapped.
-    FresnelCosinesSwapped,
+    /// The exact Fresnel equations with the incident cosine used for the transmitted one too
+    /// (cos θt never computed). (Swapping the two cosines, or the two indices, would be an
+    /// *equivalent* mutant: the unpolarised reflectance is symmetric under either swap.)
+    FresnelSameCosine,
     /// The camera's time sample used as the time itself, ignoring the shutter `[t0, t1]`.
     ShutterUnscaled,
 }
@@ -75,7 +77,7 @@ pub const ALL: [Mutant; 19] = [
     Mutant::SplitCoinFlip,
     Mutant::RegularCorner,
     Mutant::SphereNaive,
-    Mutant::FresnelCosinesSwapped,
+    Mutant::FresnelSameCosine,
     Mutant::ShutterUnscaled,
 ];
 
@@ -100,7 +102,7 @@ impl Mutant {
             Mutant::SplitCoinFlip => "split-coin-flip",
             Mutant::RegularCorner => "regular-corner",
             Mutant::SphereNaive => "sphere-naive",
-            Mutant::FresnelCosinesSwapped => "fresnel-cosines-swapped",
+            Mutant::FresnelSameCosine => "fresnel-same-cosine",
             Mutant::ShutterUnscaled => "shutter-unscaled",
         }
     }

@@ -131,8 +131,8 @@ impl<'a> Integrator<'a> {
                         let r = match fresnel {
                             crate::scene::desc::FresnelKind::Schlick => schlick(cos_air, ior),
                             crate::scene::desc::FresnelKind::Exact => {
-                                if mutant::active(Mutant::FresnelCosinesSwapped) {
-                                    fresnel_exact(cos_t, cos_i, n_i, n_t)
+                                if mutant::active(Mutant::FresnelSameCosine) {
+                                    fresnel_exact(cos_i, cos_i, n_i, n_t)
                                 } else {
                                     fresnel_exact(cos_i, cos_t, n_i, n_t)
                                 }

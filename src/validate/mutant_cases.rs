@@ -9,6 +9,9 @@
 //!   and per-bounce sets must be uncorrelated with sample k of the pixel set (FCG 13.4.2).
 //! - `motion_blur.shutter.offset` (`shutter-unscaled`, `motion-bounds-t0`): a sphere moving
 //!   during a shutter `[2, 3]` covers fixed points for the exact fraction of the shutter.
+//! - `depth_of_field.edge.per_column` (`lens-correlated`): the defocused-edge profile tested
+//!   column by column (Fisher's combination), not only pooled — lens samples correlated with
+//!   pixel samples change the profile's shape symmetrically, which a pooled mean cannot see.
 
 use crate::sampling::{PixelSampler, dim};
 use crate::scene::desc::SamplerKind;
@@ -17,6 +20,8 @@ use crate::validate::scenes::{Pixels, build, light};
 use crate::validate::stat;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use serde_json::json;
+use snell_oracle::antialias::Rect;
+use snell_oracle::dof::{LensShape, RasterCamera, ThinLens};
 use snell_oracle::motion::coverage_fraction;
 
 pub fn cases() -> Vec<CaseDef> {
@@ -38,6 +43,12 @@ pub fn cases() -> Vec<CaseDef> {
             "motion_blur",
             Kind::Null,
             shutter,
+        ),
+        CaseDef::new(
+            "depth_of_field.edge.per_column",
+            "depth_of_field",
+            Kind::Null,
+            dof_columns,
         ),
     ]
 }
@@ -176,11 +187,13 @@ fn decorrelated(ctx: &Ctx) -> Case {
 fn shutter(ctx: &Ctx) -> Case {
     let spp = ctx.pick(256u32, 1024);
     let (c0, c1, r) = ([-1.0, 0.0], [1.0, 0.0], 0.5);
+    // Points the sphere reaches only after the shutter opens (a shutter ignored, or bounds
+    // at t0 only, leave them uncovered).
     let points = [
-        [-1.2, 0.1],
-        [-0.6, -0.2],
+        [-0.2, 0.0],
         [0.0, 0.3],
         [0.4, 0.0],
+        [0.6, 0.35],
         [0.9, -0.1],
         [1.3, 0.2],
     ];
@@ -213,4 +226,78 @@ fn shutter(ctx: &Ctx) -> Case {
     )
     .samples(spp as u64 * points.len() as u64)
     .note("covered fraction of 6 points, shutter [2, 3]")
+}
+
+/// The defocused edge of the `depth_of_field` area (square lens of side 1.5 focused at 3, an
+/// emitting half-plane `x ≥ 0` at distance 5, 64 × 64, jittered), tested per blurred column:
+/// each column's mean over its rows (independent pixels, `reps` renders) against the exact
+/// pixel-integrated edge-spread profile by a t-test, combined by Fisher's method
+/// (`−2 Σ ln pᵢ ~ χ²(2C)`).
+fn dof_columns(ctx: &Ctx) -> Case {
+    const SIZE: u32 = 64;
+    let (spp, reps) = ctx.pick((16u32, 2u64), (64, 8));
+    let (vfov, aperture, focus, depth) = (40.0, 1.5, 3.0, 5.0);
+    let lens = ThinLens {
+        shape: LensShape::Square,
+        size: aperture,
+        focus_distance: focus,
+    };
+    let cam = RasterCamera {
+        width: SIZE,
+        height: SIZE,
+        vfov_deg: vfov,
+    };
+    let profile: Vec<f64> = (0..SIZE)
+        .map(|i| lens.pixel_edge_spread(&cam, Rect::pixel(i, 0), depth, [1.0, 0.0], 0.0))
+        .collect();
+    let cols: Vec<u32> = (0..SIZE)
+        .filter(|&i| profile[i as usize] > 1e-9 && profile[i as usize] < 1.0 - 1e-9)
+        .collect();
+    let mut diffs: Vec<Vec<f64>> = vec![Vec::new(); cols.len()];
+    for r in 0..reps {
+        let big = 100.0;
+        let sc = build(json!({
+            "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
+                       "seed": ctx.sub_seed(r), "max_depth": 0},
+            "camera": {"eye": [0, 0, depth], "look_at": [0, 0, 0], "vfov": vfov,
+                       "lens": {"shape": "square", "size": aperture, "focus_distance": focus}},
+            "background": [0, 0, 0],
+            "lights": [light([0.0, -big, 0.0], [big, 0.0, 0.0], [0.0, 2.0 * big, 0.0], 1.0)]
+        }));
+        let px = Pixels::new(&sc);
+        for (k, &i) in cols.iter().enumerate() {
+            for j in 0..SIZE {
+                diffs[k].push(px.pixel(i, j).mean.x - profile[i as usize]);
+            }
+        }
+    }
+    let mut fisher = 0.0;
+    let mut worst = (0.0f64, 0.0, 0.0, 0u32);
+    for (k, d) in diffs.iter().enumerate() {
+        let (m, se) = stat::mean_se(d);
+        let t = m / se;
+        let p = stat::t_two_sided_p(t, d.len() as f64 - 1.0).max(1e-300);
+        fisher -= 2.0 * p.ln();
+        if t.abs() > worst.0.abs() {
+            worst = (t, m, se, cols[k]);
+        }
+    }
+    let p = snell_oracle::stats::chi2_sf(fisher, 2.0 * cols.len() as f64);
+    let (t, m, se, col) = worst;
+    let o = profile[col as usize];
+    let mut c = Case::custom(test::PER_PIXEL_T);
+    c.oracle = o;
+    c.estimate = o + m;
+    c.stderr = se;
+    c.statistic = t;
+    c.p_value = p;
+    c.alpha = ctx.alpha;
+    c.pass = p >= ctx.alpha;
+    c.samples(cols.len() as u64 * SIZE as u64 * reps * spp as u64)
+        .note(format!(
+            "{} columns × {} rows; Fisher χ² = {fisher:.1} on {} dof; worst column {col}",
+            cols.len(),
+            SIZE as u64 * reps,
+            2 * cols.len()
+        ))
 }
