@@ -116,10 +116,12 @@ impl Mutant {
 /// The selected mutant (0 = none).
 static ACTIVE: AtomicU8 = AtomicU8::new(0);
 
-/// Whether mutant `m` is injected. One relaxed load: the hook's whole cost.
+/// Whether mutant `m` is injected. One relaxed load: the hook's whole cost. With the cargo
+/// feature `no-mutants` it is the constant `false` and the hooks compile away (used to measure
+/// their cost; `--mutant` then injects nothing and the catalogue reports every mutant missed).
 #[inline(always)]
 pub fn active(m: Mutant) -> bool {
-    ACTIVE.load(Ordering::Relaxed) == m as u8
+    !cfg!(feature = "no-mutants") && ACTIVE.load(Ordering::Relaxed) == m as u8
 }
 
 /// Select `m` (or none) for the whole process. Scenes built before the call keep what their

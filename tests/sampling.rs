@@ -175,4 +175,5 @@ fn a_zero_length_shutter_renders_bit_identically_to_none() {
         &|| {},
     );
     assert_eq!(without, with);
+    assert_eq!(without.non_finite, 0);
 }

@@ -37,6 +37,9 @@ step "OpenImageIO reads what snell writes"
 step "snell validate"
 target/release/snell validate --quiet
 
+step "snell validate --mutants (every injected bug caught; ~1 min)"
+target/release/snell validate --quiet --mutants
+
 step "snell fixtures check (references in fixtures/ref)"
 target/release/snell fixtures check --quiet
 

@@ -81,6 +81,13 @@ pub fn load(
             ((r.spp as f64).sqrt().ceil() as u32).pow(2)
         )));
     }
+    // Overrides meet the same named bounds as the file (samples per pixel, total samples).
+    crate::scene::validate(&desc).map_err(|e| {
+        CliError::Input(format!(
+            "{}: with the command-line overrides: {e}",
+            path.display()
+        ))
+    })?;
     let base = path.parent().unwrap_or(std::path::Path::new("."));
     Ok(Scene::build(&desc, base)?)
 }

@@ -11,6 +11,16 @@ use crate::scene::{Scene, SceneDesc, parse_and_validate};
 use glam::DVec3;
 use serde_json::Value;
 use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// NaN or infinite samples met by the suite's renders so far (all of `render_all`,
+/// `Pixels::pixel` and `Pixels::along`); the suite fails any case during which it grows.
+static NON_FINITE: AtomicU64 = AtomicU64::new(0);
+
+/// The count of non-finite samples the suite's renders have produced in this process.
+pub fn non_finite_count() -> u64 {
+    NON_FINITE.load(Ordering::Relaxed)
+}
 
 /// Build a scene from its JSON description (DESIGN.md's scene format), through the loader's
 /// own parser and validator. The suite's scenes are fixed and valid, so a failure here is a bug
@@ -29,7 +39,9 @@ pub fn light(corner: [f64; 3], a: [f64; 3], b: [f64; 3], radiance: f64) -> Value
 
 /// Render the whole image.
 pub fn render_all(scene: &Scene) -> Film {
-    render(scene, &|| {})
+    let film = render(scene, &|| {});
+    NON_FINITE.fetch_add(film.non_finite, Ordering::Relaxed);
+    film
 }
 
 /// A scene plus what `render_pixel` needs, to estimate chosen pixels only.
@@ -52,14 +64,16 @@ impl<'a> Pixels<'a> {
 
     /// `render_pixel` of pixel `(i, j)`.
     pub fn pixel(&self, i: u32, j: u32) -> PixelStats {
-        render_pixel(
+        let p = render_pixel(
             self.scene,
             &self.integrator,
             &self.plan,
             self.area_lights,
             i,
             j,
-        )
+        );
+        NON_FINITE.fetch_add(p.non_finite as u64, Ordering::Relaxed);
+        p
     }
 
     /// The mean of `scene.settings.spp` samples along one fixed ray, with the sample sets of
@@ -78,7 +92,11 @@ impl<'a> Pixels<'a> {
         let mut sum = DVec3::ZERO;
         for k in 0..s.spp as usize {
             ctx.k = k;
-            sum += self.integrator.li(ray, 0, &mut ctx).as_dvec3();
+            let l = self.integrator.li(ray, 0, &mut ctx).as_dvec3();
+            if !l.is_finite() {
+                NON_FINITE.fetch_add(1, Ordering::Relaxed);
+            }
+            sum += l;
         }
         sum / s.spp as f64
     }

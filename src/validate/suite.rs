@@ -202,8 +202,15 @@ pub fn run_one(d: &CaseDef, opts: &Options, alpha: f64) -> Case {
         },
     };
     let t = Instant::now();
+    let non_finite = super::scenes::non_finite_count();
     let mut c = (d.run)(&ctx);
     c.time_s = t.elapsed().as_secs_f64();
+    // No NaN or Inf sample, ever: a case whose renders produced one fails.
+    let non_finite = super::scenes::non_finite_count() - non_finite;
+    if non_finite > 0 {
+        c.pass = false;
+        c.note = format!("{non_finite} NaN/Inf samples; {}", c.note);
+    }
     c.id = d.id.to_string();
     c.area = d.area.to_string();
     c.alpha = ctx.alpha;
