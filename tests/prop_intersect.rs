@@ -36,18 +36,24 @@ fn o64(v: Vec3A) -> V3 {
     V3::new(v.x as f64, v.y as f64, v.z as f64)
 }
 
-/// `t` agrees to a relative 1e-5 (f32 result of an f64 or f32 computation), or both miss.
-fn agree(got: Option<f32>, want: Option<f64>) -> Result<(), TestCaseError> {
+/// `t` agrees, or both miss. The tolerance is in distance along the ray: f32 hit points carry
+/// an error of a few ulps of the coordinates involved (up to ~10 here), so `|Δt|·|d|` must be
+/// within `1e-5 · max(1, |o|, |t d|)`.
+fn agree_d(got: Option<f32>, want: Option<f64>, o: Vec3A, d: Vec3A) -> Result<(), TestCaseError> {
     match (got, want) {
         (None, None) => Ok(()),
         (Some(g), Some(w)) => {
+            let len = d.length() as f64;
+            let scale = 1f64.max(o.length() as f64).max(w.abs() * len);
             prop_assert!(
-                (g as f64 - w).abs() <= 1e-5 * w.abs().max(1e-3),
-                "t {g} vs exact {w}"
+                (g as f64 - w).abs() * len <= 1e-5 * scale,
+                "t {g} vs exact {w} (|d| = {len})"
             );
             Ok(())
         }
-        _ => Err(TestCaseError::fail(format!("hit/miss: got {got:?}, exact {want:?}"))),
+        _ => Err(TestCaseError::fail(format!(
+            "hit/miss: got {got:?}, exact {want:?}"
+        ))),
     }
 }
 
@@ -66,7 +72,7 @@ proptest! {
         prop_assume!((miss_dist - r).abs() > 1e-4 * r);
         prop_assume!((f.length() - r).abs() > 1e-4 * r);
         let want = q.hit(a.to_array(), b.to_array(), 0.0, f64::INFINITY).map(|h| h.t);
-        agree(s.intersect(&Ray::new(o, d), Interval::forward()), want)?;
+        agree_d(s.intersect(&Ray::new(o, d), Interval::forward()), want, o, d)?;
     }
 
     #[test]
@@ -80,7 +86,7 @@ proptest! {
         prop_assume!(cos.abs() > 1e-3);
         let t = (pp - a).dot(nn) / b.dot(nn);
         prop_assume!((t * b.length()).abs() > 1e-4);
-        agree(pl.intersect(&Ray::new(o, d), Interval::forward()), (t > 0.0).then_some(t))?;
+        agree_d(pl.intersect(&Ray::new(o, d), Interval::forward()), (t > 0.0).then_some(t), o, d)?;
     }
 
     #[test]
@@ -110,7 +116,7 @@ proptest! {
         } else {
             None
         };
-        agree(bx.intersect(&Ray::new(o, d), Interval::forward()), want)?;
+        agree_d(bx.intersect(&Ray::new(o, d), Interval::forward()), want, o, d)?;
     }
 
     #[test]
@@ -135,7 +141,7 @@ proptest! {
         let inside = u > 0.0 && v > 0.0 && u + v < 1.0 && t > 0.0;
         let tri = Triangle::new(p0, p1, p2);
         let got = tri.intersect(&WatertightRay::new(&Ray::new(o, d)), f32::INFINITY).map(|h| h.t);
-        agree(got, inside.then_some(t))?;
+        agree_d(got, inside.then_some(t), o, d)?;
     }
 
     #[test]
@@ -158,7 +164,7 @@ proptest! {
         prop_assume!([s1, s2, 1.0 - s1, 1.0 - s2].iter().all(|x| x.abs() > margin));
         prop_assume!((t * b.length()).abs() > 1e-4);
         let inside = (0.0..1.0).contains(&s1) && (0.0..1.0).contains(&s2) && t > 0.0;
-        agree(pg.intersect(&Ray::new(o, d), Interval::forward()), inside.then_some(t))?;
+        agree_d(pg.intersect(&Ray::new(o, d), Interval::forward()), inside.then_some(t), o, d)?;
     }
 
     #[test]
@@ -192,6 +198,6 @@ proptest! {
         }
         let want = e.hit(a, b, 0.0, f64::INFINITY).map(|h| h.t);
         let got = scene.accel.intersect(&Ray::new(o, d), Interval::forward()).map(|h| h.t);
-        agree(got, want)?;
+        agree_d(got, want, o, d)?;
     }
 }

@@ -157,6 +157,11 @@ mod tests {
     }
 
     #[test]
+    fn no_crossings_means_nowhere_inside() {
+        assert!(from_crossings::<u32>(&mut []).is_empty());
+    }
+
+    #[test]
     fn close_gaps_merges_cracks_up_to_tol_and_keeps_wider_gaps() {
         let v = vec![s(0.0, 1.0), s(1.0 + 1e-6, 2.0), s(2.5, 3.0), s(3.0, INF)];
         let c = close_gaps(v, 1e-5);

@@ -61,6 +61,35 @@ mod tests {
     use glam::vec3a;
 
     #[test]
+    fn gamma_is_nu_over_one_minus_nu_and_next_float_down_is_one_ulp() {
+        let u = f32::EPSILON * 0.5;
+        for n in [1, 3, 5, 100] {
+            let nu = n as f32 * u;
+            assert_eq!(gamma(n), nu / (1.0 - nu));
+            assert!(gamma(n) > nu);
+        }
+        for v in [1.0f32, 2.0, -3.0, 1e-30] {
+            assert_eq!(next_float_down(v), v.next_down());
+            assert_eq!(next_float_up(v), v.next_up());
+        }
+    }
+
+    #[test]
+    fn offset_rounds_one_ulp_past_the_box_and_tangent_w_goes_to_the_normal_side() {
+        let p = vec3a(1.0, 2.0, 3.0);
+        let err = vec3a(1e-3, 1e-3, 1e-3);
+        let n = vec3a(0.0, 1.0, 0.0);
+        let up = offset_ray_origin(p, err, n, vec3a(0.3, 1.0, 0.0));
+        let down = offset_ray_origin(p, err, n, vec3a(0.3, -1.0, 0.0));
+        // Strictly past the rounded sum: the extra ulp is applied on both sides.
+        assert_eq!(up.y, (p.y + 1e-3).next_up());
+        assert_eq!(down.y, (p.y - 1e-3).next_down());
+        // A direction exactly in the tangent plane leaves toward +n.
+        let tangent = offset_ray_origin(p, err, n, vec3a(1.0, 0.0, 0.0));
+        assert!(tangent.y > p.y);
+    }
+
+    #[test]
     fn gamma_grows_with_operation_count() {
         assert!(gamma(1) > 0.0);
         assert!(gamma(3) > gamma(2));

@@ -98,6 +98,29 @@ mod tests {
     }
 
     #[test]
+    fn the_clamp_is_the_largest_float_below_one() {
+        assert_eq!(ONE_MINUS_ULP, 1.0f32.next_down());
+    }
+
+    #[test]
+    fn shuffle_makes_every_permutation_equally_likely() {
+        // 6000 shuffles of three items: each of the 6 orders about 1000 times (a biased
+        // shuffle, e.g. Sattolo's, never produces some orders).
+        let mut counts = std::collections::HashMap::new();
+        let mut rng = SampleRng::new(7, 7, 7);
+        for _ in 0..6000 {
+            let mut v = [0u8, 1, 2];
+            shuffle(&mut v, &mut rng);
+            *counts.entry(v).or_insert(0u32) += 1;
+        }
+        assert_eq!(counts.len(), 6);
+        assert!(
+            counts.values().all(|&c| (850..1150).contains(&c)),
+            "{counts:?}"
+        );
+    }
+
+    #[test]
     fn shuffle_is_a_permutation() {
         let mut rng = SampleRng::new(1, 1, 1);
         let mut v: Vec<u32> = (0..100).collect();
