@@ -42,13 +42,13 @@ pub fn cases() -> Vec<CaseDef> {
             "stability.sphere.near_tangent",
             "stability",
             Kind::Deterministic,
-            |c| near_tangent(c),
+            near_tangent,
         ),
         CaseDef::new(
             "stability.instance.extreme_scale",
             "stability",
             Kind::Deterministic,
-            |c| extreme_instance(c),
+            extreme_instance,
         ),
         CaseDef::new(
             "stability.scale.pooled",
@@ -198,7 +198,7 @@ impl Gen {
     pub fn new(seed: u64) -> Self {
         Gen(seed)
     }
-    pub fn next(&mut self) -> f64 {
+    pub fn uniform(&mut self) -> f64 {
         self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
@@ -206,7 +206,7 @@ impl Gen {
         ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
     }
     pub fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
+        a + (b - a) * self.uniform()
     }
 }
 
