@@ -6,6 +6,8 @@ mod bench_error;
 mod diff;
 mod fixtures;
 mod fixtures_check;
+pub mod intersect;
+mod npy;
 mod plan;
 mod provenance;
 mod render;
@@ -44,6 +46,8 @@ pub enum Command {
     Diff(diff::DiffArgs),
     /// Write (generate) or re-check (check) the reference renders in fixtures/.
     Fixtures(fixtures::FixturesArgs),
+    /// Batch ray queries against a mesh (.npy in and out), for cross-checks against Embree.
+    Intersect(intersect::IntersectArgs),
 }
 
 /// A failure with its exit status.
@@ -100,6 +104,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Validate(args) => validate::run_cmd(args),
         Command::Diff(args) => diff::run(args),
         Command::Fixtures(args) => fixtures::run(args),
+        Command::Intersect(args) => intersect::run(args),
     }
 }
 
