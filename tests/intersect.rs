@@ -259,3 +259,46 @@ fn bad_input_exits_2_names_the_file_and_writes_nothing() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("no/such.obj"));
     assert!(!out.exists());
 }
+
+#[test]
+fn hits_at_small_t_are_found() {
+    // obvhs's node test culls boxes left before t = 1e-4 (in units of |d|); snell scales the
+    // traversal's t so that such hits survive: a 1e-5-sized triangle 1e-6 below the origin
+    // (t = 1e-6), and the same along a direction 100 times longer (t = 1e-8).
+    let m = tmp("tiny.obj");
+    std::fs::write(&m, "v 0 0 0\nv 1e-5 0 0\nv 0 1e-5 0\nf 1 2 3\n").unwrap();
+    let rays = rays_file(
+        "tiny-rays.npy",
+        &[
+            [2e-6, 2e-6, 1e-6, 0.0, 0.0, -1.0, 0.0, INF],
+            [2e-6, 2e-6, 1e-6, 0.0, 0.0, -100.0, 0.0, INF],
+        ],
+    );
+    for occluded in [false, true] {
+        let out = tmp(if occluded {
+            "tiny-occ.npy"
+        } else {
+            "tiny-hits.npy"
+        });
+        let o = snell()
+            .args(["intersect", "--mesh"])
+            .arg(&m)
+            .arg("--rays")
+            .arg(&rays)
+            .arg("--out")
+            .arg(&out)
+            .args(occluded.then_some("--occluded"))
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        if occluded {
+            assert_eq!(parse(&out).1, [1, 1]);
+        } else {
+            let h = hits(&out);
+            for (row, t) in h.iter().zip([1e-6f32, 1e-8]) {
+                assert!((row[0] - t).abs() <= 1e-4 * t, "{row:?}, expected t = {t}");
+                assert_eq!(row[1], 0.0);
+            }
+        }
+    }
+}

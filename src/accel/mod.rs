@@ -190,10 +190,14 @@ impl Accel {
             t_max = t_max.min(t);
         }
         if let Some(bvh) = &self.bvh {
-            let oray = obvhs::ray::Ray::new(ray.origin, ray.dir, range.min, t_max);
+            let oray = bvh_ray(ray, range.min, t_max);
             let mut rh = obvhs::ray::RayHit::none();
             bvh.ray_traverse(oray, &mut rh, |r, id| {
-                self.test_prim(id, ray, &wr, Interval::new(range.min, r.tmax), &mut best)
+                // The nearest hit so far, unscaled (r.tmax / T_SCALE is exact; the min guards
+                // against a t so large that its scaled value overflowed).
+                let so_far = best.nested.map_or(best.leaf.t, |h| h.t);
+                let t_max = (r.tmax / T_SCALE).min(so_far);
+                self.test_prim(id, ray, &wr, Interval::new(range.min, t_max), &mut best) * T_SCALE
             });
         }
         if best.k == usize::MAX {
@@ -224,8 +228,15 @@ impl Accel {
         match &self.bvh {
             None => false,
             Some(bvh) => {
-                let oray = obvhs::ray::Ray::new(ray.origin, ray.dir, range.min, range.max);
-                !bvh.ray_traverse_miss(oray, |_, id| self.any_t(id, ray, &wr, range))
+                let oray = bvh_ray(ray, range.min, range.max);
+                // Any hit ends the traversal: report it as −∞, below every (scaled) tmax.
+                !bvh.ray_traverse_miss(oray, |_, id| {
+                    if self.any_t(id, ray, &wr, range).is_finite() {
+                        f32::NEG_INFINITY
+                    } else {
+                        f32::INFINITY
+                    }
+                })
             }
         }
     }
@@ -325,6 +336,26 @@ impl Accel {
             }
             s => (s.surface_point(ray, hit), prim.material),
         }
+    }
+}
+
+/// Scale of the t that obvhs's traversal sees. Its CWBVH node test clamps every box's entry to
+/// `t ≥ 1e-4` (`obvhs::cwbvh::node::EPSILON`, in units of the direction's length) whatever the
+/// ray's `tmin`, so boxes a ray leaves before `t = 1e-4` were culled with the hits in them: rays
+/// escaped from inside small meshes, or long direction vectors missed nearby surfaces. The
+/// traversal ray's inverse direction and `tmax` are scaled by this power of two (exactly), so
+/// the clamp falls to `1e-4 / 2³² ≈ 2.3e-14`; hits are unscaled before they are compared.
+const T_SCALE: f32 = 4_294_967_296.0;
+
+/// The ray obvhs traverses: `ray` with its t scaled by [`T_SCALE`].
+#[inline]
+fn bvh_ray(ray: &Ray, tmin: f32, tmax: f32) -> obvhs::ray::Ray {
+    let r = obvhs::ray::Ray::new(ray.origin, ray.dir, tmin, tmax);
+    obvhs::ray::Ray {
+        inv_direction: r.inv_direction * T_SCALE,
+        tmin: tmin * T_SCALE,
+        tmax: tmax * T_SCALE,
+        ..r
     }
 }
 
