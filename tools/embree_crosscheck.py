@@ -56,32 +56,34 @@ import numpy as np
 T_REL = 1e-4
 T_ABS = 1e-6
 
-# A hit is "on an edge" when its smallest barycentric is below this: there, which of two
-# adjacent triangles is hit, and whether a ray through a silhouette edge hits at all, is
-# decided by rounding, differently by each engine. Both answers are correct.
-EDGE_BARY = 1e-4
+# A hit is "on an edge" (a borderline case) when its distance to the nearest edge of its
+# triangle is within what float32 rounding can move it: EDGE_REL times the magnitude L of the
+# coordinates involved (the largest of |origin|, |hit point| and t|d|), divided by |cos| of the
+# angle between the ray and the triangle's normal (at grazing incidence a tiny change of the ray
+# moves the hit point a long way). There, which of two adjacent triangles is hit, and whether a
+# ray through a silhouette hits at all, is decided by rounding, differently by each engine; both
+# answers are correct. EDGE_REL is about 64 float32 ulps (2**-24 each).
+EDGE_REL = 64 * 2.0**-24
 
-# A hit is "grazing" when |cos| between the ray and the triangle's normal is below this:
-# hit/miss is decided by rounding there too.
-GRAZING_COS = 1e-3
-
-# Hit/miss disagreements: none allowed away from edges and grazing incidence; on edges or at
-# grazing incidence, at most this fraction of a kind's rays (measured: far fewer).
+# Hit/miss disagreements: none allowed away from edges; on edges, at most this fraction of a
+# kind's rays (rays through vertices and edges are *all* on edges, and the engines break such
+# ties differently: measured, under 1%).
 MAX_CLEAR_HITMISS = 0
-MAX_BORDER_HITMISS_FRACTION = 2e-3
+MAX_BORDER_HITMISS_FRACTION = 0.02
 
-# Primitive disagreements that are not ties (different t, or same t on triangles sharing no
-# vertex), and t disagreements: none allowed away from edges; on edges, this fraction.
+# Primitive or t disagreements that are not ties (different t, or the same t on triangles
+# sharing no vertex): none allowed away from edges; on edges, at most this fraction (grazing
+# rays skim many triangles, and where they enter is decided by rounding: measured, under 20%
+# of grazing rays on the icospheres).
 MAX_CLEAR_PRIM_ERRORS = 0
-MAX_BORDER_PRIM_ERROR_FRACTION = 2e-3
+MAX_BORDER_PRIM_ERROR_FRACTION = 0.25
 
-# Barycentrics u, v on the same triangle: absolute difference. They are ratios of float32
-# edge functions in [0, 1]; the engines' formulas differ, so they agree to a few ulps of the
-# largest edge function, except at grazing incidence (excluded from this check).
-UV_TOL = 1e-4
-# Geometric normal Ng on the same triangle: relative difference |Ng_s - Ng_e| / |Ng_e|. Both
-# are the cross product of two edges of the same float32 triangle.
-NG_TOL = 1e-5
+# Barycentrics u, v and the normal Ng on the same triangle. The engines compute them from
+# vertices relative to the ray origin (snell's Ng is exact for the float32 triangle, Embree's
+# robust-mode Ng is built from origin-relative vertices), so they agree to a few ulps of
+# L / h, where h is the triangle's smallest altitude: |du|, |dv| and |dNg| / |Ng| must stay
+# within ATTR_ULPS * 2**-24 * (1 + L / h).
+ATTR_ULPS = 64
 
 # Leaks: snell's watertight test guarantees none. Embree in robust mode is watertight too;
 # its default mode is not, but the comparison runs in robust mode, so none is allowed either.
@@ -476,14 +478,46 @@ class Counts:
     examples: list = field(default_factory=list)
 
 
-def border(mesh, hits, idx, ray_array):
-    """Whether each hit `idx` of `hits` lies on an edge or is at grazing incidence."""
-    u, v = hits.u[idx].astype(np.float64), hits.v[idx].astype(np.float64)
-    on_edge = np.minimum(np.minimum(u, v), 1 - u - v) < EDGE_BARY
+@dataclass
+class Geometry:
+    """Conditioning of hits: |cos| to the normal, distance to the nearest edge, the magnitude
+    L of the coordinates involved, and the triangle's smallest altitude."""
+
+    cos: np.ndarray
+    d_edge: np.ndarray
+    mag: np.ndarray
+    h_min: np.ndarray
+
+    @property
+    def border(self):
+        """On an edge, to within what rounding can move the hit point (see EDGE_REL)."""
+        return self.d_edge * self.cos <= EDGE_REL * self.mag
+
+    @property
+    def attr_tol(self):
+        """Tolerance of barycentrics and of Ng's relative error (see ATTR_ULPS)."""
+        return ATTR_ULPS * 2.0**-24 * (1 + self.mag / self.h_min)
+
+
+def geometry(mesh, hits, idx, ray_array):
+    """The Geometry of hits `idx` of `hits` (all must be hits)."""
+    v = mesh.verts.astype(np.float64)[mesh.faces[hits.prim[idx]]]
+    cross = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+    area2 = np.linalg.norm(cross, axis=1)
+    edges = np.stack([np.linalg.norm(v[:, (k + 2) % 3] - v[:, (k + 1) % 3], axis=1)
+                      for k in range(3)], axis=1)  # edge k is opposite vertex k
+    alt = area2[:, None] / np.maximum(edges, 1e-300)  # altitude onto edge k
+    u, v_ = hits.u[idx].astype(np.float64), hits.v[idx].astype(np.float64)
+    bary = np.stack([1 - u - v_, u, v_], axis=1)
+    d_edge = np.min(np.abs(bary) * alt, axis=1)
+    o = ray_array[idx, 0:3].astype(np.float64)
     d = ray_array[idx, 3:6].astype(np.float64)
-    d /= np.linalg.norm(d, axis=1, keepdims=True)
-    cos = np.abs(np.sum(d * face_normals(mesh, hits.prim[idx]), axis=1))
-    return on_edge | (cos < GRAZING_COS)
+    t = hits.t[idx].astype(np.float64)[:, None]
+    p = o + t * d
+    mag = np.max(np.abs(np.concatenate([o, p, t * np.abs(d)], axis=1)), axis=1)
+    dn = d / np.linalg.norm(d, axis=1, keepdims=True)
+    cos = np.abs(np.sum(dn * cross, axis=1)) / np.maximum(area2, 1e-300)
+    return Geometry(cos, d_edge, mag, np.min(alt, axis=1))
 
 
 def compare(mesh, ray_array, s, e, extra, occ_s, occ_e):
@@ -491,47 +525,50 @@ def compare(mesh, ray_array, s, e, extra, occ_s, occ_e):
     c = Counts(n=len(ray_array))
     c.both_hit = int(np.sum(s.hit & e.hit))
     c.both_miss = int(np.sum(~s.hit & ~e.hit))
-    for who, only in (("snell", s.hit & ~e.hit), ("embree", e.hit & ~s.hit)):
+    for who, h, only in (("snell", s, s.hit & ~e.hit), ("embree", e, e.hit & ~s.hit)):
         idx = np.nonzero(only)[0]
-        b = border(mesh, s if who == "snell" else e, idx, ray_array)
+        b = geometry(mesh, h, idx, ray_array).border
         c.hitmiss_border += int(b.sum())
         c.hitmiss_clear += int((~b).sum())
         for i in idx[~b][:3]:
-            c.examples.append(f"only {who} hits ray {i}")
+            c.examples.append(f"only {who} hits ray {i} (prim {h.prim[i]}, t {h.t[i]:.9g})")
 
     both = np.nonzero(s.hit & e.hit)[0]
+    if len(both) == 0:
+        return finish(c, extra, s, e, occ_s, occ_e)
+    gs, ge = geometry(mesh, s, both, ray_array), geometry(mesh, e, both, ray_array)
     dlen = np.linalg.norm(ray_array[both, 3:6].astype(np.float64), axis=1)
     ts, te = s.t[both].astype(np.float64), e.t[both].astype(np.float64)
-    tol = T_REL * np.maximum(ts, te) + T_ABS * mesh.diag / dlen
-    t_ok = np.abs(ts - te) <= tol
-    if len(both):
-        c.max_t_rel = float(np.max(np.abs(ts - te) / np.maximum(te, 1e-30)))
+    t_ok = np.abs(ts - te) <= T_REL * np.maximum(ts, te) + T_ABS * mesh.diag / dlen
+    c.max_t_rel = float(np.max(np.abs(ts - te) / np.maximum(te, 1e-30)))
     same = s.prim[both] == e.prim[both]
     c.same_prim = int(np.sum(same))
-    fs = mesh.faces[s.prim[both]]
-    fe = mesh.faces[e.prim[both]]
+    fs, fe = mesh.faces[s.prim[both]], mesh.faces[e.prim[both]]
     adjacent = (fs[:, :, None] == fe[:, None, :]).any(axis=(1, 2))
     tie = ~same & t_ok & adjacent
     c.ties = int(np.sum(tie))
     err = ~(same & t_ok) & ~tie
-    if err.any():
-        ei = both[err]
-        b = border(mesh, s, ei, ray_array) | border(mesh, e, ei, ray_array)
-        c.prim_err_border = int(b.sum())
-        c.prim_err_clear = int((~b).sum())
-        for i in ei[~b][:3]:
-            c.examples.append(f"ray {i}: snell prim {s.prim[i]} t {s.t[i]:.9g}, "
-                              f"embree prim {e.prim[i]} t {e.t[i]:.9g}")
+    b = gs.border | ge.border
+    c.prim_err_border = int(np.sum(err & b))
+    c.prim_err_clear = int(np.sum(err & ~b))
+    for i in both[err & ~b][:3]:
+        c.examples.append(f"ray {i}: snell prim {s.prim[i]} t {s.t[i]:.9g}, "
+                          f"embree prim {e.prim[i]} t {e.t[i]:.9g}")
 
-    # Barycentrics and normals where both hit the same triangle away from grazing incidence.
-    sb = both[same & ~border(mesh, e, both, ray_array)] if len(both) else both
-    if len(sb):
-        c.max_uv = float(max(np.max(np.abs(s.u[sb] - e.u[sb])),
-                             np.max(np.abs(s.v[sb] - e.v[sb]))))
-        ng_e = e.ng[sb].astype(np.float64)
-        c.max_ng = float(np.max(np.linalg.norm(s.ng[sb] - ng_e, axis=1)
-                                / np.linalg.norm(ng_e, axis=1)))
+    # Barycentrics and normals where both hit the same triangle, against their conditioning.
+    k = same
+    if k.any():
+        tol = ge.attr_tol[k]
+        du = np.maximum(np.abs(s.u[both][k] - e.u[both][k]), np.abs(s.v[both][k] - e.v[both][k]))
+        ng_e = e.ng[both][k].astype(np.float64)
+        dng = np.linalg.norm(s.ng[both][k] - ng_e, axis=1) / np.linalg.norm(ng_e, axis=1)
+        c.max_uv = float(np.max(du / tol))
+        c.max_ng = float(np.max(dng / tol))
+    return finish(c, extra, s, e, occ_s, occ_e)
 
+
+def finish(c, extra, s, e, occ_s, occ_e):
+    """Leaks, self-hits and any-hit consistency of `c`."""
     if "must_hit" in extra:
         m = extra["must_hit"]
         c.leaks_snell = int(np.sum(m & ~s.hit))
@@ -540,7 +577,7 @@ def compare(mesh, ray_array, s, e, extra, occ_s, occ_e):
         m = extra["must_miss"]
         c.self_snell = int(np.sum(m & s.hit))
         c.self_embree = int(np.sum(m & e.hit))
-    # Any-hit must agree with each engine's own nearest hit, and then with the other's.
+    # Each engine's any-hit answer must agree with its own nearest-hit answer.
     c.occluded_mismatch = int(np.sum(occ_s != s.hit) + np.sum(occ_e != e.hit))
     return c
 
@@ -556,10 +593,10 @@ def check(c):
         f.append(f"{c.prim_err_clear} primitive/t disagreements away from edges")
     if c.prim_err_border > MAX_BORDER_PRIM_ERROR_FRACTION * c.n:
         f.append(f"{c.prim_err_border} primitive/t disagreements on edges")
-    if c.max_uv > UV_TOL:
-        f.append(f"barycentrics differ by {c.max_uv:.3g} > {UV_TOL}")
-    if c.max_ng > NG_TOL:
-        f.append(f"Ng differs by {c.max_ng:.3g} (relative) > {NG_TOL}")
+    if c.max_uv > 1:
+        f.append(f"barycentrics differ by {c.max_uv:.3g} times their tolerance")
+    if c.max_ng > 1:
+        f.append(f"Ng differs by {c.max_ng:.3g} times its tolerance")
     if c.leaks_snell > MAX_SNELL_LEAKS:
         f.append(f"snell leaks {c.leaks_snell} rays")
     if c.leaks_embree > MAX_EMBREE_LEAKS:
@@ -620,7 +657,7 @@ def main():
         meshes = make_meshes(root, tmp, rng)
         hdr = (f"{'mesh':<22} {'rays':<9} {'n':>5} {'hit':>5} {'miss':>5} {'hm-clr':>6} "
                f"{'hm-edg':>6} {'prim=':>5} {'ties':>4} {'err-c':>5} {'err-e':>5} "
-               f"{'max t rel':>9} {'max uv':>8} {'max Ng':>8} {'leak s/e':>8} {'self s/e':>8}")
+               f"{'max t rel':>9} {'uv/tol':>7} {'Ng/tol':>7} {'leak s/e':>8} {'self s/e':>8}")
         print("\n" + hdr)
         for mesh in meshes:
             emb = Embree(mesh, robust=EMBREE_ROBUST)
@@ -635,7 +672,7 @@ def main():
                 print(f"{mesh.name:<22} {kind:<9} {c.n:>5} {c.both_hit:>5} {c.both_miss:>5} "
                       f"{c.hitmiss_clear:>6} {c.hitmiss_border:>6} {c.same_prim:>5} "
                       f"{c.ties:>4} {c.prim_err_clear:>5} {c.prim_err_border:>5} "
-                      f"{c.max_t_rel:>9.2e} {c.max_uv:>8.1e} {c.max_ng:>8.1e} {leaks:>8} "
+                      f"{c.max_t_rel:>9.2e} {c.max_uv:>7.3f} {c.max_ng:>7.3f} {leaks:>8} "
                       f"{selfh:>8}")
                 fails = check(c)
                 if fails:
@@ -647,7 +684,7 @@ def main():
         print("\ncolumns: hit/miss = both engines hit/miss; hm-clr, hm-edg = hit/miss "
               "disagreements away from / on edges or grazing; prim= same triangle; ties = same t "
               "on triangles sharing a vertex; err-c, err-e = other primitive or t disagreements "
-              "away from / on edges; leak, self = rays escaping from inside / hitting the "
+              "away from / on edges; uv/tol, Ng/tol = largest difference on the same triangle over its tolerance; leak, self = rays escaping from inside / hitting the "
               "surface they leave (snell/embree)")
 
         mesh = meshes[0]

@@ -134,8 +134,13 @@ impl Triangle {
         let delta_z = gamma(3) * max_zt;
         let max_xt = p0x.abs().max(p1x.abs()).max(p2x.abs());
         let max_yt = p0y.abs().max(p1y.abs()).max(p2y.abs());
-        let delta_x = gamma(5) * (max_xt + max_zt);
-        let delta_y = gamma(5) * (max_yt + max_zt);
+        // The shear x' = x + Sx·z errs by γ(5)(|x'| + |z|) with |Sx| ≤ 1 and z the translated,
+        // *unscaled* coordinate. pbrt's code uses the scaled z (= z / d_z) here, which is the
+        // same only for unit-length directions: with a short direction vector it inflated the
+        // bound until real hits were rejected (a 1e-3-sized mesh seen along d = p − o).
+        let max_zu = p0z.abs().max(p1z.abs()).max(p2z.abs());
+        let delta_x = gamma(5) * (max_xt + max_zu);
+        let delta_y = gamma(5) * (max_yt + max_zu);
         let delta_e = 2.0 * (gamma(2) * max_xt * max_yt + delta_y * max_xt + delta_x * max_yt);
         let max_e = e0.abs().max(e1.abs()).max(e2.abs());
         let delta_t =
@@ -246,6 +251,28 @@ mod tests {
             assert!(
                 hit(&a, o, d).is_some() || hit(&b, o, d).is_some(),
                 "leak at {i}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_t_bound_does_not_depend_on_the_direction_length() {
+        // A 2e-5-sized triangle seen from 5e-3 away along d = target − origin (|d| ≈ 5e-3):
+        // pbrt's bound, which mixes scaled and unscaled z, rejected this hit at t ≈ 0.975.
+        let t = Triangle::new(
+            vec3a(-9.240319e-5, 9.321909e-4, -3.4997397e-4),
+            vec3a(-7.2007548e-5, 9.338185e-4, -3.504256e-4),
+            vec3a(-8.2273538e-5, 9.266511e-4, -3.6680905e-4),
+        );
+        let o = vec3a(4.4444315e-3, 8.5777335e-4, -2.5517163e-3);
+        let d = vec3a(-4.6439231e-3, 7.6739176e-5, 2.2569462e-3);
+        for k in -12..=12 {
+            let s = 2f32.powi(k);
+            let h = hit(&t, o, d * s).unwrap_or_else(|| panic!("missed with |d| scaled by {s}"));
+            assert!(
+                (h.t * s - 0.975197).abs() < 1e-5,
+                "t = {} at scale {s}",
+                h.t
             );
         }
     }
