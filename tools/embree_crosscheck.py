@@ -66,14 +66,15 @@ T_ABS = 1e-6
 EDGE_REL = 64 * 2.0**-24
 
 # Hit/miss disagreements: none allowed away from edges; on edges, at most this fraction of a
-# kind's rays (rays through vertices and edges are *all* on edges, and the engines break such
-# ties differently: measured, under 1%).
+# kind's rays. Rays through vertices and edges, and grazing rays, are *all* borderline, and the
+# engines break such cases differently: measured, up to 0.7% of vertex/edge rays and 2% of
+# grazing rays (which touch the icosphere tangentially, so whether they clip it is rounding).
 MAX_CLEAR_HITMISS = 0
-MAX_BORDER_HITMISS_FRACTION = 0.02
+MAX_BORDER_HITMISS_FRACTION = 0.05
 
 # Primitive or t disagreements that are not ties (different t, or the same t on triangles
 # sharing no vertex): none allowed away from edges; on edges, at most this fraction (grazing
-# rays skim many triangles, and where they enter is decided by rounding: measured, under 20%
+# rays skim many triangles, and where they enter is decided by rounding: measured, up to 5%
 # of grazing rays on the icospheres).
 MAX_CLEAR_PRIM_ERRORS = 0
 MAX_BORDER_PRIM_ERROR_FRACTION = 0.25
@@ -81,8 +82,9 @@ MAX_BORDER_PRIM_ERROR_FRACTION = 0.25
 # Barycentrics u, v and the normal Ng on the same triangle. The engines compute them from
 # vertices relative to the ray origin (snell's Ng is exact for the float32 triangle, Embree's
 # robust-mode Ng is built from origin-relative vertices), so they agree to a few ulps of
-# L / h, where h is the triangle's smallest altitude: |du|, |dv| and |dNg| / |Ng| must stay
-# within ATTR_ULPS * 2**-24 * (1 + L / h).
+# L / h, where h is the triangle's smallest altitude: |dNg| / |Ng| must stay within
+# ATTR_ULPS * 2**-24 * (1 + L / h), and |du|, |dv| within ATTR_ULPS * 2**-24 * (1 + L / (h |cos|))
+# (at grazing incidence rounding moves the hit point 1 / |cos| times further).
 ATTR_ULPS = 64
 
 # Leaks: snell's watertight test guarantees none. Embree in robust mode is watertight too;
@@ -494,9 +496,15 @@ class Geometry:
         return self.d_edge * self.cos <= EDGE_REL * self.mag
 
     @property
-    def attr_tol(self):
-        """Tolerance of barycentrics and of Ng's relative error (see ATTR_ULPS)."""
+    def ng_tol(self):
+        """Tolerance of Ng's relative error (see ATTR_ULPS)."""
         return ATTR_ULPS * 2.0**-24 * (1 + self.mag / self.h_min)
+
+    @property
+    def uv_tol(self):
+        """Tolerance of barycentrics: as Ng's, and larger at grazing incidence, where rounding
+        moves the hit point by 1 / |cos| times more (see ATTR_ULPS)."""
+        return ATTR_ULPS * 2.0**-24 * (1 + self.mag / (self.h_min * np.maximum(self.cos, 1e-30)))
 
 
 def geometry(mesh, hits, idx, ray_array):
@@ -558,12 +566,11 @@ def compare(mesh, ray_array, s, e, extra, occ_s, occ_e):
     # Barycentrics and normals where both hit the same triangle, against their conditioning.
     k = same
     if k.any():
-        tol = ge.attr_tol[k]
         du = np.maximum(np.abs(s.u[both][k] - e.u[both][k]), np.abs(s.v[both][k] - e.v[both][k]))
         ng_e = e.ng[both][k].astype(np.float64)
         dng = np.linalg.norm(s.ng[both][k] - ng_e, axis=1) / np.linalg.norm(ng_e, axis=1)
-        c.max_uv = float(np.max(du / tol))
-        c.max_ng = float(np.max(dng / tol))
+        c.max_uv = float(np.max(du / ge.uv_tol[k]))
+        c.max_ng = float(np.max(dng / ge.ng_tol[k]))
     return finish(c, extra, s, e, occ_s, occ_e)
 
 

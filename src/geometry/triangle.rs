@@ -14,6 +14,8 @@ use glam::{DVec3, Vec3A};
 #[derive(Debug, Clone, Copy)]
 pub struct WatertightRay {
     pub origin: Vec3A,
+    /// The direction, for the f64 re-check of a t that f32 cannot prove positive.
+    dir: Vec3A,
     kx: usize,
     ky: usize,
     kz: usize,
@@ -38,6 +40,7 @@ impl WatertightRay {
         let dz = d[kz];
         WatertightRay {
             origin: ray.origin,
+            dir: d,
             kx,
             ky,
             kz,
@@ -145,7 +148,7 @@ impl Triangle {
         let max_e = e0.abs().max(e1.abs()).max(e2.abs());
         let delta_t =
             3.0 * (gamma(3) * max_e * max_zt + delta_e * max_zt + delta_z * max_e) * inv_det.abs();
-        if t <= delta_t {
+        if t <= delta_t && !self.t_positive_f64(wr) {
             return None;
         }
         Some(TriangleHit {
@@ -153,6 +156,41 @@ impl Triangle {
             b1: e1 * inv_det,
             b2: e2 * inv_det,
         })
+    }
+
+    /// Whether the hit's t is provably positive when recomputed in f64 with the same bound
+    /// (in f64 rounding). The f32 bound treats the shear's rounding errors as independent for
+    /// the three vertices, so it cannot prove t > 0 for a triangle much smaller than its
+    /// distance times 2⁻²⁴ (a far-away ray origin), though t is accurate there; the f64 bound
+    /// is 2²⁹ times tighter. Called only when the f32 bound fails.
+    #[cold]
+    fn t_positive_f64(&self, wr: &WatertightRay) -> bool {
+        let (kx, ky, kz) = (wr.kx, wr.ky, wr.kz);
+        let d = wr.dir.as_dvec3();
+        let (sx, sy, sz) = (-d[kx] / d[kz], -d[ky] / d[kz], 1.0 / d[kz]);
+        let o = wr.origin.as_dvec3();
+        let p: [DVec3; 3] = [0, 1, 2].map(|i| self.v[i].as_dvec3() - o);
+        let px = p.map(|q| q[kx] + sx * q[kz]);
+        let py = p.map(|q| q[ky] + sy * q[kz]);
+        let e = [(1, 2), (2, 0), (0, 1)].map(|(a, b)| px[a] * py[b] - py[a] * px[b]);
+        let det = e[0] + e[1] + e[2];
+        let z = p.map(|q| q[kz] * sz);
+        let t_scaled = e[0] * z[0] + e[1] * z[1] + e[2] * z[2];
+        if det == 0.0 || !(t_scaled / det).is_finite() {
+            return false;
+        }
+        let t = t_scaled / det;
+        let g = |n: f64| n * f64::EPSILON * 0.5 / (1.0 - n * f64::EPSILON * 0.5);
+        let max = |a: [f64; 3]| a[0].abs().max(a[1].abs()).max(a[2].abs());
+        let (max_zt, max_xt, max_yt) = (max(z), max(px), max(py));
+        let max_zu = max(p.map(|q| q[kz]));
+        let delta_z = g(3.0) * max_zt;
+        let delta_x = g(5.0) * (max_xt + max_zu);
+        let delta_y = g(5.0) * (max_yt + max_zu);
+        let delta_e = 2.0 * (g(2.0) * max_xt * max_yt + delta_y * max_xt + delta_x * max_yt);
+        let delta_t =
+            3.0 * (g(3.0) * max(e) * max_zt + delta_e * max_zt + delta_z * max(e)) / det.abs();
+        t > delta_t
     }
 
     /// Surface point by barycentric interpolation (not `o + t d`), with pbrt-v4's bound
@@ -274,6 +312,25 @@ mod tests {
                 "t = {} at scale {s}",
                 h.t
             );
+        }
+    }
+
+    #[test]
+    fn small_triangles_far_from_the_origin_are_hit() {
+        // A 0.02-sized triangle 5600 units away: the f32 bound cannot prove t > 0 there.
+        let t = Triangle::new(
+            vec3a(0.85, 0.0, 0.5),
+            vec3a(0.87, 0.0, 0.5),
+            vec3a(0.86, 0.02, 0.5),
+        );
+        let target = vec3a(0.86, 0.005, 0.5);
+        for dir in [vec3a(0.3, -0.9, 0.2), vec3a(-0.5, 0.1, -0.8)] {
+            let o = target - 5600.0 * dir.normalize();
+            for len in [1.0, 5600.0] {
+                let d = (target - o).normalize() * len;
+                let h = hit(&t, o, d).expect("far hit missed");
+                assert!((h.t * len - 5600.0).abs() < 0.01, "t = {}", h.t);
+            }
         }
     }
 
