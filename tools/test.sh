@@ -34,6 +34,9 @@ fi
 step "OpenImageIO reads what snell writes"
 "$venv/bin/python" tools/oiio_readback.py target/release/snell
 
+step "Embree agrees with snell intersect (and the snell/Embree speed ratio)"
+"$venv/bin/python" tools/embree_crosscheck.py target/release/snell
+
 step "snell validate"
 target/release/snell validate --quiet
 
