@@ -20,7 +20,7 @@ fn tmp(name: &str) -> PathBuf {
 /// A version 1.0 .npy file with the given header dict and raw data.
 fn npy(dict: &str, data: &[u8]) -> Vec<u8> {
     let mut header = dict.to_string();
-    while (10 + header.len() + 1) % 64 != 0 {
+    while !(10 + header.len() + 1).is_multiple_of(64) {
         header.push(' ');
     }
     header.push('\n');
@@ -51,7 +51,7 @@ fn parse(path: &Path) -> (String, Vec<u8>) {
     let f = std::fs::read(path).unwrap();
     assert_eq!(&f[..8], b"\x93NUMPY\x01\x00");
     let len = u16::from_le_bytes([f[8], f[9]]) as usize;
-    assert_eq!((10 + len) % 64, 0, "data not 64-byte aligned");
+    assert!((10 + len).is_multiple_of(64), "data not 64-byte aligned");
     (
         String::from_utf8(f[10..10 + len].to_vec()).unwrap(),
         f[10 + len..].to_vec(),

@@ -299,11 +299,11 @@ mod tests {
         // pbrt's bound, which mixes scaled and unscaled z, rejected this hit at t ≈ 0.975.
         let t = Triangle::new(
             vec3a(-9.240319e-5, 9.321909e-4, -3.4997397e-4),
-            vec3a(-7.2007548e-5, 9.338185e-4, -3.504256e-4),
-            vec3a(-8.2273538e-5, 9.266511e-4, -3.6680905e-4),
+            vec3a(-7.200_755e-5, 9.338185e-4, -3.504256e-4),
+            vec3a(-8.227_354e-5, 9.266511e-4, -3.6680905e-4),
         );
         let o = vec3a(4.4444315e-3, 8.5777335e-4, -2.5517163e-3);
-        let d = vec3a(-4.6439231e-3, 7.6739176e-5, 2.2569462e-3);
+        let d = vec3a(-4.643_923e-3, 7.6739176e-5, 2.2569462e-3);
         for k in -12..=12 {
             let s = 2f32.powi(k);
             let h = hit(&t, o, d * s).unwrap_or_else(|| panic!("missed with |d| scaled by {s}"));
