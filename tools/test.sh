@@ -34,6 +34,9 @@ fi
 step "OpenImageIO reads what snell writes"
 "$venv/bin/python" tools/oiio_readback.py target/release/snell
 
+step "OpenImageIO cross-check: read-back, idiff, FLIP (oiiotool, flip-evaluator)"
+"$venv/bin/python" tools/oiio_crosscheck.py target/release/snell | tee target/oiio-crosscheck.log | grep -E '^(  FAIL|==|oiio_crosscheck:)'
+
 step "snell validate"
 target/release/snell validate --quiet
 
