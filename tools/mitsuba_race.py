@@ -281,7 +281,10 @@ def snell_render(exe: str, desc: dict, tmp: Path, sampler: str, spp: int, seed: 
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     m = re.search(r"([\d.]+) s, ([\d.]+) M samples/s", p.stdout)
     r = d["render"]
-    seconds = r["width"] * r["height"] * spp / (float(m.group(2)) * 1e6)
+    rate = float(m.group(2)) * 1e6
+    # The rate has 3 significant digits where the printed seconds have 2 decimals; a tiny
+    # render prints a rate of 0.00, and then the seconds are all there is.
+    seconds = r["width"] * r["height"] * spp / rate if rate > 0 else float(m.group(1))
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return read_rgb(out), seconds, cpu
 
