@@ -23,12 +23,14 @@ own pixel only), linear RGB radiance in float EXR on both sides (no sRGB), the l
 L as Mitsuba's `area` emitter radiance (one-sided, the side of snell's `a × b`), `fov_axis`
 "y" for snell's vertical field of view, Mitsuba's default `ext_ior` (air, 1.000277) replaced by
 exactly 1. Samplers: snell `jittered` against Mitsuba `stratified`, and snell `random` against
-Mitsuba `independent`; snell's glass is raced with both dielectric splits (its default
+Mitsuba `independent` (not like for like: snell's `--sampler` sets the pixel pattern only, its
+light dimensions stay jittered for square spp, where `independent` is independent everywhere);
+snell's glass is raced with both dielectric splits (its default
 deterministic split, which traces both rays, and the stochastic one, which picks one as
 Mitsuba does).
 
 Threads: snell runs with `--threads 1`; Mitsuba with `drjit.set_thread_count(1)` (its scalar
-renderer runs blocks on Dr.Jit's thread pool). Both are checked by CPU time ≈ wall time.
+renderer runs blocks on Dr.Jit's thread pool); the CSV shows it: CPU time never exceeds wall time.
 Time, two clocks: wall time — snell's own render time (`snell render` prints samples/s;
 seconds = samples / rate, which leaves out process start and EXR writing) and Mitsuba's
 `mi.render` call (scene loading left out likewise) — and CPU time (user + system) of the same
