@@ -70,7 +70,9 @@ fn setup(scene: &Value) -> Result<Setup, String> {
         .ok_or("camera.up: parallel to forward")?;
     let up = right.cross(forward);
     let half_height = num(&cam["height"], "camera.height")? / 2.0;
-    let lights = scene["lights"].as_array().ok_or("lights: expected a list")?;
+    let lights = scene["lights"]
+        .as_array()
+        .ok_or("lights: expected a list")?;
     let [l] = lights.as_slice() else {
         return Err("lights: expected exactly one parallelogram light".into());
     };
@@ -143,7 +145,7 @@ impl Setup {
         let o = self.eye + self.right * u + self.up * v;
         let denom = self.forward.dot(self.plane_normal);
         let t = (self.plane_point - o).dot(self.plane_normal) / denom;
-        if !(t > 0.0) || denom >= 0.0 {
+        if t.is_nan() || t <= 0.0 || denom >= 0.0 {
             return Err(format!(
                 "pixel ({x:.1}, {y:.1}) does not see the receiver's front"
             ));
