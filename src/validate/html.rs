@@ -212,7 +212,11 @@ fn panel_html(p: &Panel) -> String {
         .iter()
         .flat_map(|d| {
             let t = (d / dmax).clamp(-1.0, 1.0);
-            let (r, b) = if t > 0.0 { (1.0, 1.0 - t) } else { (1.0 + t, 1.0) };
+            let (r, b) = if t > 0.0 {
+                (1.0, 1.0 - t)
+            } else {
+                (1.0 + t, 1.0)
+            };
             let g = 1.0 - t.abs();
             [(r * 255.0) as u8, (g * 255.0) as u8, (b * 255.0) as u8]
         })

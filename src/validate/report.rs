@@ -43,7 +43,13 @@ impl Report {
 
     /// The table printed on stdout: case, oracle, estimate ± stderr, statistic, verdict, time.
     pub fn table(&self) -> String {
-        let w = self.cases.iter().map(|c| c.id.len()).max().unwrap_or(4).max(4);
+        let w = self
+            .cases
+            .iter()
+            .map(|c| c.id.len())
+            .max()
+            .unwrap_or(4)
+            .max(4);
         let mut s = String::new();
         let _ = writeln!(
             s,
@@ -78,7 +84,13 @@ impl Report {
         let _ = writeln!(
             s,
             "\n{} passed, {} failed of {} ({} profile, seed {}, family α = {}, {:.1} s)",
-            sm.passed, sm.failed, sm.total, self.profile, self.seed, sm.family_alpha, self.duration_s
+            sm.passed,
+            sm.failed,
+            sm.total,
+            self.profile,
+            self.seed,
+            sm.family_alpha,
+            self.duration_s
         );
         s
     }

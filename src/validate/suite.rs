@@ -78,7 +78,12 @@ pub struct CaseDef {
 }
 
 impl CaseDef {
-    pub const fn new(id: &'static str, area: &'static str, kind: Kind, run: fn(&Ctx) -> Case) -> Self {
+    pub const fn new(
+        id: &'static str,
+        area: &'static str,
+        kind: Kind,
+        run: fn(&Ctx) -> Case,
+    ) -> Self {
         CaseDef {
             id,
             area,
@@ -156,7 +161,10 @@ pub struct Options {
 pub fn run(opts: &Options, progress: &dyn Fn(usize, &str)) -> Report {
     let start = Instant::now();
     let defs = select(opts.profile, opts.only.as_deref());
-    let budgeted = defs.iter().filter(|d| d.kind != Kind::Deterministic).count();
+    let budgeted = defs
+        .iter()
+        .filter(|d| d.kind != Kind::Deterministic)
+        .count();
     let alpha = sidak(FAMILY_ALPHA, budgeted);
     let mut cases = Vec::with_capacity(defs.len());
     for (i, d) in defs.iter().enumerate() {
@@ -249,6 +257,9 @@ mod tests {
         ids.sort();
         ids.dedup();
         assert_eq!(ids.len(), r.len());
-        assert!(r.iter().all(|c| AREAS.contains(&c.area) && c.id.starts_with(c.area)));
+        assert!(
+            r.iter()
+                .all(|c| AREAS.contains(&c.area) && c.id.starts_with(c.area))
+        );
     }
 }

@@ -25,18 +25,30 @@ const VIEW: f64 = 2.0;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new("antialiasing.edge.random", "antialiasing", Kind::Null, |c| {
-            edge(c, "random", 0.0)
-        }),
-        CaseDef::new("antialiasing.edge.jittered", "antialiasing", Kind::Null, |c| {
-            edge(c, "jittered", 0.0)
-        }),
-        CaseDef::new("antialiasing.disk.jittered", "antialiasing", Kind::Null, |c| {
-            disk(c, "jittered", 0.0)
-        }),
-        CaseDef::new("antialiasing.disk.random", "antialiasing", Kind::Null, |c| {
-            disk(c, "random", 0.0)
-        })
+        CaseDef::new(
+            "antialiasing.edge.random",
+            "antialiasing",
+            Kind::Null,
+            |c| edge(c, "random", 0.0),
+        ),
+        CaseDef::new(
+            "antialiasing.edge.jittered",
+            "antialiasing",
+            Kind::Null,
+            |c| edge(c, "jittered", 0.0),
+        ),
+        CaseDef::new(
+            "antialiasing.disk.jittered",
+            "antialiasing",
+            Kind::Null,
+            |c| disk(c, "jittered", 0.0),
+        ),
+        CaseDef::new(
+            "antialiasing.disk.random",
+            "antialiasing",
+            Kind::Null,
+            |c| disk(c, "random", 0.0),
+        )
         .full_only(),
     ]
 }
@@ -100,11 +112,7 @@ pub fn render_list(scene: &Scene, list: &[(u32, u32, f64)]) -> Vec<f64> {
 /// Pooled z-test of `estimate − oracle` over pixels (independent streams, so the spread
 /// between pixels estimates the variance of their mean).
 pub fn pooled(est: &[f64], oracle: &[f64], scale: f64, alpha: f64) -> Case {
-    let d: Vec<f64> = est
-        .iter()
-        .zip(oracle)
-        .map(|(e, o)| e - o * scale)
-        .collect();
+    let d: Vec<f64> = est.iter().zip(oracle).map(|(e, o)| e - o * scale).collect();
     let (md, se) = stat::mean_se(&d);
     let mo = oracle.iter().sum::<f64>() / oracle.len() as f64 * scale;
     Case::z(test::POOLED_Z, mo, mo + md, se, alpha)
@@ -113,7 +121,7 @@ pub fn pooled(est: &[f64], oracle: &[f64], scale: f64, alpha: f64) -> Case {
 /// Edge pixels: random or jittered estimates of coverage are unbiased. `perturb` scales the
 /// oracle (power checks only).
 pub fn edge(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
-    let spp = ctx.pick(16, 64);
+    let spp = ctx.pick(64, 256);
     let setup = edge_setup(sampler, spp, ctx.seed);
     let est = render_list(&setup.scene, &setup.pixels);
     let oracle: Vec<f64> = setup.pixels.iter().map(|p| p.2).collect();
@@ -129,7 +137,7 @@ const DISK_RADIUS_PX: f64 = 37.3;
 
 /// Disk: jittered or random coverage of a sphere's silhouette over every pixel it touches.
 pub fn disk(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
-    let spp = ctx.pick(16, 64);
+    let spp = ctx.pick(64, 256);
     let reps = ctx.pick(4u64, 16);
     let px_world = VIEW / DISK_IMAGE as f64;
     let centre_px = [47.9, 48.35];

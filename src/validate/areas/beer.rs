@@ -24,10 +24,15 @@ pub const TOL_RADIANCE: f64 = 1e-5;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new("beer.slab.deterministic", "beer", Kind::Deterministic, |_| {
-            deterministic()
+        CaseDef::new(
+            "beer.slab.deterministic",
+            "beer",
+            Kind::Deterministic,
+            |_| deterministic(),
+        ),
+        CaseDef::new("beer.slab.stochastic", "beer", Kind::Null, |c| {
+            stochastic(c, 0.0)
         }),
-        CaseDef::new("beer.slab.stochastic", "beer", Kind::Null, |c| stochastic(c, 0.0)),
     ]
 }
 
@@ -83,7 +88,7 @@ fn deterministic() -> Case {
 /// z-test with the standard error from the spread of the pixels (independent streams).
 /// `perturb` scales the oracle (power checks only).
 pub fn stochastic(ctx: &Ctx, perturb: f64) -> Case {
-    let size = ctx.pick(192u32, 512);
+    let size = ctx.pick(384u32, 1024);
     let film = render_all(&scene("stochastic", 8, size, ctx.seed));
     let xs: Vec<f64> = film.mean.iter().map(|p| grey(*p)).collect();
     let (m, se) = stat::mean_se(&xs);

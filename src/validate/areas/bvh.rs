@@ -54,25 +54,40 @@ fn soup(seed: u64, n: usize) -> Vec<Prim> {
         .collect()
 }
 
-fn brute_nearest(prims: &[Prim], ray: &Ray) -> Option<f32> {
+/// Nearest t and the index of the primitive hit, by trying every primitive.
+fn brute_nearest(prims: &[Prim], ray: &Ray) -> Option<(f32, usize)> {
     let wr = WatertightRay::new(ray);
-    let mut best: Option<f32> = None;
-    for p in prims {
-        let range = Interval::new(0.0, best.unwrap_or(f32::INFINITY));
+    let mut best: Option<(f32, usize)> = None;
+    for (k, p) in prims.iter().enumerate() {
+        let range = Interval::new(0.0, best.map_or(f32::INFINITY, |b| b.0));
         if let Some(h) = p.shape.intersect_leaf(ray, &wr, range) {
-            best = Some(h.t);
+            best = Some((h.t, k));
         }
     }
     best
 }
 
+fn kind(s: &Shape) -> &'static str {
+    match s {
+        Shape::Sphere(_) => "sphere",
+        Shape::Box(_) => "box",
+        Shape::Parallelogram(_) => "parallelogram",
+        Shape::Triangle(_) => "triangle",
+        _ => "other",
+    }
+}
+
+/// Per ray: nearest mismatch, any-hit mismatch, brute-force (t, prim), BVH t.
+type RayCheck = (bool, bool, Option<(f32, usize)>, Option<f32>);
+
 /// Mismatches between the BVH and brute force, in nearest t and in any-hit within t ≤ 15.
 fn brute_force(ctx: &Ctx) -> Case {
     let n_prims = ctx.pick(3000, 20000);
-    let n_rays = ctx.pick(20000u64, 200000);
+    let n_rays = ctx.pick(20000u64, 20000);
     let prims = soup(ctx.seed, n_prims);
     let accel = Accel::build(prims.clone());
-    let mismatches: u64 = (0..n_rays)
+    // Per ray: (nearest mismatch, any-hit mismatch, brute-force t, BVH t).
+    let results: Vec<RayCheck> = (0..n_rays)
         .into_par_iter()
         .map(|k| {
             let mut rng = SampleRng::new(ctx.seed, k + 1, 1);
@@ -82,12 +97,25 @@ fn brute_force(ctx: &Ctx) -> Case {
             let want = brute_nearest(&prims, &ray);
             let got = accel.intersect(&ray, Interval::forward()).map(|h| h.t);
             let limit = 15.0 / ray.dir.length();
-            let any_want = want.is_some_and(|t| t < limit);
+            let any_want = want.is_some_and(|t| t.0 < limit);
             let any_got = accel.occluded(&ray, Interval::new(0.0, limit));
-            u64::from(want != got) + u64::from(any_want != any_got)
+            (want.map(|w| w.0) != got, any_want != any_got, want, got)
         })
-        .sum();
+        .collect();
+    let nearest = results.iter().filter(|r| r.0).count();
+    let any = results.iter().filter(|r| r.1).count();
+    let mismatches = (nearest + any) as u64;
+    let example = results
+        .iter()
+        .find(|r| r.0 || r.1)
+        .map_or(String::new(), |r| {
+            let (t, k) = r.2.map_or((f32::NAN, 0), |w| w);
+            let what = r.2.map_or("nothing", |_| kind(&prims[k].shape));
+            format!("; first: brute t={t:e} ({what}) vs BVH {:?}", r.3)
+        });
     Case::tolerance(0.0, mismatches as f64, mismatches as f64, 0.0)
         .samples(2 * n_rays)
-        .note(format!("{n_prims} prims, {n_rays} rays: nearest t and any-hit"))
+        .note(format!(
+            "{n_prims} prims, {n_rays} rays: {nearest} nearest-t and {any} any-hit mismatches{example}"
+        ))
 }

@@ -18,9 +18,12 @@ pub fn cases() -> Vec<CaseDef> {
         CaseDef::new("convergence.edge.random", "convergence", Kind::Null, |c| {
             slope(c, "random", SLOPE_RANDOM, SLOPE_JITTERED)
         }),
-        CaseDef::new("convergence.edge.jittered", "convergence", Kind::Null, |c| {
-            slope(c, "jittered", SLOPE_JITTERED, SLOPE_RANDOM)
-        }),
+        CaseDef::new(
+            "convergence.edge.jittered",
+            "convergence",
+            Kind::Null,
+            |c| slope(c, "jittered", SLOPE_JITTERED, SLOPE_RANDOM),
+        ),
     ]
 }
 

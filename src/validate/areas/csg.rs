@@ -110,5 +110,7 @@ fn rays(ctx: &Ctx) -> Case {
     let err = if wrong > 0 { f64::INFINITY } else { worst };
     Case::tolerance(0.0, worst, err, TOL_T)
         .samples(checked)
-        .note(format!("{checked} unambiguous rays × 3 ops; {wrong} misclassified"))
+        .note(format!(
+            "{checked} unambiguous rays × 3 ops; {wrong} misclassified"
+        ))
 }

@@ -19,19 +19,25 @@ const DEPTH: f64 = 5.0;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new("depth_of_field.edge.disk", "depth_of_field", Kind::Null, |c| {
-            edge(c, "disk", 0.0)
-        }),
-        CaseDef::new("depth_of_field.edge.square", "depth_of_field", Kind::Null, |c| {
-            edge(c, "square", 0.0)
-        }),
+        CaseDef::new(
+            "depth_of_field.edge.disk",
+            "depth_of_field",
+            Kind::Null,
+            |c| edge(c, "disk", 0.0),
+        ),
+        CaseDef::new(
+            "depth_of_field.edge.square",
+            "depth_of_field",
+            Kind::Null,
+            |c| edge(c, "square", 0.0),
+        ),
     ]
 }
 
 /// The defocused edge: pooled z over the pixels of the columns the blur reaches, with
 /// `reps` independent renders. `perturb` scales the oracle (power checks only).
 pub fn edge(ctx: &Ctx, shape: &str, perturb: f64) -> Case {
-    let spp = ctx.pick(16, 64);
+    let spp = ctx.pick(64, 256);
     let reps = ctx.pick(2u64, 8);
     let lens = ThinLens {
         shape: if shape == "disk" {
@@ -102,6 +108,9 @@ pub fn edge(ctx: &Ctx, shape: &str, perturb: f64) -> Case {
     let n = est.len();
     super::antialiasing::pooled(&est, &orc, 1.0 + perturb, ctx.alpha)
         .samples(n as u64 * spp as u64)
-        .note(format!("{} blurred columns, {n} pixels × {spp} spp", cols.len()))
+        .note(format!(
+            "{} blurred columns, {n} pixels × {spp} spp",
+            cols.len()
+        ))
         .panel(panel.expect("one replicate"))
 }

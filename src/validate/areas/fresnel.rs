@@ -50,9 +50,12 @@ pub fn cases() -> Vec<CaseDef> {
         CaseDef::new("fresnel.exact.stochastic", "fresnel", Kind::Null, |c| {
             stochastic(c, "exact", 2.42, 75.0, 0.0)
         }),
-        CaseDef::new("fresnel.schlick.stochastic_grazing", "fresnel", Kind::Null, |c| {
-            stochastic(c, "schlick", 1.33, 85.0, 0.0)
-        })
+        CaseDef::new(
+            "fresnel.schlick.stochastic_grazing",
+            "fresnel",
+            Kind::Null,
+            |c| stochastic(c, "schlick", 1.33, 85.0, 0.0),
+        )
         .full_only(),
     ]
 }
@@ -116,14 +119,23 @@ fn deterministic(model: &str, iors: &[f64], entering: bool) -> Case {
         } else {
             fresnel::critical_angle(ior, 1.0).unwrap().to_degrees() - 0.5
         };
-        let mut thetas: Vec<f64> = (0..).map(|k| k as f64 * 5.0).take_while(|t| *t < limit).collect();
+        let mut thetas: Vec<f64> = (0..)
+            .map(|k| k as f64 * 5.0)
+            .take_while(|t| *t < limit)
+            .collect();
         thetas.push(limit);
         for theta in thetas {
             let cos = theta.to_radians().cos();
             let (sc, want) = if entering {
-                (scene(model, "deterministic", ior, theta, 2, 0), oracle_r(model, cos, ior, true))
+                (
+                    scene(model, "deterministic", ior, theta, 2, 0),
+                    oracle_r(model, cos, ior, true),
+                )
             } else {
-                (scene_leaving(model, ior, theta), 1.0 - oracle_r(model, cos, ior, false))
+                (
+                    scene_leaving(model, ior, theta),
+                    1.0 - oracle_r(model, cos, ior, false),
+                )
             };
             let px = Pixels::new(&sc);
             for j in 0..2 {
@@ -147,7 +159,7 @@ fn deterministic(model: &str, iors: &[f64], entering: bool) -> Case {
 /// Stochastic split: each of `size²` one-sample pixels reflects with probability R; the count
 /// of reflections is Binomial(size², R). `perturb` scales the oracle (power checks only).
 pub fn stochastic(ctx: &Ctx, model: &str, ior: f64, theta: f64, perturb: f64) -> Case {
-    let size = ctx.pick(256u32, 512);
+    let size = ctx.pick(512u32, 1024);
     let sc = scene(model, "stochastic", ior, theta, size, ctx.seed);
     let film = crate::validate::scenes::render_all(&sc);
     let k = film.mean.iter().filter(|p| p.x > 0.5).count() as u64;

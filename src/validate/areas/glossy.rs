@@ -6,9 +6,9 @@
 
 use crate::integrator::reflect;
 use crate::math::Frame;
+use crate::validate::case::Case;
 use crate::validate::scenes::{build, render_all};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
-use crate::validate::case::Case;
 use glam::Vec3A;
 use serde_json::json;
 use snell_oracle::glossy::{glossy_expected, glossy_fraction_vectors};
@@ -30,7 +30,7 @@ pub fn cases() -> Vec<CaseDef> {
 
 /// Pooled z over the image's pixels (independent streams). `perturb` scales the oracle.
 pub fn glossy(ctx: &Ctx, blur: f64, theta_deg: f64, perturb: f64) -> Case {
-    let size = ctx.pick(64u32, 192);
+    let size = ctx.pick(128u32, 384);
     let spp = 16;
     let (s, c) = theta_deg.to_radians().sin_cos();
     let eye = [-5.0 * s, 5.0 * c, 0.0];
@@ -56,5 +56,7 @@ pub fn glossy(ctx: &Ctx, blur: f64, theta_deg: f64, perturb: f64) -> Case {
     let orc = vec![want; est.len()];
     super::antialiasing::pooled(&est, &orc, 1.0 + perturb, ctx.alpha)
         .samples(est.len() as u64 * spp as u64)
-        .note(format!("blur {blur}, θ {theta_deg}°: surviving fraction {frac:.4}"))
+        .note(format!(
+            "blur {blur}, θ {theta_deg}°: surviving fraction {frac:.4}"
+        ))
 }

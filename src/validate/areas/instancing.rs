@@ -23,9 +23,12 @@ pub const TOL_HIT: f64 = 2e-5;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new("instancing.ellipse.silhouette", "instancing", Kind::Null, |c| {
-            silhouette(c, 0.0)
-        }),
+        CaseDef::new(
+            "instancing.ellipse.silhouette",
+            "instancing",
+            Kind::Null,
+            |c| silhouette(c, 0.0),
+        ),
         CaseDef::new(
             "instancing.ellipsoid.hits_normals",
             "instancing",
@@ -37,16 +40,25 @@ pub fn cases() -> Vec<CaseDef> {
 
 /// Pooled z over the silhouette's partly covered pixels. `perturb` scales the oracle.
 pub fn silhouette(ctx: &Ctx, perturb: f64) -> Case {
-    let spp = ctx.pick(16, 64);
+    let spp = ctx.pick(64, 256);
     let reps = ctx.pick(3u64, 12);
     let px = VIEW / SIZE as f64;
     let (ax, ay) = (40.3, 17.7); // semi-axes in pixels
     let (cx, cy) = (47.6, 49.1); // centre in raster coordinates
-    let world = [(cx - SIZE as f64 / 2.0) * px, (SIZE as f64 / 2.0 - cy) * px, 0.0];
+    let world = [
+        (cx - SIZE as f64 / 2.0) * px,
+        (SIZE as f64 / 2.0 - cy) * px,
+        0.0,
+    ];
     let want: Vec<f64> = (0..SIZE * SIZE)
         .map(|k| {
             let (i, j) = ((k % SIZE) as f64, (k / SIZE) as f64);
-            let r = Rect::new((i - cx) / ax, (j - cy) / ay, (i + 1.0 - cx) / ax, (j + 1.0 - cy) / ay);
+            let r = Rect::new(
+                (i - cx) / ax,
+                (j - cy) / ay,
+                (i + 1.0 - cx) / ax,
+                (j + 1.0 - cy) / ay,
+            );
             1.0 - rect_disk_area(r, [0.0, 0.0], 1.0) * ax * ay
         })
         .collect();
@@ -149,5 +161,7 @@ fn hits(ctx: &Ctx) -> Case {
     let err = if mismatches > 0 { f64::INFINITY } else { worst };
     Case::tolerance(0.0, worst, err, TOL_HIT)
         .samples(n_rays)
-        .note(format!("{hits} hits of {n_rays} rays; {mismatches} hit/miss disagreements"))
+        .note(format!(
+            "{hits} hits of {n_rays} rays; {mismatches} hit/miss disagreements"
+        ))
 }

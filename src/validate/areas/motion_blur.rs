@@ -26,7 +26,7 @@ pub fn cases() -> Vec<CaseDef> {
 
 /// Pooled z over every pixel the moving silhouette touches. `perturb` scales the oracle.
 pub fn coverage(ctx: &Ctx, perturb: f64) -> Case {
-    let spp = ctx.pick(16, 64);
+    let spp = ctx.pick(64, 256);
     let reps = ctx.pick(2u64, 8);
     let px = VIEW / SIZE as f64;
     // Raster-space motion: centre from c0 to c1 (pixels), radius r (pixels).

@@ -53,7 +53,9 @@ fn li(o: V3, d: V3, level: u32, ok: &mut bool) -> f64 {
         return 0.0;
     }
     let ts = sphere_hit(o, d);
-    let tw = (d.z < 0.0).then(|| (WALL_Z - o.z) / d.z).filter(|t| *t > 1e-7);
+    let tw = (d.z < 0.0)
+        .then(|| (WALL_Z - o.z) / d.z)
+        .filter(|t| *t > 1e-7);
     match (ts, tw) {
         (Some(t), _) if tw.is_none_or(|w| t < w) => {
             let p = o + d * t;

@@ -33,18 +33,30 @@ pub const GRID_BIAS_MIN: f64 = 0.05;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new("soft_shadows.unoccluded.pooled", "soft_shadows", Kind::Null, |c| {
-            pooled(c, false, 0.0)
-        }),
-        CaseDef::new("soft_shadows.penumbra.pooled", "soft_shadows", Kind::Null, |c| {
-            pooled(c, true, 0.0)
-        }),
-        CaseDef::new("soft_shadows.unoccluded.per_point", "soft_shadows", Kind::Null, |c| {
-            per_point(c, false, 0.0)
-        }),
-        CaseDef::new("soft_shadows.penumbra.per_point", "soft_shadows", Kind::Null, |c| {
-            per_point(c, true, 0.0)
-        }),
+        CaseDef::new(
+            "soft_shadows.unoccluded.pooled",
+            "soft_shadows",
+            Kind::Null,
+            |c| pooled(c, false, 0.0),
+        ),
+        CaseDef::new(
+            "soft_shadows.penumbra.pooled",
+            "soft_shadows",
+            Kind::Null,
+            |c| pooled(c, true, 0.0),
+        ),
+        CaseDef::new(
+            "soft_shadows.unoccluded.per_point",
+            "soft_shadows",
+            Kind::Null,
+            |c| per_point(c, false, 0.0),
+        ),
+        CaseDef::new(
+            "soft_shadows.penumbra.per_point",
+            "soft_shadows",
+            Kind::Null,
+            |c| per_point(c, true, 0.0),
+        ),
         CaseDef::new(
             "soft_shadows.grid.biased",
             "soft_shadows",
@@ -60,11 +72,15 @@ fn v3(a: [f64; 3]) -> V3 {
 
 /// The scene; `shadow` is `distribution` or `grid` (with `grid_n`).
 pub fn scene(occluded: bool, shadow: &str, grid_n: u32, spp: u32, seed: u64) -> Scene {
-    let mut objects = vec![json!({"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0],
-                                  "material": "floor"})];
+    let mut objects = vec![
+        json!({"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0],
+                                  "material": "floor"}),
+    ];
     if occluded {
-        objects.push(json!({"type": "parallelogram", "corner": OCC_CORNER, "edge_a": OCC_A,
-                            "edge_b": OCC_B, "material": "floor"}));
+        objects.push(
+            json!({"type": "parallelogram", "corner": OCC_CORNER, "edge_a": OCC_A,
+                            "edge_b": OCC_B, "material": "floor"}),
+        );
     }
     let mut l = json!({"type": "parallelogram", "corner": LIGHT_CORNER, "edge_a": LIGHT_A,
                        "edge_b": LIGHT_B, "radiance": [RADIANCE, RADIANCE, RADIANCE],
@@ -124,16 +140,19 @@ fn estimate(scene: &Scene, pts: &[V3]) -> Vec<f64> {
         .enumerate()
         .map(|(k, p)| {
             let target = Vec3A::new(p.x as f32, p.y as f32, p.z as f32);
-            let ray = Ray::new(target + Vec3A::new(0.0, 0.5, 0.0), Vec3A::new(0.0, -0.5, 0.0));
+            let ray = Ray::new(
+                target + Vec3A::new(0.0, 0.5, 0.0),
+                Vec3A::new(0.0, -0.5, 0.0),
+            );
             px.along(&ray, k as u64).x
         })
         .collect()
 }
 
-/// Pooled z over `n²` points, one 16-sample estimate each. `perturb` scales the oracle.
+/// Pooled z over `n²` points, one estimate each. `perturb` scales the oracle.
 pub fn pooled(ctx: &Ctx, occluded: bool, perturb: f64) -> Case {
     let n = ctx.pick(32, 64);
-    let spp = 16;
+    let spp = ctx.pick(64, 256);
     let pts = points(n);
     let est = estimate(&scene(occluded, "distribution", 0, spp, ctx.seed), &pts);
     let orc: Vec<f64> = pts.iter().map(|p| oracle(*p, occluded)).collect();
@@ -160,7 +179,12 @@ pub fn per_point(ctx: &Ctx, occluded: bool, perturb: f64) -> Case {
     let spp = 64;
     let pts = points(n);
     let runs: Vec<Vec<f64>> = (0..reps)
-        .map(|r| estimate(&scene(occluded, "distribution", 0, spp, ctx.sub_seed(r)), &pts))
+        .map(|r| {
+            estimate(
+                &scene(occluded, "distribution", 0, spp, ctx.sub_seed(r)),
+                &pts,
+            )
+        })
         .collect();
     let mut worst = (0.0f64, 1.0f64, 0.0, 0.0, 0.0);
     for (k, p) in pts.iter().enumerate() {
@@ -183,7 +207,10 @@ pub fn per_point(ctx: &Ctx, occluded: bool, perturb: f64) -> Case {
     c.p_value = p;
     c.pass = p >= ctx.alpha;
     c.samples(pts.len() as u64 * reps * spp as u64)
-        .note(format!("{} points × {reps} replicates × {spp} spp; worst point shown", pts.len()))
+        .note(format!(
+            "{} points × {reps} replicates × {spp} spp; worst point shown",
+            pts.len()
+        ))
 }
 
 /// The grid approximation in the penumbra: deterministic for a fixed ray, so its bias is the

@@ -15,7 +15,12 @@ pub const TOL_SCALE: f64 = 5e-4;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new("stability.scale_invariance", "stability", Kind::Deterministic, scale),
+        CaseDef::new(
+            "stability.scale_invariance",
+            "stability",
+            Kind::Deterministic,
+            scale,
+        ),
         CaseDef::new("stability.no_nan", "stability", Kind::Deterministic, no_nan),
     ]
 }
@@ -23,7 +28,13 @@ pub fn cases() -> Vec<CaseDef> {
 /// Diffuse sphere on a floor under a point light, glass and mirror spheres, at scale `s`,
 /// translated by `offset · s`.
 fn scene_at(s: f64, offset: [f64; 3], size: u32, seed: u64) -> Value {
-    let p = |v: [f64; 3]| [(v[0] + offset[0]) * s, (v[1] + offset[1]) * s, (v[2] + offset[2]) * s];
+    let p = |v: [f64; 3]| {
+        [
+            (v[0] + offset[0]) * s,
+            (v[1] + offset[1]) * s,
+            (v[2] + offset[2]) * s,
+        ]
+    };
     json!({
         "render": {"width": size, "height": size, "spp": 4, "sampler": "jittered", "seed": seed,
                    "max_depth": 4},
@@ -66,10 +77,17 @@ fn scale(ctx: &Ctx) -> Case {
             }
         }
     }
-    let err = if non_finite > 0 { f64::INFINITY } else { worst.0 };
+    let err = if non_finite > 0 {
+        f64::INFINITY
+    } else {
+        worst.0
+    };
     Case::tolerance(0.0, worst.0, err, TOL_SCALE)
         .samples((size * size) as u64 * 11)
-        .note(format!("worst at scale {:.0e}; {non_finite} non-finite samples", worst.1))
+        .note(format!(
+            "worst at scale {:.0e}; {non_finite} non-finite samples",
+            worst.1
+        ))
 }
 
 /// Grazing views of glass, mirror and diffuse objects with depth, lens and shutter: count of
