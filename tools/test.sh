@@ -34,8 +34,14 @@ fi
 step "OpenImageIO reads what snell writes"
 "$venv/bin/python" tools/oiio_readback.py target/release/snell
 
+step "Embree agrees with snell intersect (and the snell/Embree speed ratio)"
+"$venv/bin/python" tools/embree_crosscheck.py target/release/snell
+
 step "snell validate"
 target/release/snell validate --quiet
+
+step "snell fixtures check (references in fixtures/ref)"
+target/release/snell fixtures check --quiet
 
 # The plain closing line CI counts: every step above passed.
 passed=$(grep -hoE 'test result: ok\. [0-9]+ passed' target/cargo-test.log | awk '{s+=$4} END {print s+0}')

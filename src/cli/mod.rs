@@ -2,7 +2,14 @@
 //! 1 a check failed, 2 bad input or usage.
 
 mod bench;
+mod bench_error;
+mod diff;
+mod fixtures;
+mod fixtures_check;
+pub mod intersect;
+mod npy;
 mod plan;
+mod provenance;
 mod render;
 mod validate;
 
@@ -35,6 +42,12 @@ pub enum Command {
     Bench(bench::BenchArgs),
     /// The validation suite: every estimator checked against exact answers (exit 1 on failure).
     Validate(validate::ValidateArgs),
+    /// Compare a render against a reference: statistics, FLIP and idiff-style thresholds.
+    Diff(diff::DiffArgs),
+    /// Write (generate) or re-check (check) the reference renders in fixtures/.
+    Fixtures(fixtures::FixturesArgs),
+    /// Batch ray queries against a mesh (.npy in and out), for cross-checks against Embree.
+    Intersect(intersect::IntersectArgs),
 }
 
 /// A failure with its exit status.
@@ -89,6 +102,9 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Plan { scene } => plan::run(&scene),
         Command::Bench(args) => bench::run(args),
         Command::Validate(args) => validate::run_cmd(args),
+        Command::Diff(args) => diff::run(args),
+        Command::Fixtures(args) => fixtures::run(args),
+        Command::Intersect(args) => intersect::run(args),
     }
 }
 

@@ -14,6 +14,8 @@ use glam::{DVec3, Vec3A};
 #[derive(Debug, Clone, Copy)]
 pub struct WatertightRay {
     pub origin: Vec3A,
+    /// The direction, for the f64 re-check of a t that f32 cannot prove positive.
+    dir: Vec3A,
     kx: usize,
     ky: usize,
     kz: usize,
@@ -38,6 +40,7 @@ impl WatertightRay {
         let dz = d[kz];
         WatertightRay {
             origin: ray.origin,
+            dir: d,
             kx,
             ky,
             kz,
@@ -134,13 +137,18 @@ impl Triangle {
         let delta_z = gamma(3) * max_zt;
         let max_xt = p0x.abs().max(p1x.abs()).max(p2x.abs());
         let max_yt = p0y.abs().max(p1y.abs()).max(p2y.abs());
-        let delta_x = gamma(5) * (max_xt + max_zt);
-        let delta_y = gamma(5) * (max_yt + max_zt);
+        // The shear x' = x + Sx·z errs by γ(5)(|x'| + |z|) with |Sx| ≤ 1 and z the translated,
+        // *unscaled* coordinate. pbrt's code uses the scaled z (= z / d_z) here, which is the
+        // same only for unit-length directions: with a short direction vector it inflated the
+        // bound until real hits were rejected (a 1e-3-sized mesh seen along d = p − o).
+        let max_zu = p0z.abs().max(p1z.abs()).max(p2z.abs());
+        let delta_x = gamma(5) * (max_xt + max_zu);
+        let delta_y = gamma(5) * (max_yt + max_zu);
         let delta_e = 2.0 * (gamma(2) * max_xt * max_yt + delta_y * max_xt + delta_x * max_yt);
         let max_e = e0.abs().max(e1.abs()).max(e2.abs());
         let delta_t =
             3.0 * (gamma(3) * max_e * max_zt + delta_e * max_zt + delta_z * max_e) * inv_det.abs();
-        if t <= delta_t {
+        if t <= delta_t && !self.t_positive_f64(wr) {
             return None;
         }
         Some(TriangleHit {
@@ -148,6 +156,41 @@ impl Triangle {
             b1: e1 * inv_det,
             b2: e2 * inv_det,
         })
+    }
+
+    /// Whether the hit's t is provably positive when recomputed in f64 with the same bound
+    /// (in f64 rounding). The f32 bound treats the shear's rounding errors as independent for
+    /// the three vertices, so it cannot prove t > 0 for a triangle much smaller than its
+    /// distance times 2⁻²⁴ (a far-away ray origin), though t is accurate there; the f64 bound
+    /// is 2²⁹ times tighter. Called only when the f32 bound fails.
+    #[cold]
+    fn t_positive_f64(&self, wr: &WatertightRay) -> bool {
+        let (kx, ky, kz) = (wr.kx, wr.ky, wr.kz);
+        let d = wr.dir.as_dvec3();
+        let (sx, sy, sz) = (-d[kx] / d[kz], -d[ky] / d[kz], 1.0 / d[kz]);
+        let o = wr.origin.as_dvec3();
+        let p: [DVec3; 3] = [0, 1, 2].map(|i| self.v[i].as_dvec3() - o);
+        let px = p.map(|q| q[kx] + sx * q[kz]);
+        let py = p.map(|q| q[ky] + sy * q[kz]);
+        let e = [(1, 2), (2, 0), (0, 1)].map(|(a, b)| px[a] * py[b] - py[a] * px[b]);
+        let det = e[0] + e[1] + e[2];
+        let z = p.map(|q| q[kz] * sz);
+        let t_scaled = e[0] * z[0] + e[1] * z[1] + e[2] * z[2];
+        if det == 0.0 || !(t_scaled / det).is_finite() {
+            return false;
+        }
+        let t = t_scaled / det;
+        let g = |n: f64| n * f64::EPSILON * 0.5 / (1.0 - n * f64::EPSILON * 0.5);
+        let max = |a: [f64; 3]| a[0].abs().max(a[1].abs()).max(a[2].abs());
+        let (max_zt, max_xt, max_yt) = (max(z), max(px), max(py));
+        let max_zu = max(p.map(|q| q[kz]));
+        let delta_z = g(3.0) * max_zt;
+        let delta_x = g(5.0) * (max_xt + max_zu);
+        let delta_y = g(5.0) * (max_yt + max_zu);
+        let delta_e = 2.0 * (g(2.0) * max_xt * max_yt + delta_y * max_xt + delta_x * max_yt);
+        let delta_t =
+            3.0 * (g(3.0) * max(e) * max_zt + delta_e * max_zt + delta_z * max(e)) / det.abs();
+        t > delta_t
     }
 
     /// Surface point by barycentric interpolation (not `o + t d`), with pbrt-v4's bound
@@ -247,6 +290,47 @@ mod tests {
                 hit(&a, o, d).is_some() || hit(&b, o, d).is_some(),
                 "leak at {i}"
             );
+        }
+    }
+
+    #[test]
+    fn the_t_bound_does_not_depend_on_the_direction_length() {
+        // A 2e-5-sized triangle seen from 5e-3 away along d = target − origin (|d| ≈ 5e-3):
+        // pbrt's bound, which mixes scaled and unscaled z, rejected this hit at t ≈ 0.975.
+        let t = Triangle::new(
+            vec3a(-9.240319e-5, 9.321909e-4, -3.4997397e-4),
+            vec3a(-7.200_755e-5, 9.338185e-4, -3.504256e-4),
+            vec3a(-8.227_354e-5, 9.266511e-4, -3.6680905e-4),
+        );
+        let o = vec3a(4.4444315e-3, 8.5777335e-4, -2.5517163e-3);
+        let d = vec3a(-4.643_923e-3, 7.6739176e-5, 2.2569462e-3);
+        for k in -12..=12 {
+            let s = 2f32.powi(k);
+            let h = hit(&t, o, d * s).unwrap_or_else(|| panic!("missed with |d| scaled by {s}"));
+            assert!(
+                (h.t * s - 0.975197).abs() < 1e-5,
+                "t = {} at scale {s}",
+                h.t
+            );
+        }
+    }
+
+    #[test]
+    fn small_triangles_far_from_the_origin_are_hit() {
+        // A 0.02-sized triangle 5600 units away: the f32 bound cannot prove t > 0 there.
+        let t = Triangle::new(
+            vec3a(0.85, 0.0, 0.5),
+            vec3a(0.87, 0.0, 0.5),
+            vec3a(0.86, 0.02, 0.5),
+        );
+        let target = vec3a(0.86, 0.005, 0.5);
+        for dir in [vec3a(0.3, -0.9, 0.2), vec3a(-0.5, 0.1, -0.8)] {
+            let o = target - 5600.0 * dir.normalize();
+            for len in [1.0, 5600.0] {
+                let d = (target - o).normalize() * len;
+                let h = hit(&t, o, d).expect("far hit missed");
+                assert!((h.t * len - 5600.0).abs() < 0.01, "t = {}", h.t);
+            }
         }
     }
 
