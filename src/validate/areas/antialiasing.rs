@@ -121,7 +121,7 @@ pub fn pooled(est: &[f64], oracle: &[f64], scale: f64, alpha: f64) -> Case {
 /// Edge pixels: random or jittered estimates of coverage are unbiased. `perturb` scales the
 /// oracle (power checks only).
 pub fn edge(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
-    let spp = ctx.pick(16, 64);
+    let spp = ctx.pick(64, 256);
     let setup = edge_setup(sampler, spp, ctx.seed);
     let est = render_list(&setup.scene, &setup.pixels);
     let oracle: Vec<f64> = setup.pixels.iter().map(|p| p.2).collect();
@@ -137,7 +137,7 @@ const DISK_RADIUS_PX: f64 = 37.3;
 
 /// Disk: jittered or random coverage of a sphere's silhouette over every pixel it touches.
 pub fn disk(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
-    let spp = ctx.pick(16, 64);
+    let spp = ctx.pick(64, 256);
     let reps = ctx.pick(4u64, 16);
     let px_world = VIEW / DISK_IMAGE as f64;
     let centre_px = [47.9, 48.35];

@@ -159,7 +159,7 @@ fn deterministic(model: &str, iors: &[f64], entering: bool) -> Case {
 /// Stochastic split: each of `size²` one-sample pixels reflects with probability R; the count
 /// of reflections is Binomial(size², R). `perturb` scales the oracle (power checks only).
 pub fn stochastic(ctx: &Ctx, model: &str, ior: f64, theta: f64, perturb: f64) -> Case {
-    let size = ctx.pick(256u32, 512);
+    let size = ctx.pick(512u32, 1024);
     let sc = scene(model, "stochastic", ior, theta, size, ctx.seed);
     let film = crate::validate::scenes::render_all(&sc);
     let k = film.mean.iter().filter(|p| p.x > 0.5).count() as u64;
