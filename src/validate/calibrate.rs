@@ -20,6 +20,9 @@ pub struct Calibration {
     pub cases: Vec<(String, f64, f64, usize)>,
     /// Runs in which at least one case failed.
     pub failed_runs: u64,
+    /// Failures of cases outside the budget (deterministic and power cases): id, count. These
+    /// are not false alarms but seed-dependent real failures.
+    pub other_failures: Vec<(String, usize)>,
     pub interval: (f64, f64),
 }
 
@@ -34,6 +37,7 @@ pub fn calibrate(opts: &Options, k: u64, progress: &dyn Fn(u64)) -> Calibration 
     let mut ps: Vec<Vec<f64>> = vec![Vec::new(); null.len()];
     let mut fails = vec![0usize; null.len()];
     let mut failed_runs = 0;
+    let mut other: Vec<(String, usize)> = Vec::new();
     for s in 0..k {
         progress(s);
         let o = Options {
@@ -48,6 +52,11 @@ pub fn calibrate(opts: &Options, k: u64, progress: &dyn Fn(u64)) -> Calibration 
             if let Some(i) = null.iter().position(|id| *id == c.id) {
                 ps[i].push(c.p_value);
                 fails[i] += usize::from(!c.pass);
+            } else if !c.pass {
+                match other.iter_mut().find(|o| o.0 == c.id) {
+                    Some(o) => o.1 += 1,
+                    None => other.push((c.id.clone(), 1)),
+                }
             }
         }
     }
@@ -63,6 +72,7 @@ pub fn calibrate(opts: &Options, k: u64, progress: &dyn Fn(u64)) -> Calibration 
         seeds: k,
         cases,
         failed_runs,
+        other_failures: other,
         interval: stat::clopper_pearson(failed_runs, k, INTERVAL_ALPHA),
     }
 }
@@ -78,6 +88,13 @@ impl Calibration {
         );
         for (id, d, p, f) in &self.cases {
             let _ = writeln!(s, "{id:<w$}  {d:>7.4}  {p:>9.4}  {f:>8}");
+        }
+        for (id, f) in &self.other_failures {
+            let _ = writeln!(
+                s,
+                "{id:<w$}  {:>7}  {:>9}  {f:>8}  (not budgeted)",
+                "-", "-"
+            );
         }
         let rate = self.failed_runs as f64 / self.seeds as f64;
         let _ = writeln!(
