@@ -18,6 +18,7 @@ pub use prim::{Prim, Shape};
 
 use crate::geometry::{Aabb, SurfacePoint, TriangleHit, WatertightRay};
 use crate::math::{Interval, Ray};
+use glam::Vec3A;
 use obvhs::BvhBuildParams;
 use obvhs::cwbvh::{CwBvh, builder::build_cwbvh};
 use std::time::Duration;
@@ -294,7 +295,7 @@ impl Accel {
         };
         let shifted = Ray::new((o + shift * d).as_vec3a(), ray.dir).with_time(ray.time);
         let wr = WatertightRay::new(&shifted);
-        let oray = obvhs::ray::Ray::new(shifted.origin, shifted.dir, 0.0, f32::INFINITY);
+        let oray = bvh_ray(&shifted, 0.0, f32::INFINITY);
         bvh.ray_traverse_anyhit(oray, |_, id| {
             if let Shape::Triangle(tri) = self.prims[id].shape
                 && let Some(h) = tri.intersect(&wr, f32::INFINITY)
@@ -347,17 +348,38 @@ impl Accel {
 /// the clamp falls to `1e-4 / 2³² ≈ 2.3e-14`; hits are unscaled before they are compared.
 const T_SCALE: f32 = 4_294_967_296.0;
 
-/// The ray obvhs traverses: `ray` with its t scaled by [`T_SCALE`].
+/// The ray obvhs traverses, with its t scaled by [`T_SCALE`].
+///
+/// obvhs's own `Ray::new` replaces direction components with `|c| ≤ f32::EPSILON` by
+/// `±f32::EPSILON` (absolute, not relative to `|d|`): for a short direction vector that is a real
+/// slope, and rays far from a primitive drifted out of boxes they never leave (a unit sphere 1e4
+/// away along a direction of length 0.01 was missed). Here a component below `2⁻⁴⁰ max|dᵢ|` gets
+/// the inverse `±2⁴⁰ / max|dᵢ|`: a drift far below the boxes' padding, and still finite. Its sign
+/// follows obvhs's slab choice (`c < 0`), so `−0` counts as positive.
 #[inline]
 fn bvh_ray(ray: &Ray, tmin: f32, tmax: f32) -> obvhs::ray::Ray {
-    let r = obvhs::ray::Ray::new(ray.origin, ray.dir, tmin, tmax);
+    let floor = (ray.dir.abs().max_element() * TINY_SLOPE).max(f32::MIN_POSITIVE);
+    let inv = |c: f32| {
+        let i = if c.abs() > floor {
+            1.0 / c
+        } else if c < 0.0 {
+            -1.0 / floor
+        } else {
+            1.0 / floor
+        };
+        (i * T_SCALE).clamp(-f32::MAX, f32::MAX)
+    };
     obvhs::ray::Ray {
-        inv_direction: r.inv_direction * T_SCALE,
+        origin: ray.origin,
+        direction: ray.dir,
+        inv_direction: Vec3A::new(inv(ray.dir.x), inv(ray.dir.y), inv(ray.dir.z)),
         tmin: tmin * T_SCALE,
         tmax: tmax * T_SCALE,
-        ..r
     }
 }
+
+/// Relative size below which a direction component is treated as zero by the traversal.
+const TINY_SLOPE: f32 = 1.0 / 1_099_511_627_776.0;
 
 /// Grow a box by a few ulps of its coordinates so that f32 slab tests, which round, never cull
 /// a primitive lying exactly on the box's face (axis-aligned triangles of a mesh cube).

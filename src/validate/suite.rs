@@ -116,6 +116,9 @@ pub fn registry() -> Vec<CaseDef> {
         bvh::cases(),
         convergence::cases(),
         stability::cases(),
+        super::stability::cases(),
+        super::stability_inputs::cases(),
+        super::mutant_cases::cases(),
     ]
     .concat()
 }
