@@ -13,15 +13,19 @@ fn splitmix64(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// The generator of one (seed, pixel, dimension): state from a hash of all three, stream from
-/// the dimension, so different dimensions of one pixel never share a sequence.
+/// The generator of one (seed, pixel, dimension): both the state and the stream come from
+/// hashes of all three. PCG streams that share a state but differ in increment are correlated
+/// (O'Neill 2014, §4.3.2, and measured here: the validation suite's stochastic Beer slab was
+/// over-dispersed when only the stream depended on the dimension), so the dimension is mixed
+/// into the state too.
 #[derive(Debug, Clone)]
 pub struct SampleRng(Pcg32);
 
 impl SampleRng {
     pub fn new(seed: u64, pixel: u64, dimension: u32) -> Self {
-        let state = splitmix64(splitmix64(seed) ^ pixel.wrapping_mul(0xd1b5_4a32_d192_ed03));
-        let stream = splitmix64(seed ^ (dimension as u64) << 32 ^ 0x5851_f42d_4c95_7f2d);
+        let key = splitmix64(splitmix64(seed) ^ pixel.wrapping_mul(0xd1b5_4a32_d192_ed03));
+        let state = splitmix64(key ^ splitmix64(0x2545_f491_4f6c_dd1d ^ dimension as u64));
+        let stream = splitmix64(key ^ (dimension as u64) << 32 ^ 0x5851_f42d_4c95_7f2d);
         SampleRng(Pcg32::new(state, stream))
     }
 
