@@ -2,8 +2,6 @@
 //! for coherent (camera) and incoherent (random) rays.
 
 use super::CliError;
-use crate::accel::{Accel, Prim, Shape};
-use crate::geometry::Triangle;
 use crate::math::{Interval, Ray};
 use crate::sampling::SampleRng;
 use crate::scene::mesh;
@@ -79,23 +77,8 @@ pub fn bench_rays(bounds_min: Vec3A, bounds_max: Vec3A, n: u32) -> (Vec<Ray>, Ve
 
 fn rays_bench(path: &std::path::Path, n: u32, repeat: u32) -> Result<(), CliError> {
     let data = mesh::load_obj(path, "--mesh")?;
-    let prims: Vec<Prim> = data
-        .indices
-        .iter()
-        .enumerate()
-        .map(|(k, t)| Prim {
-            shape: Shape::Triangle(Triangle::new(
-                data.positions[t[0] as usize],
-                data.positions[t[1] as usize],
-                data.positions[t[2] as usize],
-            )),
-            material: 0,
-            object: 0,
-            index: k as u32,
-        })
-        .collect();
     let t0 = Instant::now();
-    let accel = Accel::build(prims);
+    let accel = super::intersect::mesh_accel(&data);
     let build = t0.elapsed().as_secs_f64();
     let b = accel.bounds();
     let (coherent, incoherent) = bench_rays(b.min, b.max, n);
