@@ -42,6 +42,9 @@ step "OpenImageIO cross-check: read-back, idiff, FLIP (oiiotool, flip-evaluator)
 step "snell validate"
 target/release/snell validate --quiet
 
+step "snell validate --mutants (every injected bug caught; ~1 min)"
+target/release/snell validate --quiet --mutants
+
 step "snell fixtures check (references in fixtures/ref)"
 target/release/snell fixtures check --quiet
 
