@@ -194,7 +194,11 @@ impl Accel {
             let oray = bvh_ray(ray, range.min, t_max);
             let mut rh = obvhs::ray::RayHit::none();
             bvh.ray_traverse(oray, &mut rh, |r, id| {
-                self.test_prim(id, ray, &wr, Interval::new(range.min, r.tmax), &mut best)
+                // The nearest hit so far, unscaled (r.tmax / T_SCALE is exact; the min guards
+                // against a t so large that its scaled value overflowed).
+                let so_far = best.nested.map_or(best.leaf.t, |h| h.t);
+                let t_max = (r.tmax / T_SCALE).min(so_far);
+                self.test_prim(id, ray, &wr, Interval::new(range.min, t_max), &mut best) * T_SCALE
             });
         }
         if best.k == usize::MAX {
@@ -226,7 +230,14 @@ impl Accel {
             None => false,
             Some(bvh) => {
                 let oray = bvh_ray(ray, range.min, range.max);
-                !bvh.ray_traverse_miss(oray, |_, id| self.any_t(id, ray, &wr, range))
+                // Any hit ends the traversal: report it as −∞, below every (scaled) tmax.
+                !bvh.ray_traverse_miss(oray, |_, id| {
+                    if self.any_t(id, ray, &wr, range).is_finite() {
+                        f32::NEG_INFINITY
+                    } else {
+                        f32::INFINITY
+                    }
+                })
             }
         }
     }
@@ -329,31 +340,41 @@ impl Accel {
     }
 }
 
-/// The ray obvhs traverses. obvhs's own `Ray::new` replaces direction components with
-/// `|c| ≤ f32::EPSILON` by `±f32::EPSILON` (absolute, not relative to `|d|`): for a short
-/// direction vector that is a real slope, and rays far from a primitive drifted out of boxes
-/// they never leave (a unit sphere 1e4 away along a direction of length 0.01 was missed). Here
-/// a component below `2⁻⁴⁰ max|dᵢ|` gets the inverse `±2⁴⁰ / max|dᵢ|`: a drift far below the
-/// boxes' padding, and still finite. Its sign follows obvhs's slab choice (`c < 0`), so `−0`
-/// counts as positive.
+/// Scale of the t that obvhs's traversal sees. Its CWBVH node test clamps every box's entry to
+/// `t ≥ 1e-4` (`obvhs::cwbvh::node::EPSILON`, in units of the direction's length) whatever the
+/// ray's `tmin`, so boxes a ray leaves before `t = 1e-4` were culled with the hits in them: rays
+/// escaped from inside small meshes, or long direction vectors missed nearby surfaces. The
+/// traversal ray's inverse direction and `tmax` are scaled by this power of two (exactly), so
+/// the clamp falls to `1e-4 / 2³² ≈ 2.3e-14`; hits are unscaled before they are compared.
+const T_SCALE: f32 = 4_294_967_296.0;
+
+/// The ray obvhs traverses, with its t scaled by [`T_SCALE`].
+///
+/// obvhs's own `Ray::new` replaces direction components with `|c| ≤ f32::EPSILON` by
+/// `±f32::EPSILON` (absolute, not relative to `|d|`): for a short direction vector that is a real
+/// slope, and rays far from a primitive drifted out of boxes they never leave (a unit sphere 1e4
+/// away along a direction of length 0.01 was missed). Here a component below `2⁻⁴⁰ max|dᵢ|` gets
+/// the inverse `±2⁴⁰ / max|dᵢ|`: a drift far below the boxes' padding, and still finite. Its sign
+/// follows obvhs's slab choice (`c < 0`), so `−0` counts as positive.
 #[inline]
 fn bvh_ray(ray: &Ray, tmin: f32, tmax: f32) -> obvhs::ray::Ray {
     let floor = (ray.dir.abs().max_element() * TINY_SLOPE).max(f32::MIN_POSITIVE);
     let inv = |c: f32| {
-        if c.abs() > floor {
+        let i = if c.abs() > floor {
             1.0 / c
         } else if c < 0.0 {
             -1.0 / floor
         } else {
             1.0 / floor
-        }
+        };
+        (i * T_SCALE).clamp(-f32::MAX, f32::MAX)
     };
     obvhs::ray::Ray {
         origin: ray.origin,
         direction: ray.dir,
         inv_direction: Vec3A::new(inv(ray.dir.x), inv(ray.dir.y), inv(ray.dir.z)),
-        tmin,
-        tmax,
+        tmin: tmin * T_SCALE,
+        tmax: tmax * T_SCALE,
     }
 }
 

@@ -37,7 +37,7 @@ pub fn cases() -> Vec<CaseDef> {
 /// The defocused edge: pooled z over the pixels of the columns the blur reaches, with
 /// `reps` independent renders. `perturb` scales the oracle (power checks only).
 pub fn edge(ctx: &Ctx, shape: &str, perturb: f64) -> Case {
-    let spp = ctx.pick(16, 64);
+    let spp = ctx.pick(64, 256);
     let reps = ctx.pick(2u64, 8);
     let lens = ThinLens {
         shape: if shape == "disk" {

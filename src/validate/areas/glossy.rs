@@ -30,7 +30,7 @@ pub fn cases() -> Vec<CaseDef> {
 
 /// Pooled z over the image's pixels (independent streams). `perturb` scales the oracle.
 pub fn glossy(ctx: &Ctx, blur: f64, theta_deg: f64, perturb: f64) -> Case {
-    let size = ctx.pick(64u32, 192);
+    let size = ctx.pick(128u32, 384);
     let spp = 16;
     let (s, c) = theta_deg.to_radians().sin_cos();
     let eye = [-5.0 * s, 5.0 * c, 0.0];

@@ -40,7 +40,7 @@ pub fn cases() -> Vec<CaseDef> {
 
 /// Pooled z over the silhouette's partly covered pixels. `perturb` scales the oracle.
 pub fn silhouette(ctx: &Ctx, perturb: f64) -> Case {
-    let spp = ctx.pick(16, 64);
+    let spp = ctx.pick(64, 256);
     let reps = ctx.pick(3u64, 12);
     let px = VIEW / SIZE as f64;
     let (ax, ay) = (40.3, 17.7); // semi-axes in pixels

@@ -149,10 +149,10 @@ fn estimate(scene: &Scene, pts: &[V3]) -> Vec<f64> {
         .collect()
 }
 
-/// Pooled z over `n²` points, one 16-sample estimate each. `perturb` scales the oracle.
+/// Pooled z over `n²` points, one estimate each. `perturb` scales the oracle.
 pub fn pooled(ctx: &Ctx, occluded: bool, perturb: f64) -> Case {
     let n = ctx.pick(32, 64);
-    let spp = 16;
+    let spp = ctx.pick(64, 256);
     let pts = points(n);
     let est = estimate(&scene(occluded, "distribution", 0, spp, ctx.seed), &pts);
     let orc: Vec<f64> = pts.iter().map(|p| oracle(*p, occluded)).collect();
