@@ -198,7 +198,7 @@ pub(crate) fn edges(path: &str, a: &V3, b: &V3) -> Result<(), SceneError> {
     // but the area |a × b| underflows to zero.
     let c = cross(a, b);
     let area2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-    if !(area2 > f64::MIN_POSITIVE) {
+    if area2.is_nan() || area2 <= f64::MIN_POSITIVE {
         return Err(err(
             format!("{path}.edge_b"),
             "the edges are too short: the parallelogram's area underflows to zero",
