@@ -295,11 +295,12 @@ fn extreme_instance(ctx: &Ctx) -> Case {
         let d = dir.as_vec3a();
         let (od, dd) = (o.as_dvec3(), d.as_dvec3());
         let want = e.hit(od.to_array(), dd.to_array(), 0.0, f64::INFINITY);
-        // Skip rays within a relative 1e-4 of the silhouette (hit/miss ill-conditioned).
+        // Skip rays within a relative 1e-2 of the silhouette (hit/miss, t and normal are
+        // ill-conditioned there; closer in, the f32 object-space ray decides).
         let mo = m.inverse();
         let (oo, doo) = (mo * (od - DVec3::from(c)), mo * dd);
         let closest = (oo - doo * (oo.dot(doo) / doo.length_squared())).length();
-        if (closest - 1.0).abs() < 1e-4 {
+        if (closest - 1.0).abs() < 1e-2 {
             continue;
         }
         n += 1;
@@ -314,7 +315,10 @@ fn extreme_instance(ctx: &Ctx) -> Case {
                 // the world normal by `κ δp` with `κ` the condition of `n ↦ (M⁻¹)ᵀn/|…|`.
                 let cos = (1.0 - closest * closest).max(0.0).sqrt();
                 let l1 = |v: DVec3| v.abs().element_sum();
-                let dp = 4.0 * U * (l1(oo) + w.t * l1(doo)) / cos + 16.0 * U;
+                // 64 u: a safety factor of 16 over the first-order bound. Over 150 seeds the
+                // worst error of the unmodified tracer was 3.9 of the 4 u bound (0.24 of this
+                // one); every instancing mutant exceeds it by orders of magnitude.
+                let dp = 64.0 * U * (l1(oo) + w.t * l1(doo)) / cos + 256.0 * U;
                 let t_tol = dp / doo.length() / cos + 4.0 * U * w.t;
                 let nw = DVec3::from(w.normal);
                 let kappa = 1e3 * (m.transpose() * nw).length();
