@@ -61,6 +61,31 @@ pub fn covered_time_interval<const N: usize>(
     covered_interval(p, c0, c1, r).map(|(a, b)| (t0 + a * (t1 - t0), t0 + b * (t1 - t0)))
 }
 
+/// Variance of the number of stratified sample times inside `[a, b] ⊂ [0, 1]`, for `m · n`
+/// times made of `n` equal strata `[k/n, (k+1)/n)` each holding `m` independent uniform points
+/// (the projection of an `n × n` jittered pattern onto one axis has `m = n`):
+///
+/// `Var N = Σ_k m · p_k (1 − p_k)`,  `p_k = n · |[a, b] ∩ [k/n, (k+1)/n)|`,
+///
+/// since the count in stratum `k` is Binomial(m, p_k) and strata are independent (stratified
+/// sampling; Mitchell 1996, "Consequences of stratified sampling in graphics", §2; FCG 4th ed.
+/// §13.4.1). Only the strata holding an end of the interval contribute. This makes the shutter
+/// coverage z-test exact for jittered times rather than conservative.
+pub fn stratified_count_variance(a: f64, b: f64, n: u32, m: u32) -> f64 {
+    assert!(
+        n > 0 && a <= b,
+        "stratified_count_variance: n > 0 and a ≤ b"
+    );
+    let w = 1.0 / n as f64;
+    (0..n)
+        .map(|k| {
+            let (lo, hi) = (k as f64 * w, (k + 1) as f64 * w);
+            let p = ((b.min(hi) - a.max(lo)).max(0.0) / w).clamp(0.0, 1.0);
+            m as f64 * p * (1.0 - p)
+        })
+        .sum()
+}
+
 /// Fraction of the shutter during which the ray `a + t b` (`t > 0`, `b` any non-zero length)
 /// hits the moving sphere. The ray hits the sphere iff the centre's distance to the ray's line
 /// is `≤ r` and the sphere is in front; the perpendicular offset
@@ -108,6 +133,41 @@ pub fn pixel_average_coverage(pixel: Rect, c0: [f64; 2], c1: [f64; 2], r: f64) -
 mod tests {
     use super::*;
     use crate::quadrature::{integrate_2d_breaks, splitmix};
+
+    #[test]
+    fn stratified_count_variance_hand_values_and_simulation() {
+        // [0.1, 0.6] over 4 strata, 1 point each: p = 0.6, 1, 0.4, 0 → 0.24 + 0 + 0.24 + 0
+        assert!((stratified_count_variance(0.1, 0.6, 4, 1) - 0.48).abs() < 1e-15);
+        // whole strata contribute nothing; one stratum alone is a binomial
+        assert_eq!(stratified_count_variance(0.25, 0.75, 4, 3), 0.0);
+        assert!((stratified_count_variance(0.0, 0.3, 1, 10) - 10.0 * 0.3 * 0.7).abs() < 1e-12);
+        // second method: simulate the stratified counts with a fixed generator
+        let (a, b, n, m) = (0.137, 0.781, 5u32, 5u32);
+        let want = stratified_count_variance(a, b, n, m);
+        let mut state = 0x5eed_u64;
+        let trials = 200_000;
+        let (mut s1, mut s2) = (0.0, 0.0);
+        for _ in 0..trials {
+            let mut count = 0.0;
+            for k in 0..n {
+                for _ in 0..m {
+                    let u = splitmix(&mut state);
+                    let t = (k as f64 + u) / n as f64;
+                    count += f64::from(u8::from(t >= a && t <= b));
+                }
+            }
+            s1 += count;
+            s2 += count * count;
+        }
+        let mean = s1 / trials as f64;
+        let var = s2 / trials as f64 - mean * mean;
+        // sd of a sample variance ≈ var·√(2/trials) ≈ 0.3 % of var; 5 % is > 15 sd
+        assert!(
+            (var / want - 1.0).abs() < 0.05,
+            "simulated {var}, formula {want}"
+        );
+        assert!((mean - (b - a) * (n * m) as f64).abs() < 0.01);
+    }
 
     #[test]
     fn hand_computed_crossing_static_and_tangent_cases() {

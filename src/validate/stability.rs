@@ -354,7 +354,7 @@ fn scales(ctx: &Ctx) -> Vec<(f64, bool)> {
 }
 
 /// Diffuse, glass and mirror spheres on a floor under an area light, at scale `s`, moved
-/// `offset · s` away from the origin when `far`.
+/// `offset · s` away from the origin when `far`; random sampler (see [`scale_pooled`]).
 pub fn scene_at(s: f64, far: bool, size: u32, spp: u32, seed: u64) -> Value {
     let off = if far { [30.0, -20.0, 10.0] } else { [0.0; 3] };
     let p = |v: [f64; 3]| {
@@ -366,7 +366,7 @@ pub fn scene_at(s: f64, far: bool, size: u32, spp: u32, seed: u64) -> Value {
     };
     let e = |v: [f64; 3]| [v[0] * s, v[1] * s, v[2] * s];
     json!({
-        "render": {"width": size, "height": size, "spp": spp, "sampler": "jittered",
+        "render": {"width": size, "height": size, "spp": spp, "sampler": "random",
                    "seed": seed, "max_depth": 4},
         "camera": {"eye": p([0.0, 1.5, 5.0]), "look_at": p([0.0, 0.5, 0.0]), "vfov": 45},
         "background": [0.2, 0.3, 0.4],
@@ -384,42 +384,43 @@ pub fn scene_at(s: f64, far: bool, size: u32, spp: u32, seed: u64) -> Value {
 }
 
 /// Scale invariance: the scene at scales 1e-3 … 1e4 (some moved far from the origin), each
-/// rendered with its own seed, against the scale-1 render: pooled `Z = Σ(a − b)/√Σ(v_a + v_b)`
-/// over all pixels (grey), Šidák over the scales. Any non-finite sample fails.
+/// rendered with its own seed, against a scale-1 render with another seed of its own: pooled
+/// `Z = Σ(a − b)/√Σ(v_a + v_b)` over all pixels (red channel), Šidák over the scales. Any
+/// non-finite sample fails.
+///
+/// For `Z` to be standard normal (and the p-values uniform, which `--calibrate` checks) the
+/// variance estimates must be unbiased and the tests independent: the random sampler with a
+/// non-square spp makes every sample set iid (a jittered set's sample variance overstates the
+/// variance of its mean), one channel avoids the covariance between channels, and a fresh
+/// scale-1 render per scale keeps the Šidák tests independent (a shared one correlates them).
 fn scale_pooled(ctx: &Ctx) -> Case {
-    let (size, spp) = ctx.pick((48, 16), (96, 64));
-    let base = render_all(&build(scene_at(1.0, false, size, spp, ctx.sub_seed(0))));
-    let mut non_finite = base.non_finite;
+    let (size, spp) = ctx.pick((48, 15), (96, 63));
+    debug_assert!(
+        !crate::sampling::is_square(spp),
+        "iid sets need a non-square spp"
+    );
+    let mut non_finite = 0;
     let list = scales(ctx);
-    let mut worst = (0.0f64, 1.0f64, 1.0, 0.0, 0.0);
+    let mut worst = (0.0f64, 1.0f64, 1.0, 0.0, 0.0, 0.0);
     for (k, &(s, far)) in list.iter().enumerate() {
-        let f = render_all(&build(scene_at(
-            s,
-            far,
-            size,
-            spp,
-            ctx.sub_seed(k as u64 + 1),
-        )));
-        non_finite += f.non_finite;
+        let k = k as u64;
+        let base = render_all(&build(scene_at(1.0, false, size, spp, ctx.sub_seed(2 * k))));
+        let f = render_all(&build(scene_at(s, far, size, spp, ctx.sub_seed(2 * k + 1))));
+        non_finite += f.non_finite + base.non_finite;
         let (mut d, mut v) = (0.0, 0.0);
         for p in 0..f.mean.len() {
-            d += crate::validate::scenes::grey(f.mean[p] - base.mean[p]);
-            v += crate::validate::scenes::grey(f.var_of_mean[p] + base.var_of_mean[p]) / 3.0;
+            d += f.mean[p].x - base.mean[p].x;
+            v += f.var_of_mean[p].x + base.var_of_mean[p].x;
         }
         let z = d / v.sqrt();
         let p = stat::normal_two_sided_p(z);
         if p < worst.1 || p.is_nan() {
-            worst = (
-                z,
-                p,
-                s,
-                d / f.mean.len() as f64,
-                v.sqrt() / f.mean.len() as f64,
-            );
+            let n = f.mean.len() as f64;
+            let m = base.mean.iter().map(|c| c.x).sum::<f64>() / n;
+            worst = (z, p, s, d / n, v.sqrt() / n, m);
         }
     }
-    let (z, p_min, s, md, se) = worst;
-    let m = base.average();
+    let (z, p_min, s, md, se, m) = worst;
     let mut c = Case::custom(test::POOLED_Z);
     c.oracle = m;
     c.estimate = m + md;
@@ -432,7 +433,7 @@ fn scale_pooled(ctx: &Ctx) -> Case {
     };
     c.alpha = ctx.alpha;
     c.pass = c.p_value >= ctx.alpha;
-    c.samples((size * size * spp) as u64 * (list.len() as u64 + 1))
+    c.samples((size * size * spp) as u64 * 2 * list.len() as u64)
         .note(format!(
             "worst at scale {s:.0e}; Šidák over {} scales; {non_finite} non-finite",
             list.len()
