@@ -8,6 +8,7 @@ use crate::math::Ray;
 use crate::render::{Film, PixelStats, Plan, render, render_pixel};
 use crate::sampling::PixelSampler;
 use crate::scene::{Scene, SceneDesc, parse_and_validate};
+use crate::validate::case::Panel;
 use glam::DVec3;
 use serde_json::Value;
 use std::path::Path;
@@ -113,4 +114,53 @@ fn area_lights(scene: &Scene) -> u32 {
 /// Mean of the three channels.
 pub fn grey(v: DVec3) -> f64 {
     (v.x + v.y + v.z) / 3.0
+}
+
+/// The partly covered pixels of `reps` independent renders of one square image.
+pub struct Replicates {
+    /// Red channel of every pixel whose oracle value is strictly inside (0, 1), all replicates.
+    pub estimate: Vec<f64>,
+    /// The oracle values of those pixels, in the same order.
+    pub oracle: Vec<f64>,
+    /// The first replicate beside the oracle image.
+    pub panel: Panel,
+}
+
+/// Render `scene(r)` for `r` in `0..reps` (each a `size × size` image, typically a sub-seed
+/// apart) and collect the pixels the oracle image `want` (row-major) has partly covered.
+pub fn replicates(
+    reps: u64,
+    size: u32,
+    want: &[f64],
+    title: String,
+    scene: impl Fn(u64) -> Value,
+) -> Replicates {
+    assert!(reps > 0 && want.len() == (size * size) as usize);
+    let (mut estimate, mut oracle, mut first) = (Vec::new(), Vec::new(), None);
+    for r in 0..reps {
+        let img: Vec<f64> = render_all(&build(scene(r)))
+            .mean
+            .iter()
+            .map(|p| p.x)
+            .collect();
+        for (k, &w) in want.iter().enumerate() {
+            if w > 1e-9 && w < 1.0 - 1e-9 {
+                estimate.push(img[k]);
+                oracle.push(w);
+            }
+        }
+        first.get_or_insert(img);
+    }
+    let panel = Panel {
+        title,
+        width: size,
+        height: size,
+        render: first.expect("reps > 0"),
+        oracle: want.to_vec(),
+    };
+    Replicates {
+        estimate,
+        oracle,
+        panel,
+    }
 }

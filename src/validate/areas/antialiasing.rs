@@ -8,8 +8,8 @@
 //! its silhouette is a disk of its radius.
 
 use crate::scene::Scene;
-use crate::validate::case::{Case, Panel, test};
-use crate::validate::scenes::{Pixels, build, light};
+use crate::validate::case::{Case, test};
+use crate::validate::scenes::{Pixels, build, light, replicates};
 use crate::validate::stat;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use rayon::prelude::*;
@@ -145,11 +145,15 @@ pub fn disk(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
         (centre_px[0] - DISK_IMAGE as f64 / 2.0) * px_world,
         (DISK_IMAGE as f64 / 2.0 - centre_px[1]) * px_world,
     ];
-    let mut est = Vec::new();
-    let mut oracle = Vec::new();
-    let mut panel = None;
-    for r in 0..reps {
-        let scene = build(json!({
+    let want: Vec<f64> = (0..DISK_IMAGE * DISK_IMAGE)
+        .map(|k| {
+            let pixel = Rect::pixel(k % DISK_IMAGE, k / DISK_IMAGE);
+            1.0 - rect_disk_area(pixel, centre_px, DISK_RADIUS_PX)
+        })
+        .collect();
+    let title = format!("disk silhouette, {sampler} {spp} spp");
+    let rep = replicates(reps, DISK_IMAGE, &want, title, |r| {
+        json!({
             "render": {"width": DISK_IMAGE, "height": DISK_IMAGE, "spp": spp, "sampler": sampler,
                        "seed": ctx.sub_seed(r), "max_depth": 1},
             "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
@@ -158,35 +162,11 @@ pub fn disk(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
             "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
             "objects": [{"type": "sphere", "center": [centre[0], centre[1], 0.0],
                          "radius": DISK_RADIUS_PX * px_world, "material": "black"}]
-        }));
-        let film = crate::validate::scenes::render_all(&scene);
-        let mut img_r = Vec::new();
-        let mut img_o = Vec::new();
-        for j in 0..DISK_IMAGE {
-            for i in 0..DISK_IMAGE {
-                let cov = rect_disk_area(Rect::pixel(i, j), centre_px, DISK_RADIUS_PX);
-                let v = film.pixel(i, j).x;
-                img_r.push(v);
-                img_o.push(1.0 - cov);
-                if cov > 1e-9 && cov < 1.0 - 1e-9 {
-                    est.push(v);
-                    oracle.push(1.0 - cov);
-                }
-            }
-        }
-        if panel.is_none() {
-            panel = Some(Panel {
-                title: format!("disk silhouette, {sampler} {spp} spp"),
-                width: DISK_IMAGE,
-                height: DISK_IMAGE,
-                render: img_r,
-                oracle: img_o,
-            });
-        }
-    }
-    let n = est.len();
-    pooled(&est, &oracle, 1.0 + perturb, ctx.alpha)
+        })
+    });
+    let n = rep.estimate.len();
+    pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
         .samples(n as u64 * spp as u64)
         .note(format!("{n} silhouette pixels × {spp} spp"))
-        .panel(panel.expect("at least one replicate"))
+        .panel(rep.panel)
 }

@@ -7,8 +7,8 @@
 use super::antialiasing::pooled;
 use crate::math::{Interval, Ray};
 use crate::sampling::SampleRng;
-use crate::validate::case::{Case, Panel};
-use crate::validate::scenes::{build, render_all};
+use crate::validate::case::Case;
+use crate::validate::scenes::{build, replicates};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use glam::Vec3A;
 use serde_json::json;
@@ -62,11 +62,9 @@ pub fn silhouette(ctx: &Ctx, perturb: f64) -> Case {
             1.0 - rect_disk_area(r, [0.0, 0.0], 1.0) * ax * ay
         })
         .collect();
-    let mut est = Vec::new();
-    let mut orc = Vec::new();
-    let mut panel = None;
-    for rep in 0..reps {
-        let scene = build(json!({
+    let title = "instanced ellipsoid silhouette".to_string();
+    let rep = replicates(reps, SIZE, &want, title, |rep| {
+        json!({
             "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
                        "seed": ctx.sub_seed(rep), "max_depth": 1},
             "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
@@ -77,29 +75,13 @@ pub fn silhouette(ctx: &Ctx, perturb: f64) -> Case {
                                 "material": "black"}},
             "objects": [{"type": "instance", "of": "unit", "transform": [
                 {"scale": [ax * px, ay * px, 0.5]}, {"translate": world}]}]
-        }));
-        let img: Vec<f64> = render_all(&scene).mean.iter().map(|p| p.x).collect();
-        for (k, &w) in want.iter().enumerate() {
-            if w > 1e-9 && w < 1.0 - 1e-9 {
-                est.push(img[k]);
-                orc.push(w);
-            }
-        }
-        if panel.is_none() {
-            panel = Some(Panel {
-                title: "instanced ellipsoid silhouette".into(),
-                width: SIZE,
-                height: SIZE,
-                render: img,
-                oracle: want.clone(),
-            });
-        }
-    }
-    let n = est.len();
-    pooled(&est, &orc, 1.0 + perturb, ctx.alpha)
+        })
+    });
+    let n = rep.estimate.len();
+    pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
         .samples(n as u64 * spp as u64)
         .note(format!("{n} silhouette pixels × {spp} spp"))
-        .panel(panel.expect("one replicate"))
+        .panel(rep.panel)
 }
 
 /// Random rays (random direction lengths) at a scaled, rotated, translated instance: the

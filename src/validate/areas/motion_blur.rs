@@ -3,8 +3,8 @@
 //! `1 −` the exact pixel-and-shutter average coverage by the moving disk
 //! (`snell_oracle::motion::pixel_average_coverage`).
 
-use crate::validate::case::{Case, Panel};
-use crate::validate::scenes::{build, render_all};
+use crate::validate::case::Case;
+use crate::validate::scenes::replicates;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use rayon::prelude::*;
 use serde_json::json;
@@ -49,11 +49,9 @@ pub fn coverage(ctx: &Ctx, perturb: f64) -> Case {
             1.0 - shutter_average(Rect::pixel(i, j), c0, c1, r)
         })
         .collect();
-    let mut est = Vec::new();
-    let mut orc = Vec::new();
-    let mut panel = None;
-    for rep in 0..reps {
-        let scene = build(json!({
+    let title = format!("moving sphere, jittered {spp} spp");
+    let rep = replicates(reps, SIZE, &want, title, |rep| {
+        json!({
             "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
                        "seed": ctx.sub_seed(rep), "max_depth": 1},
             "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
@@ -62,30 +60,13 @@ pub fn coverage(ctx: &Ctx, perturb: f64) -> Case {
             "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
             "objects": [{"type": "moving_sphere", "center0": world(c0), "center1": world(c1),
                          "radius": r * px, "material": "black"}]
-        }));
-        let film = render_all(&scene);
-        let img: Vec<f64> = film.mean.iter().map(|p| p.x).collect();
-        for (k, &w) in want.iter().enumerate() {
-            if w > 1e-9 && w < 1.0 - 1e-9 {
-                est.push(img[k]);
-                orc.push(w);
-            }
-        }
-        if panel.is_none() {
-            panel = Some(Panel {
-                title: format!("moving sphere, jittered {spp} spp"),
-                width: SIZE,
-                height: SIZE,
-                render: img,
-                oracle: want.clone(),
-            });
-        }
-    }
-    let n = est.len();
-    super::antialiasing::pooled(&est, &orc, 1.0 + perturb, ctx.alpha)
+        })
+    });
+    let n = rep.estimate.len();
+    super::antialiasing::pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
         .samples(n as u64 * spp as u64)
         .note(format!("{n} partly covered pixels × {spp} spp"))
-        .panel(panel.expect("one replicate"))
+        .panel(rep.panel)
 }
 
 /// Shutter panels for [`shutter_average`].
