@@ -20,12 +20,9 @@ Three independent implementations look at the same files:
 3. **FLIP.** On the same pairs, snell's FLIP mean is compared with `oiiotool --flipdiff`,
    `ImageBufAlgo.FLIP_diff` and the `flip-evaluator` package (NVIDIA's own Python binding):
    - LDR-FLIP (PNG pairs): all four agree to 3 significant digits;
-   - HDR-FLIP (EXR pairs, the exposure range snell chose, passed to the others):
-     OpenImageIO and flip-evaluator agree with each other to 3 digits; snell agrees to 3
-     digits with flip-evaluator run on exactly what snell feeds its binding (each tone-mapped
-     exposure rounded to 8-bit sRGB), which shows that this rounding is the only difference;
-     and snell's value is within HDR_FLIP_QUANTISATION_TOLERANCE of the float pipeline (see
-     the constant for why it is not 3 digits).
+   - HDR-FLIP (EXR pairs, the exposure range snell chose, passed to the others): all four
+     agree to 3 significant digits too. snell hands each tone-mapped exposure to FLIP as
+     linear floats, as NVIDIA's float pipeline does.
 
 Ends with `oiio_crosscheck: N passed, M failed`; exit status 1 if any check failed.
 Runs in about 10 s.
@@ -67,13 +64,6 @@ THREE_DIGITS = 1e-3
 OIIOTOOL_PRINT = 5e-4
 # idiff prints mean/RMS/max error with 6 significant digits (%g).
 IDIFF_PRINT = 1e-5
-# snell's HDR-FLIP goes through nv-flip, whose binding takes 8-bit sRGB only, so each
-# tone-mapped exposure is rounded to 8 bits (≤ 1/510 in sRGB) before FLIP. On the noise-level
-# differences of these pairs that rounding moves the FLIP mean by up to ~10 % (measured:
-# soft_shadow noisy pair 0.01681 vs 0.01543 float); the check here is that snell equals the
-# quantised pipeline to 3 digits, and the float one within this relative tolerance. The fix is
-# a float entry point in the binding (see benchmarks/RESULTS.md).
-HDR_FLIP_QUANTISATION_TOLERANCE = 0.15
 # Readback means: f64 sums of the same f32 values in a different order.
 MEAN_TOLERANCE = 1e-12
 # Scale c of the variance probe TEST = R,G,B + c·sqrt(var): one standard deviation, so the
@@ -174,19 +164,6 @@ def channels(spec: oiio.ImageSpec, pixels: np.ndarray, names) -> np.ndarray:
 def srgb_decode(c: np.ndarray) -> np.ndarray:
     """IEC 61966-2-1 decoding of encoded values in [0, 1], in f64."""
     return np.where(c <= 0.04045, c / 12.92, np.power((c + 0.055) / 1.055, 2.4))
-
-
-def srgb_encode(x: np.ndarray) -> np.ndarray:
-    """IEC 61966-2-1 encoding of linear values (clamped to [0, 1]), in f64."""
-    x = np.clip(x, 0.0, 1.0)
-    return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
-
-
-def aces(x: np.ndarray) -> np.ndarray:
-    """FLIP's ACES fit with its 0.6 pre-exposure folded in, clamped to [0, 1] (as snell)."""
-    a, b, d, e, f = 0.6 * 0.6 * 2.51, 0.6 * 0.03, 0.6 * 0.6 * 2.43, 0.6 * 0.59, 0.14
-    x = np.maximum(x, 0.0)
-    return np.clip((a * x * x + b * x) / (d * x * x + e * x + f), 0.0, 1.0)
 
 
 def aces_inverse_085() -> float:
@@ -416,34 +393,15 @@ def flip_checks(snell: Snell, exe_oiiotool: Path, ldr_pairs, hdr_pairs, tmp: Pat
         tool = oiiotool_flip(exe_oiiotool, ref, test,
                              f"hdr=1:ppd={ppd}:maxluminance={lum['maxluminance']!r}"
                              f":medianluminance={lum['medianluminance']!r}")
-        quant = quantised_hdr_flip(r, s, params)
         t.check(agree(ev, ib, THREE_DIGITS) and agree(ev, tool, THREE_DIGITS + OIIOTOOL_PRINT),
                 f"{label} HDR-FLIP float pipelines: flip-evaluator {ev:.6f}, FLIP_diff {ib:.6f},"
                 f" oiiotool {tool:.4g} (exposures {e['start']:.3f}..{e['stop']:.3f} x"
                 f"{e['count']})")
-        t.check(agree(f["mean"], quant, THREE_DIGITS),
-                f"{label} HDR-FLIP snell {f['mean']:.6f} = 8-bit pipeline {quant:.6f}")
-        t.check(agree(f["mean"], ev, HDR_FLIP_QUANTISATION_TOLERANCE),
-                f"{label} HDR-FLIP snell {f['mean']:.6f} vs float {ev:.6f}: "
-                f"{100 * (f['mean'] / ev - 1) if ev else 0.0:+.1f} % "
-                f"(tolerance {100 * HDR_FLIP_QUANTISATION_TOLERANCE:.0f} %, 8-bit binding)")
-
-
-def quantised_hdr_flip(r: np.ndarray, s: np.ndarray, params: dict) -> float:
-    """HDR-FLIP the way snell computes it: per exposure, ACES, sRGB, round to 8 bits, LDR-FLIP
-    (flip-evaluator), per-pixel maximum, mean."""
-    n = params["numExposures"]
-    c0, c1 = params["startExposure"], params["stopExposure"]
-    best = None
-    for i in range(n):
-        c = c0 + i * (c1 - c0) / (n - 1)
-        enc = [np.round(srgb_encode(aces(x.astype(np.float64) * 2.0 ** c)) * 255.0) / 255.0
-               for x in (r, s)]
-        m, _, _ = flip_evaluator.evaluate(enc[0].astype(np.float32), enc[1].astype(np.float32),
-                                          "LDR", applyMagma=False,
-                                          parameters={"ppd": params["ppd"]})
-        best = m if best is None else np.maximum(best, m)
-    return float(best.astype(np.float64).mean())
+        ok = (agree(f["mean"], ev, THREE_DIGITS) and agree(f["mean"], ib, THREE_DIGITS)
+              and agree(f["mean"], tool, THREE_DIGITS + OIIOTOOL_PRINT))
+        t.check(ok, f"{label} HDR-FLIP snell {f['mean']:.6f}: "
+                    f"{100 * (f['mean'] / ev - 1) if ev else 0.0:+.3f} % from flip-evaluator, "
+                    f"{100 * (f['mean'] / ib - 1) if ib else 0.0:+.3f} % from FLIP_diff")
 
 
 # --------------------------------------------------------------------------------------------

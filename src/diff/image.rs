@@ -21,7 +21,7 @@ pub enum SourceKind {
     Exr,
     /// 8-bit sRGB PNG: compared with LDR-FLIP on its own bytes.
     Png8,
-    /// 16-bit sRGB PNG (decoded to linear; FLIP on its 8-bit re-encoding).
+    /// 16-bit sRGB PNG (decoded to linear; FLIP on the linear floats).
     Png16,
     /// A film rendered in memory (like EXR).
     Film,

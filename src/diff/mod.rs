@@ -149,19 +149,16 @@ fn run_flip(
         FlipMode::Auto => reference.srgb8.is_some() && test.srgb8.is_some(),
     };
     let (map, exposure) = if ldr {
-        let bytes = |img: &DiffImage| {
-            img.srgb8.clone().unwrap_or_else(|| {
-                img.rgb
-                    .iter()
-                    .flatten()
-                    .map(|&c| {
-                        let c = if c.is_finite() { c as f64 } else { 0.0 };
-                        (crate::output::srgb_encode(c.clamp(0.0, 1.0)) * 255.0).round() as u8
-                    })
-                    .collect()
-            })
+        let map = match (&reference.srgb8, &test.srgb8) {
+            (Some(r), Some(t)) => flip::ldr_flip(w, h, r, t),
+            _ => flip::ldr_flip_linear(
+                w,
+                h,
+                &flip::clamped_linear(&reference.rgb),
+                &flip::clamped_linear(&test.rgb),
+            ),
         };
-        (flip::ldr_flip(w, h, &bytes(reference), &bytes(test)), None)
+        (map, None)
     } else {
         let range = match opts.exposure {
             Some((a, b)) => ExposureRange::new(a, b),
