@@ -59,6 +59,9 @@ SHIFT = 0.05
 
 # "Agree to 3 digits": relative difference at most 1e-3 (values of exactly 0 must match).
 THREE_DIGITS = 1e-3
+# snell computes the unpinned exposure range in f64, FLIP in f32: log2 of f32 luminances
+# differs by ~1e-6 stops; anything above 1e-4 stops is a different rule.
+EXPOSURE_STOPS = 1e-4
 # oiiotool prints the FLIP mean with 4 significant digits: its own rounding is up to 5e-4
 # relative on top of the 3-digit agreement.
 OIIOTOOL_PRINT = 5e-4
@@ -385,6 +388,16 @@ def flip_checks(snell: Snell, exe_oiiotool: Path, ldr_pairs, hdr_pairs, tmp: Pat
                   "numExposures": e["count"]}
         r = channels(*read(ref), "RGB").astype(np.float32)
         s = channels(*read(test), "RGB").astype(np.float32)
+        # Unpinned, snell chooses the exposure range exactly as FLIP itself does.
+        _, _, auto = flip_evaluator.evaluate(r, s, "HDR", applyMagma=False,
+                                             parameters={"ppd": ppd})
+        same = (abs(auto["startExposure"] - e["start"]) <= EXPOSURE_STOPS
+                and abs(auto["stopExposure"] - e["stop"]) <= EXPOSURE_STOPS
+                and auto["numExposures"] == e["count"])
+        t.check(not f["exposure_pinned"] and same,
+                f"{label} HDR-FLIP exposure range: snell {e['start']:.5f}..{e['stop']:.5f} x"
+                f"{e['count']}, flip-evaluator {auto['startExposure']:.5f}.."
+                f"{auto['stopExposure']:.5f} x{auto['numExposures']}")
         _, ev, _ = flip_evaluator.evaluate(r, s, "HDR", applyMagma=False, parameters=params)
         # OpenImageIO takes the range as the luminances that map to it.
         lum = {"maxluminance": x_max / 2 ** e["start"],

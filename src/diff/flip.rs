@@ -63,23 +63,32 @@ impl ExposureRange {
         }
     }
 
-    /// The range the paper computes from the reference's luminance. Zero-luminance pixels are
-    /// left out of the median (a mostly black image would give `c_stop = ∞`); an all-black
-    /// reference gets the range [0, 0].
+    /// The range the paper computes from the reference's luminance, exactly as NVIDIA's
+    /// current FLIP (`FLIP.h`, run by flip-evaluator 1.7) does it, so an unpinned snell range
+    /// is flip-evaluator's: `Y = 0.2126 R + 0.7152 G + 0.0722 B`, `Y_max` the largest and
+    /// `Y_median` the sorted value at index `⌊n/2⌋` (the older C++ vendored with nv-flip-sys
+    /// averaged the two middle values). Where FLIP would divide by a zero median (a mostly
+    /// black image: `c_stop = ∞`), the median of the non-zero luminances is used instead; an
+    /// all-black reference gets the range [0, 0]. Non-finite pixels are left out.
     pub fn from_reference(rgb: &[[f32; 3]]) -> ExposureRange {
         let mut y: Vec<f64> = rgb
             .iter()
-            .map(luminance)
-            .filter(|&y| y > 0.0 && y.is_finite())
+            .map(flip_luminance)
+            .filter(|y| y.is_finite())
             .collect();
-        if y.is_empty() {
+        y.sort_by(f64::total_cmp);
+        let max = y.last().copied().unwrap_or(0.0);
+        if max <= 0.0 {
             return ExposureRange::new(0.0, 0.0);
         }
-        y.sort_by(f64::total_cmp);
-        let median = y[y.len() / 2];
-        let max = y[y.len() - 1];
+        let median = |v: &[f64]| v[v.len() / 2];
+        let mut med = median(&y);
+        if med <= 0.0 {
+            let first = y.partition_point(|&v| v <= 0.0);
+            med = median(&y[first..]);
+        }
         let x_max = tone_map_inverse_085();
-        ExposureRange::new((x_max / max).log2(), (x_max / median).log2())
+        ExposureRange::new((x_max / max).log2(), (x_max / med).log2())
     }
 
     pub fn exposures(&self) -> Vec<f64> {
@@ -88,6 +97,12 @@ impl ExposureRange {
             .map(|i| self.start + i as f64 * step)
             .collect()
     }
+}
+
+/// The luminance FLIP's exposure range is computed from (FLIP's `linearRGB2Luminance`, the
+/// Rec. 709 weights rounded to 4 digits).
+fn flip_luminance(p: &[f32; 3]) -> f64 {
+    0.2126 * p[0] as f64 + 0.7152 * p[1] as f64 + 0.0722 * p[2] as f64
 }
 
 /// Luminance Y of linear sRGB (FLIP's linear RGB → XYZ matrix, D65).
@@ -297,11 +312,22 @@ mod tests {
     fn exposure_range_follows_the_paper() {
         let x_max = tone_map_inverse_085();
         assert!((tone_map(x_max) - 0.85).abs() < 1e-12);
-        // Y_max = 4, Y_median = 0.25 → stop − start = log2(16) = 4 exposures.
-        let px: Vec<[f32; 3]> = [0.1f32, 0.25, 4.0].iter().map(|&v| [v; 3]).collect();
+        // Y_max = 4, Y_median = sorted[⌊4/2⌋] = 0.25 → stop − start = log2(16) = 4 exposures.
+        let px: Vec<[f32; 3]> = [0.3f32, 0.1, 4.0, 0.25].iter().map(|&v| [v; 3]).collect();
         let r = ExposureRange::from_reference(&px);
         assert!((r.stop - r.start - 4.0).abs() < 1e-6, "{r:?}");
         assert_eq!(r.count, 4);
+        // an odd count takes the middle value: sorted (0.1, 0.3, 4) → 0.3
+        let odd = ExposureRange::from_reference(&px[..3]);
+        assert!((odd.stop - (x_max / 0.3).log2()).abs() < 1e-6, "{odd:?}");
+        // mostly black: the median of the lit pixels, never an infinite range
+        let dark: Vec<[f32; 3]> = [0.0f32, 0.0, 0.0, 0.5, 2.0]
+            .iter()
+            .map(|&v| [v; 3])
+            .collect();
+        let d = ExposureRange::from_reference(&dark);
+        assert!((d.stop - (x_max / 2.0).log2()).abs() < 1e-6, "{d:?}");
+        assert_eq!(ExposureRange::from_reference(&[[0.0; 3]; 4]).count, 2);
         assert_eq!(ExposureRange::new(1.0, 1.2).count, 2);
     }
 
