@@ -71,6 +71,111 @@ mod tests {
         assert!(refract(above, n, 1.5).is_none());
     }
 
+    use snell_oracle::fresnel as oracle;
+    use snell_oracle::quadrature::V3;
+
+    /// Unit directions and normals that are not axis-aligned (so no component is 0 or 1).
+    fn skew(k: u32) -> (Vec3A, Vec3A) {
+        let a = 0.37 + 0.61 * k as f32;
+        let n = vec3a(a.cos() * 0.6, 0.64, a.sin() * 0.48).normalize();
+        let t = n.any_orthonormal_vector();
+        (n, t)
+    }
+
+    #[test]
+    fn exact_fresnel_matches_the_oracle_entering_and_leaving() {
+        for &ior in &oracle::TABLE_IORS {
+            for entering in [true, false] {
+                let (n_i, n_t) = if entering { (1.0, ior) } else { (ior, 1.0) };
+                for deg in 0..90 {
+                    let ci = (deg as f64 + 0.3).to_radians().cos();
+                    let Some(ct) = oracle::cos_transmitted(ci, ior, entering) else {
+                        continue;
+                    };
+                    let want = oracle::fresnel_dielectric(ci, ior, entering);
+                    let got = fresnel_exact(ci as f32, ct as f32, n_i as f32, n_t as f32);
+                    assert!(
+                        (got as f64 - want).abs() < 2e-6,
+                        "n {ior} entering {entering} θ {deg}: {got} vs {want}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn schlick_matches_the_oracle_over_the_whole_cosine_range() {
+        for &ior in &oracle::TABLE_IORS {
+            for k in 0..=100 {
+                let c = k as f64 / 100.0;
+                let got = schlick(c as f32, ior as f32) as f64;
+                let want = oracle::schlick(c, ior);
+                assert!(
+                    (got - want).abs() < 1e-6,
+                    "n {ior} cos {c}: {got} vs {want}"
+                );
+            }
+            // cosines just outside [0, 1] (rounding) are clamped, never extrapolated
+            assert_eq!(schlick(-1e-6, ior as f32), schlick(0.0, ior as f32));
+            assert_eq!(schlick(1.0 + 1e-6, ior as f32), schlick(1.0, ior as f32));
+        }
+    }
+
+    #[test]
+    fn refraction_matches_the_oracle_in_skew_frames_and_agrees_on_tir() {
+        for k in 0..40 {
+            let (n, t) = skew(k);
+            for &(n_i, n_t) in &[(1.0f32, 1.5f32), (1.5, 1.0), (1.33, 2.42), (2.42, 1.0)] {
+                for deg in (1..90).step_by(4) {
+                    let th = (deg as f32 + 0.017 * k as f32).to_radians();
+                    let d = (t * th.sin() - n * th.cos()).normalize();
+                    let v3 = |v: Vec3A| V3::new(v.x as f64, v.y as f64, v.z as f64);
+                    let want = oracle::refract(v3(d), v3(n), n_i as f64, n_t as f64);
+                    // skip the few directions within rounding of the critical angle
+                    let c = d.dot(n) as f64;
+                    let eta = n_i as f64 / n_t as f64;
+                    if (1.0 - eta * eta * (1.0 - c * c)).abs() < 1e-4 {
+                        continue;
+                    }
+                    match (refract(d, n, n_i / n_t), want) {
+                        (Some(g), Some(w)) => {
+                            let e = (v3(g) - w).length();
+                            assert!(e < 2e-6, "k {k} {n_i}→{n_t} θ {deg}: error {e}");
+                        }
+                        (None, None) => {}
+                        (g, w) => panic!("k {k} {n_i}→{n_t} θ {deg}: TIR disagrees {g:?} {w:?}"),
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn matched_index_passes_every_ray_unchanged_even_exactly_grazing() {
+        let n = vec3a(0.0, 1.0, 0.0);
+        // radicand exactly 0 at d ⟂ n: the critical case is refraction, not TIR
+        for d in [
+            vec3a(1.0, 0.0, 0.0),
+            vec3a(0.6, -0.8, 0.0),
+            vec3a(0.0, -1.0, 0.0),
+        ] {
+            assert_eq!(refract(d, n, 1.0), Some(d));
+        }
+    }
+
+    #[test]
+    fn reflection_in_skew_frames_mirrors_the_normal_component_only() {
+        for k in 0..40 {
+            let (n, t) = skew(k);
+            let d = (t * 0.8 - n * 0.6) * (0.5 + k as f32 * 0.1);
+            let r = reflect(d, n);
+            assert!((r.dot(n) + d.dot(n)).abs() < 1e-6 * d.length());
+            let (tr, td) = (r - n * r.dot(n), d - n * d.dot(n));
+            assert!((tr - td).length() < 1e-6 * d.length());
+            assert!((r.length() - d.length()).abs() < 1e-6 * d.length());
+        }
+    }
+
     #[test]
     fn reflection_preserves_length_and_flips_normal_component() {
         let r = reflect(vec3a(1.0, -2.0, 0.5), vec3a(0.0, 1.0, 0.0));
