@@ -313,13 +313,13 @@ mod tests {
         let x_max = tone_map_inverse_085();
         assert!((tone_map(x_max) - 0.85).abs() < 1e-12);
         // Y_max = 4, Y_median = sorted[⌊4/2⌋] = 0.25 → stop − start = log2(16) = 4 exposures.
-        let px: Vec<[f32; 3]> = [0.3f32, 0.1, 4.0, 0.25].iter().map(|&v| [v; 3]).collect();
+        let px: Vec<[f32; 3]> = [0.25f32, 0.1, 4.0, 0.2].iter().map(|&v| [v; 3]).collect();
         let r = ExposureRange::from_reference(&px);
         assert!((r.stop - r.start - 4.0).abs() < 1e-6, "{r:?}");
         assert_eq!(r.count, 4);
-        // an odd count takes the middle value: sorted (0.1, 0.3, 4) → 0.3
+        // an odd count takes the middle value: sorted (0.1, 0.25, 4) → 0.25
         let odd = ExposureRange::from_reference(&px[..3]);
-        assert!((odd.stop - (x_max / 0.3).log2()).abs() < 1e-6, "{odd:?}");
+        assert!((odd.stop - (x_max / 0.25).log2()).abs() < 1e-6, "{odd:?}");
         // mostly black: the median of the lit pixels, never an infinite range
         let dark: Vec<[f32; 3]> = [0.0f32, 0.0, 0.0, 0.5, 2.0]
             .iter()
