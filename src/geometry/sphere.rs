@@ -148,6 +148,51 @@ mod tests {
     }
 
     #[test]
+    fn bounds_are_the_tight_box_rounded_outward() {
+        let s = Sphere::new(DVec3::new(1.0, -2.0, 3.25), 0.3);
+        let b = s.bounds();
+        let (lo, hi) = (DVec3::new(0.7, -2.3, 2.95), DVec3::new(1.3, -1.7, 3.55));
+        for k in 0..3 {
+            let (l, h) = (b.min[k] as f64, b.max[k] as f64);
+            assert!(l <= lo[k] && lo[k] - l < 1e-6, "axis {k}: {l} vs {}", lo[k]);
+            assert!(h >= hi[k] && h - hi[k] < 1e-6, "axis {k}: {h} vs {}", hi[k]);
+        }
+    }
+
+    #[test]
+    fn roots_are_ordered_and_on_the_sphere_from_anywhere_with_any_direction_length() {
+        let s = Sphere::new(DVec3::new(0.5, -0.25, 1.0), 2.0);
+        // origins ahead of, inside and behind the sphere; directions towards and away from
+        // it, of lengths 0.25 … 3 (t scales as 1/|d|)
+        for (o, d) in [
+            (vec3a(0.5, -0.25, 9.0), vec3a(0.0, 0.1, -3.0)),
+            (vec3a(0.5, -0.25, 9.0), vec3a(0.0, -0.1, 3.0)),
+            (vec3a(1.0, 0.0, 1.5), vec3a(0.25, 0.0, 0.0)),
+            (vec3a(1.0, 0.0, 1.5), vec3a(-0.25, 0.1, 0.0)),
+            (vec3a(-6.0, 1.0, 0.0), vec3a(-0.5, 0.0, -0.1)),
+        ] {
+            let r = Ray::new(o, d);
+            let (t0, t1) = s.roots(&r).expect("every line here crosses the sphere");
+            assert!(t0 <= t1, "{o:?} {d:?}: {t0} > {t1}");
+            for t in [t0, t1] {
+                let p = o.as_dvec3() + t * d.as_dvec3();
+                let miss = ((p - s.center).length() - s.radius).abs();
+                assert!(miss < 1e-12, "{o:?} {d:?} t {t}: off by {miss}");
+            }
+        }
+    }
+
+    #[test]
+    fn exactly_tangent_line_has_a_double_root_and_a_miss_has_none() {
+        let tangent = Ray::new(vec3a(1.0, 0.0, -5.0), vec3a(0.0, 0.0, 2.0));
+        assert_eq!(unit().roots(&tangent), Some((2.5, 2.5)));
+        let miss = Ray::new(vec3a(1.5, 0.0, -5.0), vec3a(0.0, 0.0, 2.0));
+        assert_eq!(unit().roots(&miss), None);
+        let still = Ray::new(vec3a(0.0, 0.0, 0.0), vec3a(0.0, 0.0, 0.0));
+        assert_eq!(unit().roots(&still), None);
+    }
+
+    #[test]
     fn surface_point_lies_on_the_sphere_within_its_error_bound() {
         let s = Sphere::new(DVec3::new(100.0, -3.0, 7.0), 2.5);
         let r = Ray::new(vec3a(90.0, -2.0, 6.0), vec3a(1.0, -0.05, 0.08));
