@@ -1,15 +1,19 @@
-//! Acceleration: an obvhs compressed wide BVH (CWBVH, Ylitie et al. 2017) over every bounded
-//! primitive, with unbounded ones (planes, unbounded CSG) kept aside and tested linearly.
+//! Acceleration: a BVH built by obvhs (a compressed wide BVH, CWBVH, Ylitie et al. 2017) over
+//! every bounded primitive, flattened into 8-wide nodes that snell traverses itself (`wide`,
+//! `traverse`), with unbounded ones (planes, unbounded CSG) kept aside and tested linearly.
 //! Nearest-hit and any-hit traversal; a small `Copy` hit record, and the full surface point only
 //! for the nearest hit. Instances hold a shared definition (its own `Accel`, behind an `Arc`),
 //! so the top level is a BVH over instance bounds and memory grows with definitions, not
 //! instances.
 
+mod crossings;
 mod csg;
 mod hit;
 mod instance;
 pub mod intervals;
 mod prim;
+mod traverse;
+mod wide;
 
 pub use csg::{CSG_TOLERANCE, Csg, CsgNode};
 pub use hit::{Hit, MAX_LEVELS};
@@ -18,10 +22,12 @@ pub use prim::{Prim, Shape};
 
 use crate::geometry::{Aabb, SurfacePoint, TriangleHit, WatertightRay};
 use crate::math::{Interval, Ray};
-use glam::Vec3A;
 use obvhs::BvhBuildParams;
-use obvhs::cwbvh::{CwBvh, builder::build_cwbvh};
-use std::time::Duration;
+use obvhs::bvh2::{Bvh2, leaf_collapser, reinsertion::ReinsertionOptimizer};
+use obvhs::ploc::PlocBuilder;
+use std::ops::Range;
+use traverse::{TraversalRay, traverse};
+use wide::{Child, WideBvh};
 
 /// The best hit so far during traversal: primitive index, and either a small leaf hit or a
 /// nested hit with its path.
@@ -34,7 +40,7 @@ struct Best {
 /// A set of primitives with a BVH over the bounded ones.
 #[derive(Debug)]
 pub struct Accel {
-    bvh: Option<CwBvh>,
+    bvh: Option<WideBvh>,
     /// Bounded primitives first, in BVH leaf order, then the unbounded ones.
     prims: Vec<Prim>,
     bounded: usize,
@@ -76,17 +82,16 @@ impl Accel {
         let bvh = if bounded.is_empty() {
             None
         } else {
-            let bvh = build_cwbvh(
-                &aabbs,
-                BvhBuildParams::fast_build(),
-                &mut Duration::default(),
-            );
+            let bvh = build_bvh2(&aabbs);
             bounded = bvh
                 .primitive_indices
                 .iter()
                 .map(|&i| bounded[i as usize])
                 .collect();
-            Some(bvh)
+            Some(WideBvh::new(&bvh, |k| match bounded[k].shape {
+                Shape::Triangle(t) => Some(t),
+                _ => None,
+            }))
         };
         let n_bounded = bounded.len();
         bounded.extend(unbounded);
@@ -191,14 +196,26 @@ impl Accel {
             t_max = t_max.min(t);
         }
         if let Some(bvh) = &self.bvh {
-            let oray = bvh_ray(ray, range.min, t_max);
-            let mut rh = obvhs::ray::RayHit::none();
-            bvh.ray_traverse(oray, &mut rh, |r, id| {
-                // The nearest hit so far, unscaled (r.tmax / T_SCALE is exact; the min guards
-                // against a t so large that its scaled value overflowed).
-                let so_far = best.nested.map_or(best.leaf.t, |h| h.t);
-                let t_max = (r.tmax / T_SCALE).min(so_far);
-                self.test_prim(id, ray, &wr, Interval::new(range.min, t_max), &mut best) * T_SCALE
+            let tr = TraversalRay::new(ray);
+            traverse(bvh, &tr, range.min, t_max, |leaf, _| {
+                let mut so_far = best.nested.map_or(best.leaf.t, |h| h.t);
+                if let Child::Packet(p) = leaf {
+                    // Triangles only: the packet's own copy, no `Prim` touched.
+                    let p = &bvh.packets[p as usize];
+                    if let Some((lane, h)) = p.nearest(&wr, range.min, so_far) {
+                        best.k = (p.first + lane) as usize;
+                        best.leaf = h;
+                        best.nested = None;
+                        so_far = h.t;
+                    }
+                    return so_far;
+                }
+                for k in leaf_range(bvh, leaf) {
+                    let t =
+                        self.test_prim(k, ray, &wr, Interval::new(range.min, so_far), &mut best);
+                    so_far = so_far.min(t);
+                }
+                so_far
             });
         }
         if best.k == usize::MAX {
@@ -229,82 +246,20 @@ impl Accel {
         match &self.bvh {
             None => false,
             Some(bvh) => {
-                let oray = bvh_ray(ray, range.min, range.max);
-                // Any hit ends the traversal: report it as −∞, below every (scaled) tmax.
-                !bvh.ray_traverse_miss(oray, |_, id| {
-                    if self.any_t(id, ray, &wr, range).is_finite() {
-                        f32::NEG_INFINITY
-                    } else {
-                        f32::INFINITY
-                    }
-                })
+                let tr = TraversalRay::new(ray);
+                let mut hit = false;
+                // Any hit ends the traversal: report it as −∞, below every tmin.
+                traverse(bvh, &tr, range.min, range.max, |leaf, t_max| {
+                    hit = match leaf {
+                        Child::Packet(p) => bvh.packets[p as usize].any(&wr, range.min, range.max),
+                        _ => leaf_range(bvh, leaf)
+                            .any(|k| self.any_t(k, ray, &wr, range).is_finite()),
+                    };
+                    if hit { f32::NEG_INFINITY } else { t_max }
+                });
+                hit
             }
         }
-    }
-
-    /// Every boundary crossing `(t, entering, hit)` of this accelerator's solids along the whole
-    /// line through the ray (negative t included), for CSG. Triangles count as entering when
-    /// the ray meets their front (outward, counter-clockwise) side.
-    pub fn crossings(&self, ray: &Ray, out: &mut Vec<(f32, bool, Hit)>) {
-        for k in 0..self.prims.len() {
-            let mut local = Vec::new();
-            match self.prims[k].shape {
-                Shape::Instance(i) => {
-                    let inst = &self.instances[i as usize];
-                    inst.def.crossings(&inst.ray_to_object(ray), &mut local);
-                }
-                Shape::Csg(i) => self.csgs[i as usize].crossings(ray, &mut local),
-                Shape::Triangle(_) => continue,
-                s => s.leaf_crossings(ray, &mut local),
-            }
-            out.extend(
-                local
-                    .into_iter()
-                    .map(|(t, e, h)| (t, e, h.prepend(k as u32))),
-            );
-        }
-        self.triangle_crossings(ray, out);
-    }
-
-    /// Triangle crossings along the whole line: the origin is moved back before the bounds
-    /// (the watertight test only reports t > 0), and t is shifted back afterwards.
-    fn triangle_crossings(&self, ray: &Ray, out: &mut Vec<(f32, bool, Hit)>) {
-        let Some(bvh) = &self.bvh else { return };
-        if !self.prims[..self.bounded]
-            .iter()
-            .any(|p| matches!(p.shape, Shape::Triangle(_)))
-        {
-            return;
-        }
-        let b = self.bounds;
-        let d = ray.dir.as_dvec3();
-        let o = ray.origin.as_dvec3();
-        let mut t_lo = f64::INFINITY;
-        for c in [b.min.as_dvec3(), b.max.as_dvec3()] {
-            for axis in 0..3 {
-                if d[axis] != 0.0 {
-                    t_lo = t_lo.min((c[axis] - o[axis]) / d[axis]);
-                }
-            }
-        }
-        let extent = (b.max - b.min).length() as f64 / d.length().max(f64::MIN_POSITIVE);
-        let shift = if t_lo.is_finite() {
-            t_lo.min(0.0) - extent - 1.0
-        } else {
-            0.0
-        };
-        let shifted = Ray::new((o + shift * d).as_vec3a(), ray.dir).with_time(ray.time);
-        let wr = WatertightRay::new(&shifted);
-        let oray = bvh_ray(&shifted, 0.0, f32::INFINITY);
-        bvh.ray_traverse_anyhit(oray, |_, id| {
-            if let Shape::Triangle(tri) = self.prims[id].shape
-                && let Some(h) = tri.intersect(&wr, f32::INFINITY)
-            {
-                let t = (h.t as f64 + shift) as f32;
-                let entering = tri.cross().dot(ray.dir) < 0.0;
-                out.push((t, entering, Hit::leaf(t, h.b1, h.b2).prepend(id as u32)));
-            }
-        });
     }
 
     /// The surface point and material of a hit found by [`Accel::intersect`] for this ray.
@@ -340,46 +295,38 @@ impl Accel {
     }
 }
 
-/// Scale of the t that obvhs's traversal sees. Its CWBVH node test clamps every box's entry to
-/// `t ≥ 1e-4` (`obvhs::cwbvh::node::EPSILON`, in units of the direction's length) whatever the
-/// ray's `tmin`, so boxes a ray leaves before `t = 1e-4` were culled with the hits in them: rays
-/// escaped from inside small meshes, or long direction vectors missed nearby surfaces. The
-/// traversal ray's inverse direction and `tmax` are scaled by this power of two (exactly), so
-/// the clamp falls to `1e-4 / 2³² ≈ 2.3e-14`; hits are unscaled before they are compared.
-const T_SCALE: f32 = 4_294_967_296.0;
+/// SAH cost of a traversal step, in units of a primitive test, for obvhs's leaf collapse: a
+/// leaf of up to [`wide::MAX_LEAF`] triangles is one 4-wide packet test, nearly the price of one.
+const COLLAPSE_TRAVERSAL_COST: f32 = 3.0;
 
-/// The ray obvhs traverses, with its t scaled by [`T_SCALE`].
-///
-/// obvhs's own `Ray::new` replaces direction components with `|c| ≤ f32::EPSILON` by
-/// `±f32::EPSILON` (absolute, not relative to `|d|`): for a short direction vector that is a real
-/// slope, and rays far from a primitive drifted out of boxes they never leave (a unit sphere 1e4
-/// away along a direction of length 0.01 was missed). Here a component below `2⁻⁴⁰ max|dᵢ|` gets
-/// the inverse `±2⁴⁰ / max|dᵢ|`: a drift far below the boxes' padding, and still finite. Its sign
-/// follows obvhs's slab choice (`c < 0`), so `−0` counts as positive.
-#[inline]
-fn bvh_ray(ray: &Ray, tmin: f32, tmax: f32) -> obvhs::ray::Ray {
-    let floor = (ray.dir.abs().max_element() * TINY_SLOPE).max(f32::MIN_POSITIVE);
-    let inv = |c: f32| {
-        let i = if c.abs() > floor {
-            1.0 / c
-        } else if c < 0.0 {
-            -1.0 / floor
-        } else {
-            1.0 / floor
-        };
-        (i * T_SCALE).clamp(-f32::MAX, f32::MAX)
-    };
-    obvhs::ray::Ray {
-        origin: ray.origin,
-        direction: ray.dir,
-        inv_direction: Vec3A::new(inv(ray.dir.x), inv(ray.dir.y), inv(ray.dir.z)),
-        tmin: tmin * T_SCALE,
-        tmax: tmax * T_SCALE,
-    }
+/// obvhs's BVH2 over `aabbs`, as its `fast_build` CWBVH builder makes it (PLOC, then
+/// reinsertion), with leaves collapsed to at most [`wide::MAX_LEAF`] primitives by the SAH.
+fn build_bvh2(aabbs: &[Aabb]) -> Bvh2 {
+    let p = BvhBuildParams::fast_build();
+    let mut bvh2 = PlocBuilder::with_capacity(aabbs.len()).build(
+        p.ploc_search_distance,
+        aabbs,
+        (0..aabbs.len() as u32).collect(),
+        p.sort_precision,
+        p.search_depth_threshold,
+    );
+    ReinsertionOptimizer::default().run(&mut bvh2, p.reinsertion_batch_ratio, None);
+    leaf_collapser::collapse(&mut bvh2, wide::MAX_LEAF, COLLAPSE_TRAVERSAL_COST);
+    bvh2
 }
 
-/// Relative size below which a direction component is treated as zero by the traversal.
-const TINY_SLOPE: f32 = 1.0 / 1_099_511_627_776.0;
+/// Every primitive of a leaf.
+#[inline(always)]
+fn leaf_range(bvh: &WideBvh, leaf: Child) -> Range<usize> {
+    match leaf {
+        Child::Leaf { first, count } => first as usize..(first + count) as usize,
+        Child::Packet(p) => {
+            let p = &bvh.packets[p as usize];
+            p.first as usize..(p.first + p.lanes.count_ones()) as usize
+        }
+        Child::Node(_) => unreachable!("not a leaf"),
+    }
+}
 
 /// Grow a box by a few ulps of its coordinates so that f32 slab tests, which round, never cull
 /// a primitive lying exactly on the box's face (axis-aligned triangles of a mesh cube).

@@ -8,6 +8,7 @@ mod parallelogram;
 mod plane;
 mod sphere;
 mod triangle;
+mod triangle_packet;
 
 pub use aabox::{AaBox, BoxCrossing};
 pub use moving_sphere::MovingSphere;
@@ -16,6 +17,7 @@ pub use parallelogram::Parallelogram;
 pub use plane::Plane;
 pub use sphere::Sphere;
 pub use triangle::{Triangle, TriangleHit, WatertightRay};
+pub use triangle_packet::{LANES, TrianglePacket};
 
 use crate::math::gamma;
 use glam::{DVec3, Vec3A};

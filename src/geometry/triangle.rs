@@ -16,11 +16,11 @@ pub struct WatertightRay {
     pub origin: Vec3A,
     /// The direction, for the f64 re-check of a t that f32 cannot prove positive.
     dir: Vec3A,
-    kx: usize,
-    ky: usize,
-    kz: usize,
-    sx: f32,
-    sy: f32,
+    pub(super) kx: usize,
+    pub(super) ky: usize,
+    pub(super) kz: usize,
+    pub(super) sx: f32,
+    pub(super) sy: f32,
     sz: f32,
 }
 
