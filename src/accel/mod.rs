@@ -8,10 +8,13 @@
 
 mod crossings;
 mod csg;
+#[cfg(target_arch = "x86_64")]
+mod dispatch;
 mod hit;
 mod instance;
 pub mod intervals;
 mod prim;
+mod query;
 mod traverse;
 mod wide;
 
@@ -31,7 +34,7 @@ use wide::{Child, WideBvh};
 
 /// The best hit so far during traversal: primitive index, and either a small leaf hit or a
 /// nested hit with its path.
-struct Best {
+pub(crate) struct Best {
     k: usize,
     leaf: TriangleHit,
     nested: Option<Hit>,
@@ -148,7 +151,7 @@ impl Accel {
 
     /// Test primitive `k`; on a hit record it in `best` and return its t (else ∞). Leaf hits
     /// stay small (`TriangleHit`); only nested ones carry a path.
-    #[inline]
+    #[inline(always)]
     fn test_prim(
         &self,
         k: usize,
@@ -180,6 +183,17 @@ impl Accel {
 
     /// Nearest hit with t strictly inside `range`.
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<Hit> {
+        #[cfg(target_arch = "x86_64")]
+        if dispatch::fma() {
+            // SAFETY: the CPU has AVX2 and FMA.
+            return unsafe { self.intersect_fma(ray, range) };
+        }
+        self.intersect_impl(ray, range)
+    }
+
+    /// [`Accel::intersect`], inlined into each instruction-set variant (`dispatch`).
+    #[inline(always)]
+    fn intersect_impl(&self, ray: &Ray, range: Interval) -> Option<Hit> {
         let wr = WatertightRay::new(ray);
         let mut best = Best {
             k: usize::MAX,
@@ -197,26 +211,15 @@ impl Accel {
         }
         if let Some(bvh) = &self.bvh {
             let tr = TraversalRay::new(ray);
-            traverse(bvh, &tr, range.min, t_max, |leaf, _| {
-                let mut so_far = best.nested.map_or(best.leaf.t, |h| h.t);
-                if let Child::Packet(p) = leaf {
-                    // Triangles only: the packet's own copy, no `Prim` touched.
-                    let p = &bvh.packets[p as usize];
-                    if let Some((lane, h)) = p.nearest(&wr, range.min, so_far) {
-                        best.k = (p.first + lane) as usize;
-                        best.leaf = h;
-                        best.nested = None;
-                        so_far = h.t;
-                    }
-                    return so_far;
-                }
-                for k in leaf_range(bvh, leaf) {
-                    let t =
-                        self.test_prim(k, ray, &wr, Interval::new(range.min, so_far), &mut best);
-                    so_far = so_far.min(t);
-                }
-                so_far
-            });
+            let mut v = query::Nearest {
+                accel: self,
+                bvh,
+                ray,
+                wr: &wr,
+                range,
+                best: &mut best,
+            };
+            traverse(bvh, &tr, range.min, t_max, &mut v);
         }
         if best.k == usize::MAX {
             return None;
@@ -228,7 +231,7 @@ impl Accel {
     }
 
     /// t of any hit of primitive `k` inside `range` (∞ if none), for any-hit queries.
-    #[inline]
+    #[inline(always)]
     fn any_t(&self, k: usize, ray: &Ray, wr: &WatertightRay, range: Interval) -> f32 {
         match &self.prims[k].shape {
             Shape::Instance(_) | Shape::Csg(_) => self.hit_nested(k, ray, range).map(|h| h.t),
@@ -239,6 +242,17 @@ impl Accel {
 
     /// Whether anything blocks the ray within `range` (any-hit: stops at the first).
     pub fn occluded(&self, ray: &Ray, range: Interval) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if dispatch::fma() {
+            // SAFETY: the CPU has AVX2 and FMA.
+            return unsafe { self.occluded_fma(ray, range) };
+        }
+        self.occluded_impl(ray, range)
+    }
+
+    /// [`Accel::occluded`], inlined into each instruction-set variant (`dispatch`).
+    #[inline(always)]
+    fn occluded_impl(&self, ray: &Ray, range: Interval) -> bool {
         let wr = WatertightRay::new(ray);
         if (self.bounded..self.prims.len()).any(|k| self.any_t(k, ray, &wr, range).is_finite()) {
             return true;
@@ -247,17 +261,16 @@ impl Accel {
             None => false,
             Some(bvh) => {
                 let tr = TraversalRay::new(ray);
-                let mut hit = false;
-                // Any hit ends the traversal: report it as −∞, below every tmin.
-                traverse(bvh, &tr, range.min, range.max, |leaf, t_max| {
-                    hit = match leaf {
-                        Child::Packet(p) => bvh.packets[p as usize].any(&wr, range.min, range.max),
-                        _ => leaf_range(bvh, leaf)
-                            .any(|k| self.any_t(k, ray, &wr, range).is_finite()),
-                    };
-                    if hit { f32::NEG_INFINITY } else { t_max }
-                });
-                hit
+                let mut v = query::Any {
+                    accel: self,
+                    bvh,
+                    ray,
+                    wr: &wr,
+                    range,
+                    hit: false,
+                };
+                traverse(bvh, &tr, range.min, range.max, &mut v);
+                v.hit
             }
         }
     }

@@ -184,17 +184,22 @@ impl Stack {
     }
 }
 
-/// Visit the leaves the ray may meet within `[tmin, tmax]`, nearest box first. `leaf` gets a
-/// leaf and the current `tmax`, and returns the new `tmax` (smaller after a hit; below `tmin`,
-/// e.g. −∞, to stop).
+/// What to do at a leaf: given the leaf and the current `tmax`, return the new `tmax` (smaller
+/// after a hit; below `tmin`, e.g. −∞, to stop).
+pub trait Visit {
+    fn leaf(&mut self, leaf: Child, t_max: f32) -> f32;
+}
+
+impl<F: FnMut(Child, f32) -> f32> Visit for F {
+    #[inline(always)]
+    fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
+        self(leaf, t_max)
+    }
+}
+
+/// Visit the leaves the ray may meet within `[tmin, tmax]`, nearest box first.
 #[inline(always)]
-pub fn traverse(
-    bvh: &WideBvh,
-    r: &TraversalRay,
-    tmin: f32,
-    mut tmax: f32,
-    mut leaf: impl FnMut(Child, f32) -> f32,
-) {
+pub fn traverse(bvh: &WideBvh, r: &TraversalRay, tmin: f32, mut tmax: f32, visit: &mut impl Visit) {
     let mut stack = Stack {
         inline: [const { MaybeUninit::uninit() }; INLINE],
         len: 0,
@@ -240,7 +245,7 @@ pub fn traverse(
                 }
             }
             l => {
-                tmax = leaf(l, tmax);
+                tmax = visit.leaf(l, tmax);
                 if tmax < tmin {
                     return;
                 }

@@ -65,7 +65,7 @@ pub struct TriangleHit {
     pub b2: f32,
 }
 
-#[inline]
+#[inline(always)]
 fn diff_of_products(a: f32, b: f32, c: f32, d: f32) -> f32 {
     // a·b − c·d with one rounding of the products' error (Kahan's algorithm).
     let cd = c * d;
@@ -84,8 +84,9 @@ impl Triangle {
         (self.v[1] - self.v[0]).cross(self.v[2] - self.v[0])
     }
 
-    /// Hit with `0 < t < t_max`, or `None`.
-    #[inline]
+    /// Hit with `0 < t < t_max`, or `None`. Always inlined, so that in the accelerator's
+    /// FMA variant (`accel::dispatch`) `mul_add` is one instruction instead of a `fmaf` call.
+    #[inline(always)]
     pub fn intersect(&self, wr: &WatertightRay, t_max: f32) -> Option<TriangleHit> {
         let (kx, ky, kz) = (wr.kx, wr.ky, wr.kz);
         let p0 = self.v[0] - wr.origin;
