@@ -62,7 +62,7 @@ impl Accel {
         let shifted = Ray::new((o + shift * d).as_vec3a(), ray.dir).with_time(ray.time);
         let wr = WatertightRay::new(&shifted);
         let tr = TraversalRay::new(&shifted);
-        traverse(bvh, &tr, 0.0, f32::INFINITY, &mut |leaf, t_max| {
+        traverse::<false>(bvh, &tr, 0.0, f32::INFINITY, &mut |leaf, t_max| {
             for id in leaf_range(bvh, leaf) {
                 if let Shape::Triangle(tri) = self.prims[id].shape
                     && let Some(h) = tri.intersect(&wr, f32::INFINITY)

@@ -7,8 +7,9 @@
 //! multiply-add, so every separate multiply and add rounds the same in both; the only fused
 //! operations are the explicit `mul_add`s of the watertight triangle test, which are correctly
 //! rounded either way (one `vfmadd` instruction here, the C library's exact `fmaf` in the
-//! baseline copy). Vector width does not change IEEE results, and the slab test's min/max
-//! are written as compare-and-select, which means the same on SSE and AVX. What the FMA copy
+//! baseline copy). Vector width does not change IEEE results: the slab test (8 lanes as two
+//! SSE halves, or one AVX pass here) does the same subtract, multiply, min and max per lane,
+//! and `minps`/`maxps` mean the same on SSE and AVX. What the FMA copy
 //! saves is the `fmaf` library calls of the triangle test and some register pressure.
 
 use super::{Accel, Hit};
@@ -27,7 +28,7 @@ impl Accel {
     /// The CPU must support AVX2 and FMA ([`fma`]).
     #[target_feature(enable = "avx2,fma")]
     pub(super) unsafe fn intersect_fma(&self, ray: &Ray, range: Interval) -> Option<Hit> {
-        self.intersect_impl(ray, range)
+        self.intersect_impl::<true>(ray, range)
     }
 
     /// [`Accel::occluded`] compiled for AVX2 + FMA.
@@ -36,7 +37,7 @@ impl Accel {
     /// The CPU must support AVX2 and FMA ([`fma`]).
     #[target_feature(enable = "avx2,fma")]
     pub(super) unsafe fn occluded_fma(&self, ray: &Ray, range: Interval) -> bool {
-        self.occluded_impl(ray, range)
+        self.occluded_impl::<true>(ray, range)
     }
 }
 
@@ -80,7 +81,7 @@ mod tests {
             let ray = Ray::new(o, target - o);
             let range = Interval::new(0.0, f32::INFINITY);
             // SAFETY: `fma()` said the CPU has AVX2 and FMA.
-            let (a, b) = (accel.intersect_impl(&ray, range), unsafe {
+            let (a, b) = (accel.intersect_impl::<false>(&ray, range), unsafe {
                 accel.intersect_fma(&ray, range)
             });
             let bits = |h: Option<Hit>| {
@@ -88,7 +89,7 @@ mod tests {
             };
             assert_eq!(bits(a), bits(b), "ray {i}");
             // SAFETY: as above.
-            assert_eq!(accel.occluded_impl(&ray, range), unsafe {
+            assert_eq!(accel.occluded_impl::<false>(&ray, range), unsafe {
                 accel.occluded_fma(&ray, range)
             });
         }

@@ -15,6 +15,7 @@ mod instance;
 pub mod intervals;
 mod prim;
 mod query;
+mod slab;
 mod traverse;
 mod wide;
 
@@ -188,12 +189,13 @@ impl Accel {
             // SAFETY: the CPU has AVX2 and FMA.
             return unsafe { self.intersect_fma(ray, range) };
         }
-        self.intersect_impl(ray, range)
+        self.intersect_impl::<false>(ray, range)
     }
 
-    /// [`Accel::intersect`], inlined into each instruction-set variant (`dispatch`).
+    /// [`Accel::intersect`], inlined into each instruction-set variant (`dispatch`); `AVX` only
+    /// in the AVX2 one.
     #[inline(always)]
-    fn intersect_impl(&self, ray: &Ray, range: Interval) -> Option<Hit> {
+    fn intersect_impl<const AVX: bool>(&self, ray: &Ray, range: Interval) -> Option<Hit> {
         let wr = WatertightRay::new(ray);
         let mut best = Best {
             k: usize::MAX,
@@ -219,7 +221,7 @@ impl Accel {
                 range,
                 best: &mut best,
             };
-            traverse(bvh, &tr, range.min, t_max, &mut v);
+            traverse::<AVX>(bvh, &tr, range.min, t_max, &mut v);
         }
         if best.k == usize::MAX {
             return None;
@@ -247,12 +249,13 @@ impl Accel {
             // SAFETY: the CPU has AVX2 and FMA.
             return unsafe { self.occluded_fma(ray, range) };
         }
-        self.occluded_impl(ray, range)
+        self.occluded_impl::<false>(ray, range)
     }
 
-    /// [`Accel::occluded`], inlined into each instruction-set variant (`dispatch`).
+    /// [`Accel::occluded`], inlined into each instruction-set variant (`dispatch`); `AVX` only
+    /// in the AVX2 one.
     #[inline(always)]
-    fn occluded_impl(&self, ray: &Ray, range: Interval) -> bool {
+    fn occluded_impl<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
         let wr = WatertightRay::new(ray);
         if (self.bounded..self.prims.len()).any(|k| self.any_t(k, ray, &wr, range).is_finite()) {
             return true;
@@ -269,7 +272,7 @@ impl Accel {
                     range,
                     hit: false,
                 };
-                traverse(bvh, &tr, range.min, range.max, &mut v);
+                traverse::<AVX>(bvh, &tr, range.min, range.max, &mut v);
                 v.hit
             }
         }

@@ -1,0 +1,173 @@
+//! The ray's side of a box test: per-ray constants (inverse direction, which planes are near
+//! and far), and the slab test of a node's eight child boxes at once.
+
+use super::wide::{Node, WIDTH};
+use crate::math::Ray;
+
+/// Per-ray constants of the slab test.
+#[derive(Debug, Clone, Copy)]
+pub struct TraversalRay {
+    org: [f32; 3],
+    inv: [f32; 3],
+    /// Row of `Node::bounds` holding each axis's entry (near) and exit (far) planes.
+    near: [usize; 3],
+    far: [usize; 3],
+}
+
+/// Relative size below which a direction component is treated as zero by the traversal.
+const TINY_SLOPE: f32 = 1.0 / 1_099_511_627_776.0;
+
+/// Exit distances (and the `tmax` a box's entry is compared with) are scaled up by this
+/// (≥ 1 + 2γ(3), pbrt-v4 §6.8.2) so that the rounding of `(plane − o) · (1/d)` never culls a box
+/// the ray touches.
+pub const FAR_SCALE: f32 = 1.0 + 4.0 * f32::EPSILON;
+
+impl TraversalRay {
+    /// A direction component below `2⁻⁴⁰ max|dᵢ|` gets the inverse `±2⁴⁰ / max|dᵢ|`: a drift
+    /// far below the boxes' padding, and still finite (so `0 · (1/d)` is never NaN). Its sign
+    /// follows `c < 0`, so `−0` counts as positive.
+    #[inline]
+    pub fn new(ray: &Ray) -> Self {
+        let d = ray.dir;
+        let floor = (d.abs().max_element() * TINY_SLOPE).max(f32::MIN_POSITIVE);
+        let inv = |c: f32| {
+            let i = if c.abs() > floor {
+                1.0 / c
+            } else if c < 0.0 {
+                -1.0 / floor
+            } else {
+                1.0 / floor
+            };
+            i.clamp(-f32::MAX, f32::MAX)
+        };
+        let inv = [inv(d.x), inv(d.y), inv(d.z)];
+        let side = |a: usize| (inv[a] < 0.0) as usize;
+        TraversalRay {
+            org: [ray.origin.x, ray.origin.y, ray.origin.z],
+            inv,
+            near: [0, 1, 2].map(|a| 2 * a + side(a)),
+            far: [0, 1, 2].map(|a| 2 * a + 1 - side(a)),
+        }
+    }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn max(a: f32, b: f32) -> f32 {
+    if a > b { a } else { b }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn min(a: f32, b: f32) -> f32 {
+    if a < b { a } else { b }
+}
+
+/// Mask of the children whose box the ray meets within `[tmin, tmax]`, and their entry t.
+/// On x86-64, SSE2 (the baseline) or, with `AVX` (only in code compiled for AVX2), one 8-wide
+/// AVX pass; both do the portable version's operations lane by lane, so give the same bits.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub fn slab8<const AVX: bool>(
+    node: &Node,
+    r: &TraversalRay,
+    tmin: f32,
+    tmax: f32,
+    entry: &mut [f32; WIDTH],
+) -> u32 {
+    if AVX {
+        return slab8_avx(node, r, tmin, tmax, entry);
+    }
+    use std::arch::x86_64::*;
+    // SAFETY: SSE2 is part of the x86-64 baseline; `Node` is 64-byte aligned and each bounds
+    // row is 32 bytes, so every 4-lane load is 16-byte aligned and in bounds; `entry` has 8
+    // lanes.
+    unsafe {
+        let b = &node.bounds;
+        let o = r.org.map(|c| _mm_set1_ps(c));
+        let inv = r.inv.map(|c| _mm_set1_ps(c));
+        let (lo, hi, scale) = (_mm_set1_ps(tmin), _mm_set1_ps(tmax), _mm_set1_ps(FAR_SCALE));
+        let mut mask = 0;
+        for h in 0..2 {
+            let t = |row: usize, a: usize| {
+                let plane = _mm_load_ps(b[row].as_ptr().add(4 * h));
+                _mm_mul_ps(_mm_sub_ps(plane, o[a]), inv[a])
+            };
+            let t0 = _mm_max_ps(
+                _mm_max_ps(t(r.near[0], 0), t(r.near[1], 1)),
+                t(r.near[2], 2),
+            );
+            let t1 = _mm_min_ps(_mm_min_ps(t(r.far[0], 0), t(r.far[1], 1)), t(r.far[2], 2));
+            let t0 = _mm_max_ps(t0, lo);
+            _mm_storeu_ps(entry.as_mut_ptr().add(4 * h), t0);
+            let t1 = _mm_mul_ps(_mm_min_ps(t1, hi), scale);
+            mask |= (_mm_movemask_ps(_mm_cmple_ps(t0, t1)) as u32) << (4 * h);
+        }
+        mask
+    }
+}
+
+/// [`slab8`] in one 8-wide AVX pass. Not a `#[target_feature]` function (those are not
+/// inlined): its intrinsics inline once it is itself inlined into the AVX2 variant.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn slab8_avx(node: &Node, r: &TraversalRay, tmin: f32, tmax: f32, entry: &mut [f32; WIDTH]) -> u32 {
+    use std::arch::x86_64::*;
+    let b = &node.bounds;
+    let (o, inv) = (r.org, r.inv);
+    // SAFETY: called only (through `slab8::<true>`) in the AVX2 + FMA variant of the queries
+    // (`dispatch`), so the CPU has AVX. `Node` is 64-byte aligned and each bounds row is 32 bytes, so the loads are
+    // aligned and in bounds; `entry` has 8 lanes.
+    unsafe {
+        let t = |row: usize, a: usize| {
+            let plane = _mm256_load_ps(b[row].as_ptr());
+            _mm256_mul_ps(
+                _mm256_sub_ps(plane, _mm256_set1_ps(o[a])),
+                _mm256_set1_ps(inv[a]),
+            )
+        };
+        let t0 = _mm256_max_ps(
+            _mm256_max_ps(t(r.near[0], 0), t(r.near[1], 1)),
+            t(r.near[2], 2),
+        );
+        let t1 = _mm256_min_ps(
+            _mm256_min_ps(t(r.far[0], 0), t(r.far[1], 1)),
+            t(r.far[2], 2),
+        );
+        let t0 = _mm256_max_ps(t0, _mm256_set1_ps(tmin));
+        _mm256_storeu_ps(entry.as_mut_ptr(), t0);
+        let t1 = _mm256_mul_ps(
+            _mm256_min_ps(t1, _mm256_set1_ps(tmax)),
+            _mm256_set1_ps(FAR_SCALE),
+        );
+        _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(t0, t1)) as u32
+    }
+}
+
+/// Portable version of the slab test above.
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+pub fn slab8<const AVX: bool>(
+    node: &Node,
+    r: &TraversalRay,
+    tmin: f32,
+    tmax: f32,
+    entry: &mut [f32; WIDTH],
+) -> u32 {
+    let b = &node.bounds;
+    let (nx, ny, nz) = (&b[r.near[0]], &b[r.near[1]], &b[r.near[2]]);
+    let (fx, fy, fz) = (&b[r.far[0]], &b[r.far[1]], &b[r.far[2]]);
+    let [ox, oy, oz] = r.org;
+    let [ix, iy, iz] = r.inv;
+    let mut hit = [false; WIDTH];
+    for l in 0..WIDTH {
+        let t0 = max(max((nx[l] - ox) * ix, (ny[l] - oy) * iy), (nz[l] - oz) * iz);
+        let t1 = min(min((fx[l] - ox) * ix, (fy[l] - oy) * iy), (fz[l] - oz) * iz);
+        let t0 = max(t0, tmin);
+        entry[l] = t0;
+        hit[l] = t0 <= min(t1, tmax) * FAR_SCALE;
+    }
+    hit.iter()
+        .enumerate()
+        .fold(0, |m, (l, &h)| m | ((h as u32) << l))
+}
