@@ -84,8 +84,16 @@ pub fn slab8<const AVX: bool>(
     // lanes.
     unsafe {
         let b = &node.bounds;
-        let o = r.org.map(|c| _mm_set1_ps(c));
-        let inv = r.inv.map(|c| _mm_set1_ps(c));
+        let o = [
+            _mm_set1_ps(r.org[0]),
+            _mm_set1_ps(r.org[1]),
+            _mm_set1_ps(r.org[2]),
+        ];
+        let inv = [
+            _mm_set1_ps(r.inv[0]),
+            _mm_set1_ps(r.inv[1]),
+            _mm_set1_ps(r.inv[2]),
+        ];
         let (lo, hi, scale) = (_mm_set1_ps(tmin), _mm_set1_ps(tmax), _mm_set1_ps(FAR_SCALE));
         let mut mask = 0;
         for h in 0..2 {

@@ -114,15 +114,41 @@ impl TrianglePacket {
         // `[f32; 4]` row is 16 bytes, so the loads are aligned and in bounds.
         unsafe {
             let (kx, ky, kz) = (wr.kx, wr.ky, wr.kz);
-            let o = [kx, ky, kz].map(|k| _mm_set1_ps(wr.origin[k]));
+            let (ox, oy, oz) = (
+                _mm_set1_ps(wr.origin[kx]),
+                _mm_set1_ps(wr.origin[ky]),
+                _mm_set1_ps(wr.origin[kz]),
+            );
             let (sx, sy) = (_mm_set1_ps(wr.sx), _mm_set1_ps(wr.sy));
-            let ld = |i: usize, a: usize| _mm_load_ps(self.v[i][a].as_ptr());
-            let p = [0, 1, 2].map(|i| {
-                let z = _mm_sub_ps(ld(i, kz), o[2]);
-                let x = _mm_add_ps(_mm_sub_ps(ld(i, kx), o[0]), _mm_mul_ps(sx, z));
-                let y = _mm_add_ps(_mm_sub_ps(ld(i, ky), o[1]), _mm_mul_ps(sy, z));
-                (x, y)
-            });
+            // No closures or `array::map` here: they are outlined, and then not compiled into
+            // the AVX2 variant of the queries.
+            #[inline(always)]
+            fn shear(
+                v: &[[f32; LANES]; 3],
+                (kx, ky, kz): (usize, usize, usize),
+                (ox, oy, oz): (__m128, __m128, __m128),
+                (sx, sy): (__m128, __m128),
+            ) -> (__m128, __m128) {
+                // SAFETY: as above (aligned 16-byte rows); SSE2 is baseline.
+                unsafe {
+                    let z = _mm_sub_ps(_mm_load_ps(v[kz].as_ptr()), oz);
+                    let x = _mm_add_ps(
+                        _mm_sub_ps(_mm_load_ps(v[kx].as_ptr()), ox),
+                        _mm_mul_ps(sx, z),
+                    );
+                    let y = _mm_add_ps(
+                        _mm_sub_ps(_mm_load_ps(v[ky].as_ptr()), oy),
+                        _mm_mul_ps(sy, z),
+                    );
+                    (x, y)
+                }
+            }
+            let (k3, o3, s2) = ((kx, ky, kz), (ox, oy, oz), (sx, sy));
+            let p = [
+                shear(&self.v[0], k3, o3, s2),
+                shear(&self.v[1], k3, o3, s2),
+                shear(&self.v[2], k3, o3, s2),
+            ];
             let k = _mm_set1_ps(2.0 * f32::EPSILON);
             let tiny = _mm_set1_ps(f32::MIN_POSITIVE);
             let abs = _mm_castsi128_ps(_mm_set1_epi32(0x7fff_ffff));
