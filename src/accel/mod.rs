@@ -1,6 +1,7 @@
-//! Acceleration: a BVH built by obvhs (a compressed wide BVH, CWBVH, Ylitie et al. 2017) over
-//! every bounded primitive, flattened into 8-wide nodes that snell traverses itself (`wide`,
-//! `traverse`), with unbounded ones (planes, unbounded CSG) kept aside and tested linearly.
+//! Acceleration: a BVH built by obvhs (a PLOC binary BVH with SAH-collapsed leaves) over every
+//! bounded primitive, flattened into 8-wide nodes that snell traverses itself (`wide`, `slab`,
+//! `traverse`, `query`, `dispatch`), with unbounded ones (planes, unbounded CSG) kept aside and
+//! tested linearly.
 //! Nearest-hit and any-hit traversal; a small `Copy` hit record, and the full surface point only
 //! for the nearest hit. Instances hold a shared definition (its own `Accel`, behind an `Arc`),
 //! so the top level is a BVH over instance bounds and memory grows with definitions, not

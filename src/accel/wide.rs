@@ -1,13 +1,14 @@
-//! The BVH that snell traverses: obvhs builds a compressed wide BVH (CWBVH), and this module
-//! flattens it into 8-wide nodes with the children's boxes stored uncompressed, as f32
+//! The BVH that snell traverses: obvhs builds a binary BVH (PLOC, reinsertion, SAH leaf
+//! collapse), and this module flattens it into 8-wide nodes (each takes a BVH2 node's children
+//! and keeps opening the largest inner one) with the children's boxes as f32
 //! structure-of-arrays (one `[f32; 8]` per axis and side), so one slab test covers all eight
 //! children in a few vector instructions. The tree (which primitives share a leaf, which
-//! subtrees a node holds) is obvhs's; only the box encoding and the traversal are ours.
+//! subtrees a node holds) is obvhs's; the wide layout and the traversal are ours.
 //!
-//! Child boxes are the exact unions of the (padded) primitive boxes below them, tighter than
-//! the CWBVH's 8-bit quantised ones. Leaves hold 1–3 consecutive primitives of the
-//! accelerator's list; a leaf of triangles only is also kept as a SoA [`TrianglePacket`], whose
-//! conservative 4-wide test picks the lanes that need the exact watertight test.
+//! Child boxes are obvhs's exact BVH2 boxes (unions of the padded primitive boxes). Leaves hold
+//! 1–4 consecutive primitives of the accelerator's list; a leaf of triangles only is kept as a
+//! SoA [`TrianglePacket`], whose conservative 4-wide test picks the lanes that need the exact
+//! watertight test.
 
 use crate::geometry::{LANES, Triangle, TrianglePacket};
 use obvhs::bvh2::Bvh2;
