@@ -1,0 +1,155 @@
+//! Front-to-back traversal of a [`WideBvh`]: one 8-lane slab test per node (`slab`), the
+//! children hit sorted by entry distance, and a short stack that skips entries the ray's
+//! shrinking `tmax` has passed. The leaf callback decides what a leaf
+//! means (nearest hit, any hit, every hit) by the `tmax` it returns.
+
+pub use super::slab::TraversalRay;
+use super::slab::{FAR_SCALE, slab8};
+use super::wide::{Child, Node, WIDTH, WideBvh};
+use std::mem::MaybeUninit;
+
+/// Start loading a child that will be visited soon (boxes hit by incoherent rays are rarely
+/// in cache, and the wait for them dominates traversal).
+#[inline(always)]
+fn prefetch(bvh: &WideBvh, word: u32) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        let (ptr, bytes) = match Child::decode(word) {
+            Child::Node(i) => (&bvh.nodes[i as usize] as *const Node as *const i8, 256),
+            Child::Packet(p) => (
+                &bvh.packets[p as usize] as *const _ as *const i8,
+                std::mem::size_of::<crate::geometry::TrianglePacket>(),
+            ),
+            Child::Leaf { .. } => return,
+        };
+        let mut off = 0;
+        while off < bytes {
+            // SAFETY: a prefetch never faults; the address is inside the element.
+            unsafe { _mm_prefetch::<_MM_HINT_T0>(ptr.wrapping_add(off)) };
+            off += 64;
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (bvh, word);
+}
+
+/// Entries kept inline; deeper trees spill to the heap (never for sane inputs).
+const INLINE: usize = 64;
+
+/// The traversal stack: child words with their entry t. Entries below `len` are initialised.
+struct Stack {
+    inline: [MaybeUninit<(u32, f32)>; INLINE],
+    len: usize,
+    spill: Vec<(u32, f32)>,
+}
+
+impl Stack {
+    #[inline(always)]
+    fn push(&mut self, e: (u32, f32)) {
+        if self.len < INLINE {
+            self.inline[self.len].write(e);
+        } else {
+            self.spill.push(e);
+        }
+        self.len += 1;
+    }
+
+    #[inline(always)]
+    fn pop(&mut self) -> Option<(u32, f32)> {
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        if self.len < INLINE {
+            // SAFETY: entry `len` (below the old `len`) was written by `push`.
+            Some(unsafe { self.inline[self.len].assume_init() })
+        } else {
+            self.spill.pop()
+        }
+    }
+}
+
+/// What to do at a leaf: given the leaf and the current `tmax`, return the new `tmax` (smaller
+/// after a hit; below `tmin`, e.g. −∞, to stop).
+pub trait Visit {
+    fn leaf(&mut self, leaf: Child, t_max: f32) -> f32;
+}
+
+impl<F: FnMut(Child, f32) -> f32> Visit for F {
+    #[inline(always)]
+    fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
+        self(leaf, t_max)
+    }
+}
+
+/// Visit the leaves the ray may meet within `[tmin, tmax]`, nearest box first. `AVX` selects
+/// the 8-wide AVX slab test; it must be `true` only in code compiled for AVX2 (`dispatch`).
+#[inline(always)]
+pub fn traverse<const AVX: bool>(
+    bvh: &WideBvh,
+    r: &TraversalRay,
+    tmin: f32,
+    mut tmax: f32,
+    visit: &mut impl Visit,
+) {
+    let mut stack = Stack {
+        inline: [const { MaybeUninit::uninit() }; INLINE],
+        len: 0,
+        spill: Vec::new(),
+    };
+    let mut cur = 0u32;
+    'visit: loop {
+        match Child::decode(cur) {
+            Child::Node(i) => {
+                let node = &bvh.nodes[i as usize];
+                let mut entry = [0.0; WIDTH];
+                let mut mask = slab8::<AVX>(node, r, tmin, tmax, &mut entry);
+                if mask != 0 {
+                    let first = mask.trailing_zeros() as usize;
+                    mask &= mask - 1;
+                    if mask == 0 {
+                        cur = node.child[first];
+                        continue 'visit;
+                    }
+                    // Two or more: sort by entry t (insertion sort of at most 8), push all
+                    // but the nearest, farthest first.
+                    let mut items = [(0u32, 0.0f32); WIDTH];
+                    items[0] = (node.child[first], entry[first]);
+                    let mut n = 1;
+                    while mask != 0 {
+                        let l = mask.trailing_zeros() as usize;
+                        mask &= mask - 1;
+                        let item = (node.child[l], entry[l]);
+                        let mut j = n;
+                        while j > 0 && items[j - 1].1 > item.1 {
+                            items[j] = items[j - 1];
+                            j -= 1;
+                        }
+                        items[j] = item;
+                        n += 1;
+                    }
+                    for &item in items[1..n].iter().rev() {
+                        prefetch(bvh, item.0);
+                        stack.push(item);
+                    }
+                    cur = items[0].0;
+                    continue 'visit;
+                }
+            }
+            l => {
+                tmax = visit.leaf(l, tmax);
+                if tmax < tmin {
+                    return;
+                }
+            }
+        }
+        while let Some((c, t0)) = stack.pop() {
+            if t0 <= tmax * FAR_SCALE {
+                cur = c;
+                continue 'visit;
+            }
+        }
+        return;
+    }
+}
