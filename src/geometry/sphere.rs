@@ -201,5 +201,18 @@ mod tests {
         let dist = (sp.p.as_dvec3() - s.center).length() - s.radius;
         assert!(dist.abs() <= sp.err.as_dvec3().length());
         assert!(sp.err.min_element() > 0.0);
+        // the hit itself (not another point of the sphere), with the outward normal there
+        let on_ray = r.origin.as_dvec3() + t as f64 * r.dir.as_dvec3();
+        assert!(
+            (sp.p.as_dvec3() - on_ray).length() < 1e-4,
+            "{:?} vs {on_ray:?}",
+            sp.p
+        );
+        let outward = (on_ray - s.center) / s.radius;
+        assert!(
+            (sp.n.as_dvec3() - outward).length() < 1e-4,
+            "{:?} vs {outward:?}",
+            sp.n
+        );
     }
 }
