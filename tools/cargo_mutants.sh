@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # cargo-mutants over the core numeric modules, with the fast `mutants` profile (Cargo.toml) and
-# the library's unit tests. Takes ~30 min on 2 shared cores (124 mutants, ~15 s each).
+# the library's unit tests. Takes ~60 min on 2 shared cores (286 mutants, ~10-15 s each).
 # `--iterate` re-tests only what a previous run in the same output directory missed.
 # usage: tools/cargo_mutants.sh [OUTDIR] [extra cargo-mutants args, e.g. --iterate]
 set -euo pipefail
@@ -9,4 +9,5 @@ out=${1:-target/cargo-mutants-out}
 shift || true
 CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-target}/cargo-mutants cargo mutants --profile mutants \
     -f src/math/fp.rs -f src/accel/intervals.rs -f src/sampling/patterns.rs \
+    -f src/geometry/sphere.rs -f src/integrator/optics.rs \
     --exclude-re roots_naive --timeout 120 -j 1 -o "$out" "$@" -- --lib
