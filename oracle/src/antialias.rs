@@ -56,13 +56,16 @@ pub fn signed_area(poly: &[P2]) -> f64 {
         * 0.5
 }
 
-/// Sutherland–Hodgman clip of a polygon by the closed half-plane `{p : n·p ≥ c}`
-/// (Sutherland & Hodgman 1974, "Reentrant polygon clipping"). Each edge crossing the line
-/// contributes the crossing point `p + (c − n·p)/(n·(q − p)) (q − p)`. The result of a convex
-/// polygon is convex; an empty result means nothing is left. `n` need not be unit; with
-/// `n = 0` the half-plane is everything (`c ≤ 0`) or nothing.
-pub fn clip_halfplane(poly: &[P2], n: P2, c: f64) -> Vec<P2> {
-    let side = |p: P2| n[0] * p[0] + n[1] * p[1] - c;
+/// Sutherland–Hodgman clip (Sutherland & Hodgman 1974, "Reentrant polygon clipping") of a
+/// polygon of any point type by the closed region `side(p) ≥ 0` of an affine function `side`:
+/// vertices inside are kept, and each edge `p → q` crossing the boundary contributes
+/// `lerp(p, q, t)` with `t = side(p)/(side(p) − side(q))`. Fewer than 3 vertices left means
+/// nothing is left (an empty result).
+pub fn sutherland_hodgman<P: Copy>(
+    poly: &[P],
+    side: impl Fn(P) -> f64,
+    lerp: impl Fn(P, P, f64) -> P,
+) -> Vec<P> {
     let mut out = Vec::with_capacity(poly.len() + 2);
     for i in 0..poly.len() {
         let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
@@ -71,11 +74,22 @@ pub fn clip_halfplane(poly: &[P2], n: P2, c: f64) -> Vec<P2> {
             out.push(p);
         }
         if (sp >= 0.0) != (sq >= 0.0) {
-            let t = sp / (sp - sq);
-            out.push([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]);
+            out.push(lerp(p, q, sp / (sp - sq)));
         }
     }
     if out.len() < 3 { Vec::new() } else { out }
+}
+
+/// Clip of a polygon by the closed half-plane `{p : n·p ≥ c}` ([`sutherland_hodgman`]). Each
+/// edge crossing the line contributes the crossing point `p + (c − n·p)/(n·(q − p)) (q − p)`.
+/// The result of a convex polygon is convex; an empty result means nothing is left. `n` need
+/// not be unit; with `n = 0` the half-plane is everything (`c ≤ 0`) or nothing.
+pub fn clip_halfplane(poly: &[P2], n: P2, c: f64) -> Vec<P2> {
+    sutherland_hodgman(
+        poly,
+        |p: P2| n[0] * p[0] + n[1] * p[1] - c,
+        |p, q, t| [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])],
+    )
 }
 
 /// `subject ∩ clip` for a convex `clip` polygon of either winding: the subject is clipped by the

@@ -12,25 +12,13 @@
 //! over the polygon and the sign of `Φ·n` only reflects the winding. Callers must clip first —
 //! `clip_to_horizon` does it, and every function below clips for you.
 
-use crate::antialias::{P2, clip_convex};
+use crate::antialias::{P2, clip_convex, sutherland_hodgman};
 use crate::quadrature::V3;
 
 /// Sutherland–Hodgman clip of a planar 3D polygon to the closed half-space `(p − x)·n ≥ 0`
 /// above `x`'s tangent plane (the part of a light a receiver at `x` can see at all).
 pub fn clip_to_horizon(x: V3, n: V3, poly: &[V3]) -> Vec<V3> {
-    let side = |p: V3| (p - x).dot(n);
-    let mut out = Vec::with_capacity(poly.len() + 2);
-    for i in 0..poly.len() {
-        let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
-        let (sp, sq) = (side(p), side(q));
-        if sp >= 0.0 {
-            out.push(p);
-        }
-        if (sp >= 0.0) != (sq >= 0.0) {
-            out.push(p + (q - p) * (sp / (sp - sq)));
-        }
-    }
-    if out.len() < 3 { Vec::new() } else { out }
+    sutherland_hodgman(poly, |p: V3| (p - x).dot(n), |p, q, t| p + (q - p) * t)
 }
 
 /// Lambert's irradiance `E = L |½ Σ_i Θ_i Γ_i · n|` at `x` (unit normal `n`) from a planar
