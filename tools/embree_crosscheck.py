@@ -24,7 +24,9 @@ fixture icosphere), one thread each, queries only (no file I/O, no BVH build): s
 that commits the scene (embreex builds the BVH lazily, on the first query). embreex 4.4.0.post1
 gives no control over Embree's device configuration (it calls `rtcNewDevice(NULL)`) and no
 thread count, but its `run` is a serial loop calling `rtcIntersect1`/`rtcOccluded1` once per
-ray, so queries run on one thread; to keep the build's TBB pool and snell on one core as well,
+ray, so queries run on one thread. Both timed regions allocate the output arrays (embreex's
+`run` makes its `u`, `v`, `Ng`, `primID`, `geomID` arrays; snell's `query_s` includes its
+output array) and neither includes a build (Embree's BVH; snell's BVH and per-triangle table); to keep the build's TBB pool and snell on one core as well,
 the whole process (and so the snell subprocess) is pinned to a single CPU with
 `os.sched_setaffinity`. Embree is timed in its default mode and in robust mode
 (`RTC_SCENE_FLAG_ROBUST`, watertight, as snell's test is). The ratio snell/Embree is reported,

@@ -33,7 +33,8 @@
 //!
 //! Queries are independent, so the output is the same for any `--threads` (default 1).
 //! `--timing` prints one line to stderr, `timing: rays=N build_s=B query_s=Q mrays_per_s=M`,
-//! timing the queries alone (no file I/O, no BVH build). Bad input (an unreadable or malformed
+//! timing the queries alone (no file I/O, no BVH build, but allocating the output, as embreex's
+//! timed `run` does; the per-triangle [`RowTable`] is built, and timed, with the BVH). Bad input (an unreadable or malformed
 //! OBJ or .npy file, a NaN, a zero direction) exits 2 with a message naming the file, the row
 //! and the problem, and writes nothing. The output is written atomically.
 
@@ -133,21 +134,42 @@ pub fn mesh_accel(data: &mesh::MeshData) -> Accel {
     Accel::build(prims)
 }
 
+/// What a nearest-hit row needs of each triangle, in the accelerator's primitive order: the
+/// OBJ index (as the float32 written) and Embree's `Ng`, 16 bytes instead of the 144-byte
+/// `Prim`, so that a hit costs one small read (for random rays the `Prim` was a cache miss).
+/// Built once, with the BVH, before the queries are timed.
+pub struct RowTable {
+    rows: Vec<[f32; 4]>,
+}
+
+impl RowTable {
+    pub fn new(accel: &Accel) -> Self {
+        let rows = accel
+            .prims()
+            .iter()
+            .map(|p| {
+                let Shape::Triangle(tri) = p.shape else {
+                    unreachable!("mesh accelerators hold triangles only")
+                };
+                let ng = tri.cross();
+                [p.index as f32, ng.x, ng.y, ng.z]
+            })
+            .collect();
+        RowTable { rows }
+    }
+}
+
 /// The output row of a nearest-hit query.
 #[inline]
-pub fn nearest_row(accel: &Accel, q: &Query) -> [f32; HIT_COLS] {
+pub fn nearest_row(accel: &Accel, table: &RowTable, q: &Query) -> [f32; HIT_COLS] {
     if q.range.max <= q.range.min {
         return miss_row();
     }
     match accel.intersect(&q.ray, q.range) {
         None => miss_row(),
         Some(h) => {
-            let p = accel.prim(h.prim());
-            let Shape::Triangle(tri) = p.shape else {
-                unreachable!("mesh accelerators hold triangles only")
-            };
-            let ng = tri.cross();
-            [h.t, p.index as f32, h.b1, h.b2, ng.x, ng.y, ng.z, 0.0]
+            let [index, ngx, ngy, ngz] = table.rows[h.prim() as usize];
+            [h.t, index, h.b1, h.b2, ngx, ngy, ngz, 0.0]
         }
     }
 }
@@ -209,6 +231,7 @@ pub fn run(a: IntersectArgs) -> Result<(), CliError> {
     let queries = read_rays(&a.rays)?;
     let t0 = Instant::now();
     let accel = mesh_accel(&data);
+    let table = (!a.occluded).then(|| RowTable::new(&accel));
     let build = t0.elapsed().as_secs_f64();
 
     let t1 = Instant::now();
@@ -220,8 +243,9 @@ pub fn run(a: IntersectArgs) -> Result<(), CliError> {
         report_timing(a.timing, queries.len(), build, secs);
         npy::encode_u8_1d(&out)
     } else {
+        let table = table.as_ref().expect("built for nearest-hit queries");
         let out = run_queries(&queries, a.threads, HIT_COLS, |q, o: &mut [f32]| {
-            o.copy_from_slice(&nearest_row(&accel, q));
+            o.copy_from_slice(&nearest_row(&accel, table, q));
         })?;
         let secs = t1.elapsed().as_secs_f64();
         report_timing(a.timing, queries.len(), build, secs);
