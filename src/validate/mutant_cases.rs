@@ -15,13 +15,12 @@
 
 use crate::sampling::{PixelSampler, dim};
 use crate::scene::desc::SamplerKind;
+use crate::validate::areas::depth_of_field::{SIZE, edge_profile, edge_scene};
 use crate::validate::case::{Case, test};
 use crate::validate::scenes::{Pixels, build, light};
 use crate::validate::stat;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use serde_json::json;
-use snell_oracle::antialias::Rect;
-use snell_oracle::dof::{LensShape, RasterCamera, ThinLens};
 use snell_oracle::motion::{covered_interval, stratified_count_variance};
 
 pub fn cases() -> Vec<CaseDef> {
@@ -248,36 +247,11 @@ fn shutter(ctx: &Ctx) -> Case {
 /// pixel-integrated edge-spread profile by a t-test, combined by Fisher's method
 /// (`−2 Σ ln pᵢ ~ χ²(2C)`).
 fn dof_columns(ctx: &Ctx) -> Case {
-    const SIZE: u32 = 64;
     let (spp, reps) = ctx.pick((16u32, 2u64), (64, 8));
-    let (vfov, aperture, focus, depth) = (40.0, 1.5, 3.0, 5.0);
-    let lens = ThinLens {
-        shape: LensShape::Square,
-        size: aperture,
-        focus_distance: focus,
-    };
-    let cam = RasterCamera {
-        width: SIZE,
-        height: SIZE,
-        vfov_deg: vfov,
-    };
-    let profile: Vec<f64> = (0..SIZE)
-        .map(|i| lens.pixel_edge_spread(&cam, Rect::pixel(i, 0), depth, [1.0, 0.0], 0.0))
-        .collect();
-    let cols: Vec<u32> = (0..SIZE)
-        .filter(|&i| profile[i as usize] > 1e-9 && profile[i as usize] < 1.0 - 1e-9)
-        .collect();
+    let (profile, cols) = edge_profile("square");
     let mut diffs: Vec<Vec<f64>> = vec![Vec::new(); cols.len()];
     for r in 0..reps {
-        let big = 100.0;
-        let sc = build(json!({
-            "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
-                       "seed": ctx.sub_seed(r), "max_depth": 0},
-            "camera": {"eye": [0, 0, depth], "look_at": [0, 0, 0], "vfov": vfov,
-                       "lens": {"shape": "square", "size": aperture, "focus_distance": focus}},
-            "background": [0, 0, 0],
-            "lights": [light([0.0, -big, 0.0], [big, 0.0, 0.0], [0.0, 2.0 * big, 0.0], 1.0)]
-        }));
+        let sc = edge_scene("square", spp, ctx.sub_seed(r));
         let px = Pixels::new(&sc);
         for (k, &i) in cols.iter().enumerate() {
             for j in 0..SIZE {

@@ -3,6 +3,7 @@
 //! pixel's expected value is the exact defocused edge-spread profile integrated over the pixel
 //! (`snell_oracle::dof::ThinLens::pixel_edge_spread`), for square and disk apertures.
 
+use crate::scene::Scene;
 use crate::validate::case::{Case, Panel};
 use crate::validate::scenes::{Pixels, build, light};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
@@ -11,7 +12,8 @@ use serde_json::json;
 use snell_oracle::antialias::Rect;
 use snell_oracle::dof::{LensShape, RasterCamera, ThinLens};
 
-const SIZE: u32 = 64;
+/// Image side in pixels.
+pub const SIZE: u32 = 64;
 const VFOV: f64 = 40.0;
 const APERTURE: f64 = 1.5;
 const FOCUS: f64 = 3.0;
@@ -34,11 +36,11 @@ pub fn cases() -> Vec<CaseDef> {
     ]
 }
 
-/// The defocused edge: pooled z over the pixels of the columns the blur reaches, with
-/// `reps` independent renders. `perturb` scales the oracle (power checks only).
-pub fn edge(ctx: &Ctx, shape: &str, perturb: f64) -> Case {
-    let spp = ctx.pick(64, 256);
-    let reps = ctx.pick(2u64, 8);
+/// The exact pixel-integrated edge-spread profile of this area's scene, per column (the edge
+/// is vertical: x = 0 at depth 5, so a pixel's expectation depends on its column; image-plane
+/// normal m = (1, 0), line m·q = 0, covered side u ≥ 0), and the columns the blur reaches
+/// (profile strictly inside (0, 1)).
+pub fn edge_profile(shape: &str) -> (Vec<f64>, Vec<u32>) {
     let lens = ThinLens {
         shape: if shape == "disk" {
             LensShape::Disk
@@ -53,28 +55,40 @@ pub fn edge(ctx: &Ctx, shape: &str, perturb: f64) -> Case {
         height: SIZE,
         vfov_deg: VFOV,
     };
-    // The edge is vertical (x = 0 at depth 5), so a pixel's expectation depends on its column:
-    // image-plane normal m = (1, 0), line m·q = 0, covered side u ≥ 0.
     let profile: Vec<f64> = (0..SIZE)
         .into_par_iter()
         .map(|i| lens.pixel_edge_spread(&cam, Rect::pixel(i, 0), DEPTH, [1.0, 0.0], 0.0))
         .collect();
-    let cols: Vec<u32> = (0..SIZE)
+    let cols = (0..SIZE)
         .filter(|&i| profile[i as usize] > 1e-9 && profile[i as usize] < 1.0 - 1e-9)
         .collect();
+    (profile, cols)
+}
+
+/// This area's scene: the emitting half-plane `x ≥ 0` behind a `shape` thin lens, jittered.
+pub fn edge_scene(shape: &str, spp: u32, seed: u64) -> Scene {
+    let big = 100.0;
+    build(json!({
+        "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
+                   "seed": seed, "max_depth": 0},
+        "camera": {"eye": [0, 0, DEPTH], "look_at": [0, 0, 0], "vfov": VFOV,
+                   "lens": {"shape": shape, "size": APERTURE, "focus_distance": FOCUS}},
+        "background": [0, 0, 0],
+        "lights": [light([0.0, -big, 0.0], [big, 0.0, 0.0], [0.0, 2.0 * big, 0.0], 1.0)]
+    }))
+}
+
+/// The defocused edge: pooled z over the pixels of the columns the blur reaches, with
+/// `reps` independent renders. `perturb` scales the oracle (power checks only).
+pub fn edge(ctx: &Ctx, shape: &str, perturb: f64) -> Case {
+    let spp = ctx.pick(64, 256);
+    let reps = ctx.pick(2u64, 8);
+    let (profile, cols) = edge_profile(shape);
     let mut est = Vec::new();
     let mut orc = Vec::new();
     let mut panel = None;
     for r in 0..reps {
-        let big = 100.0;
-        let scene = build(json!({
-            "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
-                       "seed": ctx.sub_seed(r), "max_depth": 0},
-            "camera": {"eye": [0, 0, DEPTH], "look_at": [0, 0, 0], "vfov": VFOV,
-                       "lens": {"shape": shape, "size": APERTURE, "focus_distance": FOCUS}},
-            "background": [0, 0, 0],
-            "lights": [light([0.0, -big, 0.0], [big, 0.0, 0.0], [0.0, 2.0 * big, 0.0], 1.0)]
-        }));
+        let scene = edge_scene(shape, spp, ctx.sub_seed(r));
         let px = Pixels::new(&scene);
         let vals: Vec<(u32, u32, f64)> = (0..SIZE)
             .into_par_iter()
