@@ -2,7 +2,7 @@
 //! `cargo run --release --example make_meshes`.
 
 use glam::Vec3A;
-use snell::scene::mesh::{icosphere, to_obj};
+use snell_core::scene::mesh::{icosphere, to_obj};
 
 fn main() -> std::io::Result<()> {
     // 20·4⁶ = 81 920 triangles: the ≥ 50k-triangle benchmark and cross-check mesh.
@@ -12,9 +12,10 @@ fn main() -> std::io::Result<()> {
         m.indices.len(),
         to_obj(&m)
     );
-    snell::output::write_atomically(std::path::Path::new("fixtures/meshes/icosphere.obj"), |p| {
-        std::fs::write(p, &text)
-    })?;
+    snell_core::output::write_atomically(
+        std::path::Path::new("fixtures/meshes/icosphere.obj"),
+        |p| std::fs::write(p, &text),
+    )?;
     println!(
         "wrote fixtures/meshes/icosphere.obj ({} triangles)",
         m.indices.len()

@@ -208,12 +208,13 @@ fn run() -> Result<(), String> {
         let v = fine.iter().map(|&x| (x * scale[c]) as f32).collect();
         channels.push((name.to_string(), v));
     }
-    let img = snell::output::ExrImage {
+    let img = snell_core::output::ExrImage {
         width: s.width,
         height: s.height,
         channels,
     };
-    snell::output::write_exr(std::path::Path::new(out), &img).map_err(|e| format!("{out}: {e}"))?;
+    snell_core::output::write_exr(std::path::Path::new(out), &img)
+        .map_err(|e| format!("{out}: {e}"))?;
     println!(
         "wrote {out} ({}x{}, {sub}x{sub} subpixels; max change from {h}x{h}: {change:.3e})",
         s.width,

@@ -1,6 +1,6 @@
 //! The `snell` binary: outputs, exit statuses, and no half-written files.
 
-use snell::output::read_exr;
+use snell_core::output::read_exr;
 use std::path::PathBuf;
 use std::process::Command;
 

@@ -1,9 +1,11 @@
 //! `snell diff` on rendered and synthetic pairs: identical, re-rendered, biased, shifted,
 //! blurred, NaN; the statistical power requirement; insta snapshots of rounded summaries.
 
-use snell::diff::{DiffImage, DiffOptions, DiffReport, Thresholds, Verdict, VerdictMode, diff};
-use snell::render::render;
-use snell::scene::{Scene, load_and_validate};
+use snell_check::diff::{
+    DiffImage, DiffOptions, DiffReport, Thresholds, Verdict, VerdictMode, diff,
+};
+use snell_core::render::render;
+use snell_core::scene::{Scene, load_and_validate};
 use std::path::Path;
 
 const SCENE: &str = "tests/scenes/soft_shadow_64.json";

@@ -203,8 +203,8 @@ fn edit() -> impl Strategy<Value = Edit> {
 /// Load, validate and build; nothing may panic, and an error must name its place.
 fn check(text: &str) -> Result<(), TestCaseError> {
     let r = catch_unwind(AssertUnwindSafe(|| {
-        snell::scene::parse_and_validate(text).and_then(|d| {
-            snell::scene::Scene::build(&d, Path::new(".")).map(|s| s.accel.prims().len())
+        snell_core::scene::parse_and_validate(text).and_then(|d| {
+            snell_core::scene::Scene::build(&d, Path::new(".")).map(|s| s.accel.prims().len())
         })
     }));
     match r {
@@ -247,8 +247,8 @@ proptest! {
 #[test]
 fn the_base_scene_is_valid() {
     let text = base().to_string();
-    let d = snell::scene::parse_and_validate(&text).expect("valid");
-    snell::scene::Scene::build(&d, Path::new(".")).expect("builds");
+    let d = snell_core::scene::parse_and_validate(&text).expect("valid");
+    snell_core::scene::Scene::build(&d, Path::new(".")).expect("builds");
 }
 
 /// An instance of a unit sphere with the given transform steps.
@@ -267,15 +267,15 @@ fn near_singular_transforms_are_rejected_and_extreme_but_sound_ones_accepted() {
         json!([{"scale": [1e4, 1, 1]}, {"rotate": {"axis": [0, 0, 1], "degrees": 45}},
                {"matrix": [[1, 0, 0, 0], [0, 1e-7, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}]),
     ] {
-        let e = snell::scene::parse_and_validate(&with_transform(steps.clone()))
+        let e = snell_core::scene::parse_and_validate(&with_transform(steps.clone()))
             .expect_err(&format!("{steps} must be rejected"));
         assert!(e.path.starts_with("objects[0].transform"), "{e}");
         assert!(e.message.contains("singular"), "{e}");
     }
     let ok = with_transform(json!([{"scale": [1e-3, 1e3, 1]},
                                    {"rotate": {"axis": [0, 0, 1], "degrees": 30}}]));
-    let d = snell::scene::parse_and_validate(&ok).expect("extreme non-uniform scale is sound");
-    snell::scene::Scene::build(&d, Path::new(".")).expect("builds");
+    let d = snell_core::scene::parse_and_validate(&ok).expect("extreme non-uniform scale is sound");
+    snell_core::scene::Scene::build(&d, Path::new(".")).expect("builds");
 }
 
 /// Found by the campaign: subnormal edges passed the direction checks, then the area
@@ -285,10 +285,10 @@ fn subnormal_parallelogram_edges_are_an_error_not_a_panic() {
     let mut v = base();
     v["objects"][5]["edge_a"] = json!([1e-320, 0, 0]);
     v["objects"][5]["edge_b"] = json!([0, 1e-320, 0]);
-    let e = snell::scene::parse_and_validate(&v.to_string()).expect_err("rejected");
+    let e = snell_core::scene::parse_and_validate(&v.to_string()).expect_err("rejected");
     assert_eq!(e.path, "objects[5].edge_b", "{e}");
     let mut v = base();
     v["lights"][1]["edge_a"] = json!([1e-320, 0, 0]);
-    let e = snell::scene::parse_and_validate(&v.to_string()).expect_err("rejected");
+    let e = snell_core::scene::parse_and_validate(&v.to_string()).expect_err("rejected");
     assert!(e.path.starts_with("lights[1]"), "{e}");
 }

@@ -3,9 +3,9 @@
 //! non-uniform scale, rotation, shear and nested instances.
 
 use glam::Vec3A;
-use snell::math::{Interval, Ray};
-use snell::sampling::SampleRng;
-use snell::scene::{Scene, parse_and_validate};
+use snell_core::math::{Interval, Ray};
+use snell_core::sampling::SampleRng;
+use snell_core::scene::{Scene, parse_and_validate};
 use snell_oracle::instancing::{Ellipsoid, Quadric};
 
 /// Agreement expected at normal incidence, in relative t and in radians: f32 rays and points

@@ -2,11 +2,11 @@
 //! integrator computes them, against exact values from the oracle crate.
 
 use glam::Vec3A;
-use snell::integrator::{Integrator, SampleCtx};
-use snell::math::{Interval, Ray};
-use snell::sampling::PixelSampler;
-use snell::scene::desc::SamplerKind;
-use snell::scene::{Scene, parse_and_validate};
+use snell_core::integrator::{Integrator, SampleCtx};
+use snell_core::math::{Interval, Ray};
+use snell_core::sampling::PixelSampler;
+use snell_core::scene::desc::SamplerKind;
+use snell_core::scene::{Scene, parse_and_validate};
 use snell_oracle::{beer, fresnel};
 
 fn scene(json: &str) -> Scene {

@@ -8,8 +8,8 @@
 
 use glam::{DVec3, Vec3A};
 use proptest::prelude::*;
-use snell::geometry::{AaBox, Parallelogram, Plane, Sphere, Triangle, WatertightRay};
-use snell::math::{Interval, Ray};
+use snell_core::geometry::{AaBox, Parallelogram, Plane, Sphere, Triangle, WatertightRay};
+use snell_core::math::{Interval, Ray};
 use snell_oracle::instancing::Ellipsoid;
 use snell_oracle::quadrature::V3;
 
@@ -185,8 +185,8 @@ proptest! {
                 {"scale": [s.0, s.1, s.2]}, {"rotate": {"axis": ax, "degrees": deg}},
                 {"translate": cc}]}]
         });
-        let desc = snell::scene::parse_and_validate(&json.to_string()).unwrap();
-        let scene = snell::scene::Scene::build(&desc, std::path::Path::new(".")).unwrap();
+        let desc = snell_core::scene::parse_and_validate(&json.to_string()).unwrap();
+        let scene = snell_core::scene::Scene::build(&desc, std::path::Path::new(".")).unwrap();
         let e = Ellipsoid::ellipsoid([s.0, s.1, s.2], Some((ax, deg)), cc).unwrap();
         let (a, b) = (o64(o).to_array(), o64(d).to_array());
         // Skip rays near the silhouette and origins near the surface.

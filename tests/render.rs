@@ -1,9 +1,9 @@
 //! End-to-end rendering: every fixture scene renders with finite pixels, and renders are
 //! bit-identical for any thread count.
 
-use snell::render::{Film, render};
-use snell::scene::desc::SamplerKind;
-use snell::scene::{Scene, load_and_validate};
+use snell_core::render::{Film, render};
+use snell_core::scene::desc::SamplerKind;
+use snell_core::scene::{Scene, load_and_validate};
 use std::path::{Path, PathBuf};
 
 fn fixture_scenes() -> Vec<PathBuf> {

@@ -3,11 +3,11 @@
 //! do not leak through edges or vertices; grazing rays and rays from inside behave.
 
 use glam::{DVec3, Vec3A};
-use snell::accel::{Accel, Prim, Shape};
-use snell::geometry::{AaBox, Parallelogram, Plane, Sphere, Triangle};
-use snell::math::{Interval, Ray, offset_ray_origin};
-use snell::sampling::SampleRng;
-use snell::scene::mesh::icosphere;
+use snell_core::accel::{Accel, Prim, Shape};
+use snell_core::geometry::{AaBox, Parallelogram, Plane, Sphere, Triangle};
+use snell_core::math::{Interval, Ray, offset_ray_origin};
+use snell_core::sampling::SampleRng;
+use snell_core::scene::mesh::icosphere;
 
 const SCALES: [f64; 6] = [1e-3, 1e-1, 1.0, 1e2, 1e3, 1e4];
 /// Rays per shape per scale: enough that a one-in-a-thousand self-hit shows up.

@@ -1,7 +1,7 @@
 //! Every kind of bad scene input gives an error that names the place; the messages are
 //! snapshotted (tests/snapshots/scene_errors__*.snap).
 
-use snell::scene::{SceneError, load_and_validate, parse_and_validate};
+use snell_core::scene::{SceneError, load_and_validate, parse_and_validate};
 
 /// A small valid scene, one top-level key per line, with `overrides` replacing (or, when the
 /// value is empty, removing) top-level keys.

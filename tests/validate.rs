@@ -3,12 +3,12 @@
 //! HTML page is self-contained, and the suite has power: a 2% error in an oracle (or the
 //! biased grid shadow estimator) is caught.
 
-use snell::validate::areas::{
+use snell_check::validate::areas::{
     antialiasing, beer, depth_of_field, glossy, instancing, motion_blur, soft_shadows,
 };
-use snell::validate::budget::{FAMILY_ALPHA, sidak};
-use snell::validate::suite::{Ctx, Kind, Options, Profile, registry, run};
-use snell::validate::{Report, html};
+use snell_check::validate::budget::{FAMILY_ALPHA, sidak};
+use snell_check::validate::suite::{Ctx, Kind, Options, Profile, registry, run};
+use snell_check::validate::{Report, html};
 use std::sync::OnceLock;
 
 fn quick() -> &'static Report {

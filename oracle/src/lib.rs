@@ -4,6 +4,8 @@
 //! bug with the code it checks. Every formula's doc comment states it and cites its source, and
 //! every formula is tested against hand-computed values or a second, independent method.
 
+#![forbid(unsafe_code)]
+
 pub mod antialias;
 pub mod beer;
 pub mod csg;

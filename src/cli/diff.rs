@@ -4,12 +4,12 @@
 //! channel mismatch, bad option).
 
 use super::CliError;
-use crate::diff::{
+use clap::Args;
+use snell_check::diff::{
     DiffImage, DiffOptions, DiffReport, FlipMode, Thresholds, Verdict, VerdictMode, diff,
     flip::write_error_map,
 };
-use crate::output::write_atomically;
-use clap::Args;
+use snell_core::output::write_atomically;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Args)]
@@ -47,11 +47,11 @@ pub struct DiffArgs {
     #[arg(long)]
     pub hardwarn: Option<f64>,
     /// Which checks decide.
-    #[arg(long, value_enum, default_value_t = VerdictMode::Auto)]
-    pub verdict: VerdictMode,
+    #[arg(long, value_enum, default_value_t = VerdictArg::Auto)]
+    pub verdict: VerdictArg,
     /// Which FLIP to compute.
-    #[arg(long, value_enum, default_value_t = FlipMode::Auto)]
-    pub flip: FlipMode,
+    #[arg(long, value_enum, default_value_t = FlipArg::Auto)]
+    pub flip: FlipArg,
     /// Pin the HDR-FLIP exposure range, in stops: START:STOP.
     #[arg(long, value_parser = parse_exposure, allow_hyphen_values = true)]
     pub exposure: Option<(f64, f64)>,
@@ -134,8 +134,8 @@ impl DiffArgs {
         Ok(DiffOptions {
             thresholds,
             classic_explicit,
-            verdict: self.verdict,
-            flip: self.flip,
+            verdict: self.verdict.into(),
+            flip: self.flip.into(),
             exposure: self.exposure,
             flip_fail: self.flip_fail,
         })
@@ -163,7 +163,7 @@ pub fn run(a: DiffArgs) -> Result<(), CliError> {
     if a.map.is_some() && opts.flip == FlipMode::Off {
         return Err(CliError::Input("--map needs FLIP (not --flip off)".into()));
     }
-    let input = |e: crate::diff::DiffError| CliError::Input(e.to_string());
+    let input = |e: snell_check::diff::DiffError| CliError::Input(e.to_string());
     let reference = DiffImage::load(&a.reference).map_err(input)?;
     let test = DiffImage::load(&a.test).map_err(input)?;
     let outcome = diff(&reference, &test, &opts).map_err(input)?;
@@ -193,5 +193,48 @@ pub fn run(a: DiffArgs) -> Result<(), CliError> {
             Ok(())
         }
         Verdict::Pass => Ok(()),
+    }
+}
+
+/// `--verdict`: which checks decide (`snell_check::diff::VerdictMode`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum VerdictArg {
+    /// Statistics if REF has variance channels and no idiff threshold was given; the classic
+    /// thresholds if REF has no variance; both if it has variance and a threshold was given.
+    Auto,
+    Stats,
+    Classic,
+    Both,
+}
+
+impl From<VerdictArg> for VerdictMode {
+    fn from(v: VerdictArg) -> Self {
+        match v {
+            VerdictArg::Auto => VerdictMode::Auto,
+            VerdictArg::Stats => VerdictMode::Stats,
+            VerdictArg::Classic => VerdictMode::Classic,
+            VerdictArg::Both => VerdictMode::Both,
+        }
+    }
+}
+
+/// `--flip`: which FLIP to compute (`snell_check::diff::FlipMode`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FlipArg {
+    /// LDR-FLIP if both inputs are 8-bit PNGs, HDR-FLIP otherwise.
+    Auto,
+    Ldr,
+    Hdr,
+    Off,
+}
+
+impl From<FlipArg> for FlipMode {
+    fn from(v: FlipArg) -> Self {
+        match v {
+            FlipArg::Auto => FlipMode::Auto,
+            FlipArg::Ldr => FlipMode::Ldr,
+            FlipArg::Hdr => FlipMode::Hdr,
+            FlipArg::Off => FlipMode::Off,
+        }
     }
 }

@@ -1,62 +1,16 @@
-//! `snell intersect`: batch ray queries against a triangle mesh, for cross-checks against other
-//! intersectors (Embree through `embreex`, see `tools/embree_crosscheck.py` and
-//! `docs/intersect.md`).
-//!
-//! ```text
-//! snell intersect --mesh M.obj --rays RAYS.npy --out HITS.npy [--occluded] [--threads N] [--timing]
-//! ```
-//!
-//! **Input** `RAYS.npy`: float32, little-endian, shape `(N, 8)` (C or Fortran order); row `i` is
-//! `ox oy oz dx dy dz tmin tmax`, the ray `o + t d` (`d` need not be unit length; t is in units
-//! of `|d|`). Every value must be finite except `tmax`, which may be `+inf`; `d ≠ 0`;
-//! `tmin ≥ 0`. A row with `tmax ≤ tmin` is an empty query (a miss).
-//!
-//! **Interval**: snell reports a hit only with `tmin < t < tmax`, both ends open, and, for
-//! triangles, only when t exceeds its own rounding-error bound (pbrt-v4 §6.8.4), so a ray
-//! starting on a triangle does not hit it even with `tmin = 0`. Embree's test is
-//! `tnear < t ≤ tfar` with no such bound (embreex fixes `tnear = 0`): the two differ only for
-//! hits exactly at `tmax` or within rounding error of the origin.
-//!
-//! **Output, nearest hit** (default) `HITS.npy`: float32, shape `(N, 8)`; row `i` is
-//! `t prim u v ngx ngy ngz 0`:
-//! - `t`: the hit's parameter, `+inf` on a miss;
-//! - `prim`: the 0-based index of the triangle in the OBJ file (face order, after
-//!   triangulation of polygons), as a float32 (exact: meshes are limited to 2²⁴ triangles);
-//!   `-1` on a miss;
-//! - `u v`: barycentrics in Embree's convention, `p = (1 − u − v)·v0 + u·v1 + v·v2` (0 on a miss);
-//! - `ng`: Embree's `Ng`, the unnormalised geometric normal `(v1 − v0) × (v2 − v0)` of the
-//!   triangle hit (its length is twice the triangle's area; 0 on a miss);
-//! - the last column is reserved and 0.
-//!
-//! **Output, `--occluded`** (any-hit): uint8, shape `(N,)`: 1 if anything blocks the ray
-//! within its interval, else 0.
-//!
-//! Queries are independent, so the output is the same for any `--threads` (default 1).
-//! `--timing` prints one line to stderr, `timing: rays=N build_s=B query_s=Q mrays_per_s=M`,
-//! timing the queries alone (no file I/O, no BVH build, but allocating the output, as embreex's
-//! timed `run` does; the per-triangle [`RowTable`] is built, and timed, with the BVH). Bad input (an unreadable or malformed
-//! OBJ or .npy file, a NaN, a zero direction) exits 2 with a message naming the file, the row
-//! and the problem, and writes nothing. The output is written atomically.
+//! `snell intersect`: batch ray queries against a triangle mesh (`snell_core::batch` has the
+//! file formats and the query semantics; `docs/intersect.md` the user's guide).
 
 use super::CliError;
-use super::npy;
-use crate::accel::{Accel, Prim, Shape};
-use crate::geometry::Triangle;
-use crate::math::{Interval, Ray};
-use crate::output::write_atomically;
-use crate::scene::mesh;
 use clap::Args;
-use glam::Vec3A;
-use rayon::prelude::*;
+use snell_core::batch::{
+    HIT_COLS, MAX_TRIANGLES, Query, RAY_COLS, RowTable, mesh_accel, nearest_row, parse_rays,
+    run_queries,
+};
+use snell_core::output::{npy, write_atomically};
+use snell_core::scene::mesh;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-
-/// Columns of a ray row and of a hit row.
-pub const RAY_COLS: usize = 8;
-pub const HIT_COLS: usize = 8;
-
-/// Largest triangle count whose indices are exact in float32.
-const MAX_TRIANGLES: usize = 1 << 24;
 
 #[derive(Debug, Args)]
 pub struct IntersectArgs {
@@ -78,134 +32,6 @@ pub struct IntersectArgs {
     /// Print the query time (excluding file I/O and BVH build) to stderr.
     #[arg(long)]
     pub timing: bool,
-}
-
-/// One parsed ray row.
-#[derive(Debug, Clone, Copy)]
-pub struct Query {
-    pub ray: Ray,
-    pub range: Interval,
-}
-
-/// Check and convert the rows of a rays file; errors name the row and the problem.
-pub fn parse_rays(a: &npy::Array2) -> Result<Vec<Query>, String> {
-    a.data
-        .chunks_exact(RAY_COLS)
-        .enumerate()
-        .map(|(i, r)| {
-            let names = ["ox", "oy", "oz", "dx", "dy", "dz", "tmin", "tmax"];
-            for (k, v) in r.iter().enumerate() {
-                if v.is_nan() || (v.is_infinite() && !(k == 7 && *v > 0.0)) {
-                    return Err(format!("row {i}: {} is {v}", names[k]));
-                }
-            }
-            let d = Vec3A::new(r[3], r[4], r[5]);
-            if d == Vec3A::ZERO {
-                return Err(format!("row {i}: the direction is zero"));
-            }
-            if r[6] < 0.0 {
-                return Err(format!("row {i}: tmin is {}, must be ≥ 0", r[6]));
-            }
-            Ok(Query {
-                ray: Ray::new(Vec3A::new(r[0], r[1], r[2]), d),
-                range: Interval::new(r[6], r[7]),
-            })
-        })
-        .collect()
-}
-
-/// An accelerator over a mesh's triangles; `Prim::index` is the triangle's index in the mesh.
-pub fn mesh_accel(data: &mesh::MeshData) -> Accel {
-    let prims = data
-        .indices
-        .iter()
-        .enumerate()
-        .map(|(k, t)| Prim {
-            shape: Shape::Triangle(Triangle::new(
-                data.positions[t[0] as usize],
-                data.positions[t[1] as usize],
-                data.positions[t[2] as usize],
-            )),
-            material: 0,
-            object: 0,
-            index: k as u32,
-        })
-        .collect();
-    Accel::build(prims)
-}
-
-/// What a nearest-hit row needs of each triangle, in the accelerator's primitive order: the
-/// OBJ index (as the float32 written) and Embree's `Ng`, 16 bytes instead of the 144-byte
-/// `Prim`, so that a hit costs one small read (for random rays the `Prim` was a cache miss).
-/// Built once, with the BVH, before the queries are timed.
-pub struct RowTable {
-    rows: Vec<[f32; 4]>,
-}
-
-impl RowTable {
-    pub fn new(accel: &Accel) -> Self {
-        let rows = accel
-            .prims()
-            .iter()
-            .map(|p| {
-                let Shape::Triangle(tri) = p.shape else {
-                    unreachable!("mesh accelerators hold triangles only")
-                };
-                let ng = tri.cross();
-                [p.index as f32, ng.x, ng.y, ng.z]
-            })
-            .collect();
-        RowTable { rows }
-    }
-}
-
-/// The output row of a nearest-hit query.
-#[inline]
-pub fn nearest_row(accel: &Accel, table: &RowTable, q: &Query) -> [f32; HIT_COLS] {
-    if q.range.max <= q.range.min {
-        return miss_row();
-    }
-    match accel.intersect(&q.ray, q.range) {
-        None => miss_row(),
-        Some(h) => {
-            let [index, ngx, ngy, ngz] = table.rows[h.prim() as usize];
-            [h.t, index, h.b1, h.b2, ngx, ngy, ngz, 0.0]
-        }
-    }
-}
-
-fn miss_row() -> [f32; HIT_COLS] {
-    [f32::INFINITY, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-}
-
-/// Run `f` over `queries` into `out` (`width` values per query), on `threads` threads.
-fn run_queries<T: Send + Copy + Default>(
-    queries: &[Query],
-    threads: usize,
-    width: usize,
-    f: impl Fn(&Query, &mut [T]) + Sync,
-) -> Result<Vec<T>, CliError> {
-    let mut out = vec![T::default(); queries.len() * width];
-    if threads <= 1 {
-        for (q, o) in queries.iter().zip(out.chunks_exact_mut(width)) {
-            f(q, o);
-        }
-    } else {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .map_err(|e| CliError::Input(format!("cannot start threads: {e}")))?;
-        pool.install(|| {
-            out.par_chunks_mut(width * 1024)
-                .zip(queries.par_chunks(1024))
-                .for_each(|(o, qs)| {
-                    for (q, o) in qs.iter().zip(o.chunks_exact_mut(width)) {
-                        f(q, o);
-                    }
-                })
-        });
-    }
-    Ok(out)
 }
 
 fn read_rays(path: &Path) -> Result<Vec<Query>, CliError> {
@@ -238,7 +64,8 @@ pub fn run(a: IntersectArgs) -> Result<(), CliError> {
     let bytes = if a.occluded {
         let out = run_queries(&queries, a.threads, 1, |q, o: &mut [u8]| {
             o[0] = (q.range.max > q.range.min && accel.occluded(&q.ray, q.range)) as u8;
-        })?;
+        })
+        .map_err(CliError::Input)?;
         let secs = t1.elapsed().as_secs_f64();
         report_timing(a.timing, queries.len(), build, secs);
         npy::encode_u8_1d(&out)
@@ -246,7 +73,8 @@ pub fn run(a: IntersectArgs) -> Result<(), CliError> {
         let table = table.as_ref().expect("built for nearest-hit queries");
         let out = run_queries(&queries, a.threads, HIT_COLS, |q, o: &mut [f32]| {
             o.copy_from_slice(&nearest_row(&accel, table, q));
-        })?;
+        })
+        .map_err(CliError::Input)?;
         let secs = t1.elapsed().as_secs_f64();
         report_timing(a.timing, queries.len(), build, secs);
         npy::encode_f32_2d(queries.len(), HIT_COLS, &out)

@@ -2,19 +2,14 @@
 //! 1 a check failed, 2 bad input or usage.
 
 mod bench;
-mod bench_error;
 mod diff;
 mod fixtures;
-mod fixtures_check;
-pub mod intersect;
-mod npy;
+mod intersect;
 mod plan;
-mod provenance;
 mod render;
 mod validate;
 
 use clap::{Parser, Subcommand};
-use std::fmt;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -50,28 +45,8 @@ pub enum Command {
     Intersect(intersect::IntersectArgs),
 }
 
-/// A failure with its exit status.
-#[derive(Debug)]
-pub enum CliError {
-    /// Bad input or usage: exit 2.
-    Input(String),
-    /// A check failed: exit 1.
-    Failed(String),
-}
-
-impl fmt::Display for CliError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            CliError::Input(m) | CliError::Failed(m) => f.write_str(m),
-        }
-    }
-}
-
-impl From<crate::scene::SceneError> for CliError {
-    fn from(e: crate::scene::SceneError) -> Self {
-        CliError::Input(e.to_string())
-    }
-}
+pub use snell_check::Error as CliError;
+pub(crate) use snell_check::progress::progress_bar;
 
 /// Parse the process arguments and run. Usage errors exit 2 (clap's own convention).
 pub fn main() -> ExitCode {
@@ -106,21 +81,4 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Fixtures(args) => fixtures::run(args),
         Command::Intersect(args) => intersect::run(args),
     }
-}
-
-/// A progress bar on stderr (drawn only on a terminal), or a hidden one with `--quiet`.
-pub fn progress_bar(len: u64, quiet: bool, what: &str) -> indicatif::ProgressBar {
-    if quiet {
-        return indicatif::ProgressBar::hidden();
-    }
-    let pb = indicatif::ProgressBar::new(len);
-    pb.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{msg} [{bar:40}] {pos}/{len} {elapsed_precise} eta {eta}",
-        )
-        .expect("static template")
-        .progress_chars("=> "),
-    );
-    pb.set_message(what.to_string());
-    pb
 }

@@ -2,9 +2,9 @@
 
 use super::CliError;
 use super::render::load;
-use crate::accel::Shape;
-use crate::light::Light;
-use crate::render::Plan;
+use snell_core::accel::Shape;
+use snell_core::light::Light;
+use snell_core::render::Plan;
 use std::collections::BTreeMap;
 use std::path::Path;
 

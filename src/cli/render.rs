@@ -1,12 +1,11 @@
 //! `snell render SCENE -o OUT.exr|OUT.png`.
 
 use super::{CliError, progress_bar};
-use crate::output::{Format, write_film};
-use crate::render::render;
-use crate::sampling::is_square;
-use crate::scene::desc::SamplerKind;
-use crate::scene::{Scene, load_and_validate};
 use clap::Args;
+use snell_core::output::{Format, write_film};
+use snell_core::render::render;
+use snell_core::scene::desc::SamplerKind;
+use snell_core::scene::{Scene, load_with_overrides};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -58,38 +57,7 @@ pub fn load(
     sampler: Option<SamplerKind>,
     seed: Option<u64>,
 ) -> Result<Scene, CliError> {
-    let mut desc = load_and_validate(path)?;
-    if let Some(s) = spp {
-        desc.render.spp = s;
-    }
-    if let Some(s) = sampler {
-        desc.render.sampler = s;
-    }
-    if let Some(s) = seed {
-        desc.render.seed = s;
-    }
-    let r = &desc.render;
-    if r.spp == 0 {
-        return Err(CliError::Input("--spp must be at least 1".into()));
-    }
-    if r.sampler.is_stratified() && !is_square(r.spp) {
-        return Err(CliError::Input(format!(
-            "--spp {}: the {} sampler needs a square sample count (e.g. {} or {})",
-            r.spp,
-            r.sampler.name(),
-            ((r.spp as f64).sqrt().floor() as u32).max(1).pow(2),
-            ((r.spp as f64).sqrt().ceil() as u32).pow(2)
-        )));
-    }
-    // Overrides meet the same named bounds as the file (samples per pixel, total samples).
-    crate::scene::validate(&desc).map_err(|e| {
-        CliError::Input(format!(
-            "{}: with the command-line overrides: {e}",
-            path.display()
-        ))
-    })?;
-    let base = path.parent().unwrap_or(std::path::Path::new("."));
-    Ok(Scene::build(&desc, base)?)
+    load_with_overrides(path, spp, sampler, seed).map_err(CliError::Input)
 }
 
 pub fn run(a: RenderArgs) -> Result<(), CliError> {

@@ -3,11 +3,11 @@
 //! `--mutant NAME` (the suite with one bug injected) and `--mutants` (every mutant in turn).
 
 use super::{CliError, progress_bar};
-use crate::validate::calibrate::calibrate;
-use crate::validate::html::write_html;
-use crate::validate::mutants::{run_catalogue, table};
-use crate::validate::suite::{Options, Profile, run, select};
 use clap::Args;
+use snell_check::validate::calibrate::calibrate;
+use snell_check::validate::html::write_html;
+use snell_check::validate::mutants::{run_catalogue, table};
+use snell_check::validate::suite::{Options, Profile, run, select};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -65,14 +65,14 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
         )));
     }
     if args.mutant.as_deref() == Some("list") {
-        for m in crate::mutant::ALL {
+        for m in snell_core::mutant::ALL {
             println!("{}", m.name());
         }
         return Ok(());
     }
     let mutant = match args.mutant.as_deref() {
         None => None,
-        Some(name) => Some(crate::mutant::Mutant::parse(name).ok_or_else(|| {
+        Some(name) => Some(snell_core::mutant::Mutant::parse(name).ok_or_else(|| {
             CliError::Input(format!(
                 "--mutant {name:?}: unknown mutant (`--mutant list` names them)"
             ))
@@ -81,7 +81,7 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
     if args.mutants {
         return run_catalogue_cmd(&opts, n, args.quiet);
     }
-    crate::mutant::select(mutant);
+    snell_core::mutant::select(mutant);
     if args.calibrate {
         let pb = progress_bar(args.seeds, args.quiet, "calibrate");
         let c = calibrate(&opts, args.seeds, &|s| pb.set_position(s));
@@ -132,7 +132,7 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
 
 /// `--mutants`: the catalogue table on stdout.
 fn run_catalogue_cmd(opts: &Options, n: usize, quiet: bool) -> Result<(), CliError> {
-    let list = crate::mutant::ALL;
+    let list = snell_core::mutant::ALL;
     let pb = progress_bar(((list.len() + 1) * n) as u64, quiet, "mutants");
     let rows = run_catalogue(&list, opts, &|r, i, id| {
         pb.set_position((r * n + i) as u64);

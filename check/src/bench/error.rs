@@ -1,0 +1,312 @@
+//! `snell bench error`: run time against error. Each benchmark scene is rendered at increasing
+//! spp by each sampler and each alternative strategy (grid vs distribution shadows,
+//! deterministic vs stochastic dielectric split), and compared with a high-spp reference of the
+//! unbiased estimator. Writes a CSV and a log–log SVG plot of RMSE against time.
+
+use crate::Error as CliError;
+use crate::progress::progress_bar;
+use snell_core::output::write_atomically;
+use snell_core::render::{Film, render};
+use snell_core::scene::desc::{
+    LightDesc, MaterialDesc, SamplerKind, SceneDesc, ShadowKind, SplitKind,
+};
+use snell_core::scene::{Scene, load_and_validate};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// What `snell bench error` sweeps and where it writes.
+#[derive(Debug, Clone)]
+pub struct ErrorOptions {
+    /// Directory for error.csv and error.svg.
+    pub out: PathBuf,
+    /// Image width (height follows the scene's aspect ratio).
+    pub width: u32,
+    /// Samples per pixel of the reference (16× the sweep's largest, so its noise, which is
+    /// subtracted, stays well below the errors measured).
+    pub ref_spp: u32,
+    /// Largest spp of the sweep (1, 4, 16, … up to this).
+    pub max_spp: u32,
+    /// No progress bars.
+    pub quiet: bool,
+}
+
+/// One strategy of one scene.
+struct Variant {
+    name: &'static str,
+    sampler: SamplerKind,
+    edit: fn(&mut SceneDesc),
+}
+
+fn none(_: &mut SceneDesc) {}
+
+fn grid_shadows(d: &mut SceneDesc) {
+    for l in &mut d.lights {
+        if let LightDesc::Parallelogram { shadow, grid_n, .. } = l {
+            *shadow = ShadowKind::Grid;
+            *grid_n = Some(3);
+        }
+    }
+}
+
+fn stochastic_split(d: &mut SceneDesc) {
+    for m in d.materials.values_mut() {
+        if let MaterialDesc::Dielectric { split, .. } = m {
+            *split = SplitKind::Stochastic;
+        }
+    }
+}
+
+const SAMPLERS: [(&str, SamplerKind); 2] = [
+    ("random", SamplerKind::Random),
+    ("jittered", SamplerKind::Jittered),
+];
+
+fn variants(scene: &str) -> Vec<Variant> {
+    let mut v: Vec<Variant> = SAMPLERS
+        .iter()
+        .map(|&(name, sampler)| Variant {
+            name,
+            sampler,
+            edit: none,
+        })
+        .collect();
+    v.push(Variant {
+        name: "regular",
+        sampler: SamplerKind::Regular,
+        edit: none,
+    });
+    match scene {
+        "soft_shadow" => v.push(Variant {
+            name: "grid 3x3 (jittered)",
+            sampler: SamplerKind::Jittered,
+            edit: grid_shadows,
+        }),
+        "glass" => v.push(Variant {
+            name: "stochastic split (jittered)",
+            sampler: SamplerKind::Jittered,
+            edit: stochastic_split,
+        }),
+        _ => {}
+    }
+    v
+}
+
+const SCENES: [&str; 5] = ["soft_shadow", "dof", "glossy", "motion", "glass"];
+
+struct Row {
+    scene: &'static str,
+    variant: &'static str,
+    spp: u32,
+    seconds: f64,
+    rmse: f64,
+    rmse_raw: f64,
+}
+
+fn scene_at(
+    desc: &SceneDesc,
+    base: &Path,
+    width: u32,
+    spp: u32,
+    sampler: SamplerKind,
+    seed: u64,
+) -> Result<Scene, CliError> {
+    let mut d = desc.clone();
+    let aspect = d.render.height as f64 / d.render.width as f64;
+    d.render.width = width;
+    d.render.height = ((width as f64 * aspect).round() as u32).max(1);
+    d.render.spp = spp;
+    d.render.sampler = sampler;
+    d.render.seed = seed;
+    Ok(Scene::build(&d, base)?)
+}
+
+/// RMSE against the reference, with the reference's own noise (its variance of the mean)
+/// subtracted from the mean squared error, and the raw value.
+fn rmse(test: &Film, reference: &Film) -> (f64, f64) {
+    let n = (test.mean.len() * 3) as f64;
+    let mut se = 0.0;
+    let mut var = 0.0;
+    for (k, (t, r)) in test.mean.iter().zip(&reference.mean).enumerate() {
+        se += (*t - *r).length_squared();
+        let v = reference.var_of_mean[k];
+        var += v.x + v.y + v.z;
+    }
+    (((se - var) / n).max(0.0).sqrt(), (se / n).sqrt())
+}
+
+pub fn run(a: ErrorOptions) -> Result<(), CliError> {
+    let mut spps = vec![];
+    let mut s = 1;
+    while s <= a.max_spp.max(1) {
+        spps.push(s);
+        s *= 4;
+    }
+    let mut rows = Vec::new();
+    let total: u64 = SCENES
+        .iter()
+        .map(|s| (variants(s).len() * spps.len() + 1) as u64)
+        .sum();
+    let pb = progress_bar(total, a.quiet, "bench error");
+    for &name in &SCENES {
+        let path = PathBuf::from(format!("fixtures/scenes/{name}.json"));
+        let desc = load_and_validate(&path)?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        let reference = render(
+            &scene_at(
+                &desc,
+                base,
+                a.width,
+                a.ref_spp,
+                SamplerKind::Jittered,
+                0x5eed,
+            )?,
+            &|| {},
+        );
+        pb.inc(1);
+        for v in variants(name) {
+            let mut d = desc.clone();
+            (v.edit)(&mut d);
+            for &spp in &spps {
+                let scene = scene_at(&d, base, a.width, spp, v.sampler, 1)?;
+                let t = Instant::now();
+                let film = render(&scene, &|| {});
+                let seconds = t.elapsed().as_secs_f64();
+                let (rmse, rmse_raw) = rmse(&film, &reference);
+                rows.push(Row {
+                    scene: name,
+                    variant: v.name,
+                    spp,
+                    seconds,
+                    rmse,
+                    rmse_raw,
+                });
+                pb.inc(1);
+            }
+        }
+    }
+    pb.finish_and_clear();
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| CliError::Input(format!("{}: {e}", a.out.display())))?;
+    let mut csv = String::from("scene,variant,spp,seconds,rmse,rmse_raw\n");
+    for r in &rows {
+        let _ = writeln!(
+            csv,
+            "{},{},{},{:.6},{:.6e},{:.6e}",
+            r.scene, r.variant, r.spp, r.seconds, r.rmse, r.rmse_raw
+        );
+    }
+    let csv_path = a.out.join("error.csv");
+    let svg_path = a.out.join("error.svg");
+    let io =
+        |p: &Path, e: std::io::Error| CliError::Input(format!("cannot write {}: {e}", p.display()));
+    write_atomically(&csv_path, |p| std::fs::write(p, &csv)).map_err(|e| io(&csv_path, e))?;
+    let svg = plot(&rows);
+    write_atomically(&svg_path, |p| std::fs::write(p, &svg)).map_err(|e| io(&svg_path, e))?;
+    println!(
+        "{:<12} {:<28} {:>6} {:>10} {:>12}",
+        "scene", "variant", "spp", "seconds", "rmse"
+    );
+    for r in &rows {
+        println!(
+            "{:<12} {:<28} {:>6} {:>10.4} {:>12.4e}",
+            r.scene, r.variant, r.spp, r.seconds, r.rmse
+        );
+    }
+    println!("wrote {} and {}", csv_path.display(), svg_path.display());
+    Ok(())
+}
+
+/// One log–log panel per scene: RMSE against seconds, one polyline per variant.
+fn plot(rows: &[Row]) -> String {
+    const W: f64 = 300.0;
+    const H: f64 = 220.0;
+    const PAD: f64 = 40.0;
+    let colors = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"];
+    let mut svg = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"sans-serif\" font-size=\"10\">\n",
+        W * SCENES.len() as f64,
+        H + 60.0
+    );
+    for (p, &scene) in SCENES.iter().enumerate() {
+        let pts: Vec<&Row> = rows
+            .iter()
+            .filter(|r| r.scene == scene && r.rmse > 0.0)
+            .collect();
+        if pts.is_empty() {
+            continue;
+        }
+        let lx = |r: &Row| r.seconds.max(1e-6).log10();
+        let ly = |r: &Row| r.rmse.log10();
+        let (x0, x1) = pts.iter().fold((f64::MAX, f64::MIN), |(a, b), r| {
+            (a.min(lx(r)), b.max(lx(r)))
+        });
+        let (y0, y1) = pts.iter().fold((f64::MAX, f64::MIN), |(a, b), r| {
+            (a.min(ly(r)), b.max(ly(r)))
+        });
+        let sx = |x: f64| p as f64 * W + PAD + (x - x0) / (x1 - x0).max(1e-9) * (W - 1.5 * PAD);
+        let sy = |y: f64| 20.0 + (y1 - y) / (y1 - y0).max(1e-9) * (H - PAD);
+        let _ = writeln!(
+            svg,
+            "<text x=\"{}\" y=\"12\">{scene}: RMSE vs seconds (log–log)</text>",
+            p as f64 * W + PAD
+        );
+        let _ = writeln!(
+            svg,
+            "<rect x=\"{}\" y=\"20\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#888\"/>",
+            p as f64 * W + PAD,
+            W - 1.5 * PAD,
+            H - PAD
+        );
+        let _ = writeln!(
+            svg,
+            "<text x=\"{}\" y=\"{}\">{:.1e} s</text>",
+            p as f64 * W + PAD,
+            H - 5.0,
+            10f64.powf(x0)
+        );
+        let _ = writeln!(
+            svg,
+            "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.1e} s</text>",
+            (p + 1) as f64 * W - 0.5 * PAD,
+            H - 5.0,
+            10f64.powf(x1)
+        );
+        let _ = writeln!(
+            svg,
+            "<text x=\"{}\" y=\"28\" text-anchor=\"end\">{:.1e}</text>",
+            p as f64 * W + PAD - 2.0,
+            10f64.powf(y1)
+        );
+        let _ = writeln!(
+            svg,
+            "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.1e}</text>",
+            p as f64 * W + PAD - 2.0,
+            H - PAD + 20.0,
+            10f64.powf(y0)
+        );
+        let mut names: Vec<&str> = pts.iter().map(|r| r.variant).collect();
+        names.dedup();
+        for (k, name) in names.iter().enumerate() {
+            let c = colors[k % colors.len()];
+            let line: Vec<String> = pts
+                .iter()
+                .filter(|r| r.variant == *name)
+                .map(|r| format!("{:.1},{:.1}", sx(lx(r)), sy(ly(r))))
+                .collect();
+            let _ = writeln!(
+                svg,
+                "<polyline fill=\"none\" stroke=\"{c}\" stroke-width=\"1.5\" points=\"{}\"/>",
+                line.join(" ")
+            );
+            let _ = writeln!(
+                svg,
+                "<text x=\"{}\" y=\"{}\" fill=\"{c}\">{name}</text>",
+                p as f64 * W + PAD,
+                H + 10.0 + 12.0 * k as f64
+            );
+        }
+    }
+    svg.push_str("</svg>\n");
+    svg
+}

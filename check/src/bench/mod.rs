@@ -1,0 +1,4 @@
+//! Benchmarks: ray throughput of the BVH ([`rays`]) and render time against error ([`error`]).
+
+pub mod error;
+pub mod rays;

@@ -1,0 +1,276 @@
+//! Images as `snell diff` sees them: linear RGB (plus optional alpha and per-pixel
+//! variance-of-the-mean channels), whatever file they came from.
+//!
+//! - EXR: any layout OpenImageIO writes — half, float or uint samples, RGB or RGBA, channels in
+//!   any order. Channels are matched by name (`R`, `G`, `B`, `A`, `variance.R/G/B`), never by
+//!   position. A luminance-only image (`Y`) is read as grey. Other channels are ignored and
+//!   listed in the report. Missing colour channels are an error, never read as black.
+//! - PNG: 8- or 16-bit, grey or RGB, with or without alpha; sRGB-encoded values are decoded to
+//!   linear (IEC 61966-2-1). The 8-bit sRGB bytes are kept for LDR-FLIP, which wants them as is.
+
+use super::DiffError;
+use snell_core::output::{ExrImage, read_exr};
+use snell_core::render::Film;
+use std::path::Path;
+
+/// Where an image's values came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SourceKind {
+    /// OpenEXR (linear, unclamped): compared with HDR-FLIP.
+    Exr,
+    /// 8-bit sRGB PNG: compared with LDR-FLIP on its own bytes.
+    Png8,
+    /// 16-bit sRGB PNG (decoded to linear; FLIP on the linear floats).
+    Png16,
+    /// A film rendered in memory (like EXR).
+    Film,
+}
+
+impl SourceKind {
+    /// True for sources that hold linear HDR values (EXR or a film).
+    pub fn is_hdr(self) -> bool {
+        matches!(self, SourceKind::Exr | SourceKind::Film)
+    }
+}
+
+/// One image ready to be diffed. Pixels are row-major, row 0 at the top.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DiffImage {
+    pub width: usize,
+    pub height: usize,
+    /// Colour channel layout as found: `["R","G","B"]`, `["R","G","B","A"]`, `["Y"]`, ...
+    pub layout: Vec<String>,
+    /// Linear RGB (grey images replicate Y).
+    pub rgb: Vec<[f32; 3]>,
+    pub alpha: Option<Vec<f32>>,
+    /// Per-pixel variance of the mean, per channel.
+    pub variance: Option<Vec<[f32; 3]>>,
+    /// The original 8-bit sRGB bytes (RGB, tightly packed), for 8-bit PNGs.
+    pub srgb8: Option<Vec<u8>>,
+    pub kind: SourceKind,
+    /// Channels present in the file and not used.
+    pub ignored_channels: Vec<String>,
+}
+
+/// The sRGB decoding (IEC 61966-2-1) of an encoded value in [0, 1].
+pub fn srgb_decode(c: f64) -> f64 {
+    if c <= 0.040_45 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+impl DiffImage {
+    /// Load an `.exr` or `.png` file (chosen by its contents' magic number, not its name).
+    pub fn load(path: &Path) -> Result<DiffImage, DiffError> {
+        let name = path.display().to_string();
+        let mut magic = [0u8; 4];
+        {
+            use std::io::Read;
+            let mut f = std::fs::File::open(path)
+                .map_err(|e| DiffError::new(format!("{name}: cannot open: {e}")))?;
+            f.read_exact(&mut magic)
+                .map_err(|_| DiffError::new(format!("{name}: not an EXR or PNG file")))?;
+        }
+        if magic == [0x76, 0x2f, 0x31, 0x01] {
+            let exr = read_exr(path).map_err(|e| DiffError::new(format!("{name}: {e}")))?;
+            Self::from_exr(&exr).map_err(|e| e.context(&name))
+        } else if magic == [0x89, b'P', b'N', b'G'] {
+            Self::load_png(path).map_err(|e| e.context(&name))
+        } else {
+            Err(DiffError::new(format!("{name}: not an EXR or PNG file")))
+        }
+    }
+
+    /// Channels matched by name.
+    pub fn from_exr(exr: &ExrImage) -> Result<DiffImage, DiffError> {
+        let n = exr.width * exr.height;
+        if n == 0 {
+            return Err(DiffError::new("image has no pixels"));
+        }
+        let get = |c: &str| exr.channel(c);
+        let (layout, rgb): (Vec<&str>, Vec<[f32; 3]>) =
+            match (get("R"), get("G"), get("B"), get("Y")) {
+                (Some(r), Some(g), Some(b), _) => (
+                    vec!["R", "G", "B"],
+                    (0..n).map(|i| [r[i], g[i], b[i]]).collect(),
+                ),
+                (None, None, None, Some(y)) => (vec!["Y"], y.iter().map(|&v| [v; 3]).collect()),
+                _ => {
+                    let names: Vec<&str> = exr.channels.iter().map(|(c, _)| c.as_str()).collect();
+                    return Err(DiffError::new(format!(
+                        "needs channels R, G, B (or Y); found [{}]",
+                        names.join(", ")
+                    )));
+                }
+            };
+        let mut layout: Vec<String> = layout.into_iter().map(String::from).collect();
+        let alpha = get("A").map(|a| a.to_vec());
+        if alpha.is_some() {
+            layout.push("A".into());
+        }
+        let var_names = ["variance.R", "variance.G", "variance.B"];
+        let variance = match var_names.map(get) {
+            [Some(r), Some(g), Some(b)] => Some((0..n).map(|i| [r[i], g[i], b[i]]).collect()),
+            [None, None, None] => None,
+            _ => {
+                return Err(DiffError::new(
+                    "has some but not all of variance.R, variance.G, variance.B",
+                ));
+            }
+        };
+        let used = |c: &str| {
+            ["R", "G", "B", "A"].contains(&c)
+                || var_names.contains(&c)
+                || (c == "Y" && layout[0] == "Y")
+        };
+        let ignored_channels = exr
+            .channels
+            .iter()
+            .map(|(c, _)| c.clone())
+            .filter(|c| !used(c))
+            .collect();
+        Ok(DiffImage {
+            width: exr.width,
+            height: exr.height,
+            layout,
+            rgb,
+            alpha,
+            variance,
+            srgb8: None,
+            kind: SourceKind::Exr,
+            ignored_channels,
+        })
+    }
+
+    fn load_png(path: &Path) -> Result<DiffImage, DiffError> {
+        let img = ::image::ImageReader::open(path)
+            .map_err(|e| DiffError::new(format!("cannot open: {e}")))?
+            .with_guessed_format()
+            .map_err(|e| DiffError::new(format!("cannot read: {e}")))?
+            .decode()
+            .map_err(|e| DiffError::new(format!("cannot decode PNG: {e}")))?;
+        let (width, height) = (img.width() as usize, img.height() as usize);
+        if width * height == 0 {
+            return Err(DiffError::new("image has no pixels"));
+        }
+        let color = img.color();
+        let grey = !color.has_color();
+        let mut layout: Vec<String> = if grey {
+            vec!["Y".into()]
+        } else {
+            vec!["R".into(), "G".into(), "B".into()]
+        };
+        let alpha = color.has_alpha().then(|| {
+            layout.push("A".into());
+            img.to_rgba32f().pixels().map(|p| p.0[3]).collect()
+        });
+        let sixteen = color.bytes_per_pixel() / color.channel_count() > 1;
+        let (kind, srgb8, rgb) = if sixteen {
+            let px = img.to_rgb16();
+            let rgb = px
+                .pixels()
+                .map(|p| p.0.map(|c| srgb_decode(c as f64 / 65535.0) as f32))
+                .collect();
+            (SourceKind::Png16, None, rgb)
+        } else {
+            let px = img.to_rgb8();
+            let rgb = px
+                .pixels()
+                .map(|p| p.0.map(|c| srgb_decode(c as f64 / 255.0) as f32))
+                .collect();
+            (SourceKind::Png8, Some(px.into_raw()), rgb)
+        };
+        Ok(DiffImage {
+            width,
+            height,
+            layout,
+            rgb,
+            alpha,
+            variance: None,
+            srgb8,
+            kind,
+            ignored_channels: Vec::new(),
+        })
+    }
+
+    /// A rendered film: mean RGB and its variance of the mean (f64 rounded to f32, exactly as
+    /// `write_exr` would store them).
+    pub fn from_film(film: &Film) -> DiffImage {
+        let f = |v: glam::DVec3| [v.x as f32, v.y as f32, v.z as f32];
+        DiffImage {
+            width: film.width as usize,
+            height: film.height as usize,
+            layout: vec!["R".into(), "G".into(), "B".into()],
+            rgb: film.mean.iter().map(|&v| f(v)).collect(),
+            alpha: None,
+            variance: Some(film.var_of_mean.iter().map(|&v| f(v)).collect()),
+            srgb8: None,
+            kind: SourceKind::Film,
+            ignored_channels: Vec::new(),
+        }
+    }
+
+    pub fn pixels(&self) -> usize {
+        self.width * self.height
+    }
+}
+
+/// Sizes and colour layouts must match exactly (alpha included); variance channels may differ.
+pub fn check_compatible(reference: &DiffImage, test: &DiffImage) -> Result<(), DiffError> {
+    if (reference.width, reference.height) != (test.width, test.height) {
+        return Err(DiffError::new(format!(
+            "size mismatch: REF is {}x{}, TEST is {}x{}",
+            reference.width, reference.height, test.width, test.height
+        )));
+    }
+    if reference.layout != test.layout {
+        return Err(DiffError::new(format!(
+            "channel mismatch: REF has [{}], TEST has [{}]",
+            reference.layout.join(", "),
+            test.layout.join(", ")
+        )));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn srgb_decode_inverts_the_encoding() {
+        for x in [0.0, 0.001, 0.0031, 0.18, 0.5, 1.0] {
+            let e = snell_core::output::srgb_encode(x);
+            assert!((srgb_decode(e) - x).abs() < 1e-9, "{x}");
+        }
+    }
+
+    #[test]
+    fn missing_colour_channels_are_an_error_not_black() {
+        let exr = ExrImage {
+            width: 2,
+            height: 1,
+            channels: vec![("R".into(), vec![0.0; 2]), ("G".into(), vec![0.0; 2])],
+        };
+        let e = DiffImage::from_exr(&exr).unwrap_err();
+        assert!(e.to_string().contains("needs channels R, G, B"), "{e}");
+    }
+
+    #[test]
+    fn partial_variance_is_an_error() {
+        let mut ch: Vec<(String, Vec<f32>)> = ["R", "G", "B", "variance.R"]
+            .iter()
+            .map(|c| (c.to_string(), vec![0.5; 4]))
+            .collect();
+        ch.push(("Z".into(), vec![1.0; 4]));
+        let exr = ExrImage {
+            width: 2,
+            height: 2,
+            channels: ch,
+        };
+        assert!(DiffImage::from_exr(&exr).is_err());
+    }
+}

@@ -1,0 +1,240 @@
+//! Soft shadows (FCG 13.4.2): a diffuse floor under a one-sided square light, with and without a
+//! thin occluder parallel to the light. A ray aimed straight down at receiver point `p` is
+//! shaded by the tracer's integrator with its light sample sets; the oracle is Lambert's
+//! polygon irradiance, exact also in the penumbra (`snell_oracle::penumbra`).
+//!
+//! Cases: pooled over many receiver points (one estimate each), per point over replicate seeds
+//! (every point unbiased, Šidák over the points), and the grid ("N point lights")
+//! approximation, which must show its bias where the distribution estimator shows none.
+
+use crate::validate::case::{Case, Panel, test};
+use crate::validate::scenes::{Pixels, build};
+use crate::validate::stat;
+use crate::validate::suite::{CaseDef, Ctx, Kind};
+use glam::Vec3A;
+use rayon::prelude::*;
+use serde_json::json;
+use snell_core::math::Ray;
+use snell_core::scene::Scene;
+use snell_oracle::penumbra::{ParallelogramLight, diffuse_radiance};
+use snell_oracle::quadrature::V3;
+
+const ALBEDO: f64 = 0.8;
+const RADIANCE: f64 = 3.0;
+const LIGHT_CORNER: [f64; 3] = [-0.5, 2.0, -0.5];
+const LIGHT_A: [f64; 3] = [1.0, 0.0, 0.0];
+const LIGHT_B: [f64; 3] = [0.0, 0.0, 1.0];
+const OCC_CORNER: [f64; 3] = [-0.2, 1.0, -3.0];
+const OCC_A: [f64; 3] = [0.4, 0.0, 0.0];
+const OCC_B: [f64; 3] = [0.0, 0.0, 6.0];
+/// The grid approximation must be off by at least this fraction of the peak radiance somewhere
+/// in the penumbra (a 2 × 2 grid is off by ~25%; a correct estimator by 0 in expectation).
+pub const GRID_BIAS_MIN: f64 = 0.05;
+
+pub fn cases() -> Vec<CaseDef> {
+    vec![
+        CaseDef::new(
+            "soft_shadows.unoccluded.pooled",
+            "soft_shadows",
+            Kind::Null,
+            |c| pooled(c, false, 0.0),
+        ),
+        CaseDef::new(
+            "soft_shadows.penumbra.pooled",
+            "soft_shadows",
+            Kind::Null,
+            |c| pooled(c, true, 0.0),
+        ),
+        CaseDef::new(
+            "soft_shadows.unoccluded.per_point",
+            "soft_shadows",
+            Kind::Null,
+            |c| per_point(c, false, 0.0),
+        ),
+        CaseDef::new(
+            "soft_shadows.penumbra.per_point",
+            "soft_shadows",
+            Kind::Null,
+            |c| per_point(c, true, 0.0),
+        ),
+        CaseDef::new(
+            "soft_shadows.grid.biased",
+            "soft_shadows",
+            Kind::Deterministic,
+            |_| grid_biased(2),
+        ),
+    ]
+}
+
+fn v3(a: [f64; 3]) -> V3 {
+    V3::from_array(a)
+}
+
+/// The scene; `shadow` is `distribution` or `grid` (with `grid_n`).
+pub fn scene(occluded: bool, shadow: &str, grid_n: u32, spp: u32, seed: u64) -> Scene {
+    let mut objects = vec![
+        json!({"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0],
+                                  "material": "floor"}),
+    ];
+    if occluded {
+        objects.push(
+            json!({"type": "parallelogram", "corner": OCC_CORNER, "edge_a": OCC_A,
+                            "edge_b": OCC_B, "material": "floor"}),
+        );
+    }
+    let mut l = json!({"type": "parallelogram", "corner": LIGHT_CORNER, "edge_a": LIGHT_A,
+                       "edge_b": LIGHT_B, "radiance": [RADIANCE, RADIANCE, RADIANCE],
+                       "shadow": shadow});
+    if shadow == "grid" {
+        l["grid_n"] = json!(grid_n);
+    }
+    build(json!({
+        "render": {"width": 1, "height": 1, "spp": spp, "sampler": "jittered", "seed": seed,
+                   "max_depth": 0},
+        "camera": {"eye": [0, 5, 5], "look_at": [0, 0, 0]},
+        "background": [0, 0, 0],
+        "materials": {"floor": {"type": "diffuse", "albedo": [ALBEDO, ALBEDO, ALBEDO]}},
+        "lights": [l],
+        "objects": objects
+    }))
+}
+
+/// Exact radiance leaving the floor at `p` toward any direction.
+pub fn oracle(p: V3, occluded: bool) -> f64 {
+    let light = ParallelogramLight {
+        corner: v3(LIGHT_CORNER),
+        edge_a: v3(LIGHT_A),
+        edge_b: v3(LIGHT_B),
+        radiance: RADIANCE,
+        two_sided: false,
+    };
+    let n = V3::new(0.0, 1.0, 0.0);
+    let e = if occluded {
+        let (c, a, b) = (v3(OCC_CORNER), v3(OCC_A), v3(OCC_B));
+        light
+            .irradiance_occluded(p, n, &[c, c + a, c + a + b, c + b])
+            .expect("occluder parallel to the light")
+    } else {
+        light.irradiance(p, n)
+    };
+    diffuse_radiance(ALBEDO, e)
+}
+
+/// An `n × n` grid of receiver points across the penumbra (x ∈ [−1.2, 1.2], z ∈ [−0.6, 0.6]).
+fn points(n: usize) -> Vec<V3> {
+    let mut v = Vec::with_capacity(n * n);
+    for j in 0..n {
+        for i in 0..n {
+            let x = -1.2 + 2.4 * (i as f64 + 0.5) / n as f64;
+            let z = -0.6 + 1.2 * (j as f64 + 0.5) / n as f64;
+            v.push(V3::new(x, 0.0, z));
+        }
+    }
+    v
+}
+
+/// Estimates at each point (stream `pixel = index`).
+fn estimate(scene: &Scene, pts: &[V3]) -> Vec<f64> {
+    let px = Pixels::new(scene);
+    pts.par_iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let target = Vec3A::new(p.x as f32, p.y as f32, p.z as f32);
+            let ray = Ray::new(
+                target + Vec3A::new(0.0, 0.5, 0.0),
+                Vec3A::new(0.0, -0.5, 0.0),
+            );
+            px.along(&ray, k as u64).x
+        })
+        .collect()
+}
+
+/// Pooled z over `n²` points, one estimate each. `perturb` scales the oracle.
+pub fn pooled(ctx: &Ctx, occluded: bool, perturb: f64) -> Case {
+    let n = ctx.pick(32, 64);
+    let spp = ctx.pick(64, 256);
+    let pts = points(n);
+    let est = estimate(&scene(occluded, "distribution", 0, spp, ctx.seed), &pts);
+    let orc: Vec<f64> = pts.iter().map(|p| oracle(*p, occluded)).collect();
+    super::antialiasing::pooled(&est, &orc, 1.0 + perturb, ctx.alpha)
+        .samples((pts.len() * spp as usize) as u64)
+        .note(format!("{} points × {spp} spp", pts.len()))
+        .panel(Panel {
+            title: format!(
+                "floor radiance at {n}×{n} points, {}",
+                if occluded { "penumbra" } else { "unoccluded" }
+            ),
+            width: n as u32,
+            height: n as u32,
+            render: est,
+            oracle: orc,
+        })
+}
+
+/// Per point: `R` replicate estimates with independent seeds; a one-sample t-test per point
+/// (R − 1 df) against its oracle, combined by Šidák: `p = 1 − (1 − p_min)^P`.
+pub fn per_point(ctx: &Ctx, occluded: bool, perturb: f64) -> Case {
+    let n = 8;
+    let reps = ctx.pick(24u64, 64);
+    let spp = 64;
+    let pts = points(n);
+    let runs: Vec<Vec<f64>> = (0..reps)
+        .map(|r| {
+            estimate(
+                &scene(occluded, "distribution", 0, spp, ctx.sub_seed(r)),
+                &pts,
+            )
+        })
+        .collect();
+    let mut worst = (0.0f64, 1.0f64, 0.0, 0.0, 0.0);
+    for (k, p) in pts.iter().enumerate() {
+        let xs: Vec<f64> = runs.iter().map(|r| r[k]).collect();
+        let (m, se) = stat::mean_se(&xs);
+        let o = oracle(*p, occluded) * (1.0 + perturb);
+        let t = if se > 0.0 { (m - o) / se } else { 0.0 };
+        let pv = stat::t_two_sided_p(t, reps as f64 - 1.0);
+        if pv < worst.1 {
+            worst = (t, pv, o, m, se);
+        }
+    }
+    let (t, p_min, o, m, se) = worst;
+    let p = 1.0 - (1.0 - p_min).powi(pts.len() as i32);
+    let mut c = Case::custom(test::PER_PIXEL_T);
+    c.oracle = o;
+    c.estimate = m;
+    c.stderr = se;
+    c.statistic = t;
+    c.p_value = p;
+    c.pass = p >= ctx.alpha;
+    c.samples(pts.len() as u64 * reps * spp as u64)
+        .note(format!(
+            "{} points × {reps} replicates × {spp} spp; worst point shown",
+            pts.len()
+        ))
+}
+
+/// The grid approximation in the penumbra: deterministic for a fixed ray, so its bias is the
+/// plain difference from the oracle; it must exceed [`GRID_BIAS_MIN`] of the peak radiance.
+pub fn grid_biased(grid_n: u32) -> Case {
+    let pts = points(16);
+    let est = estimate(&scene(true, "grid", grid_n, 1, 0), &pts);
+    let orc: Vec<f64> = pts.iter().map(|p| oracle(*p, true)).collect();
+    let peak = orc.iter().fold(0.0f64, |a, b| a.max(*b));
+    let (k, bias) = est
+        .iter()
+        .zip(&orc)
+        .map(|(e, o)| (e - o).abs() / peak)
+        .enumerate()
+        .fold((0, 0.0), |a, (k, b)| if b > a.1 { (k, b) } else { a });
+    let mut c = Case::custom(test::BIAS_SHOWN);
+    c.oracle = orc[k];
+    c.estimate = est[k];
+    c.statistic = bias;
+    c.pass = bias >= GRID_BIAS_MIN;
+    c.p_value = if c.pass { 0.0 } else { 1.0 };
+    c.samples(pts.len() as u64).note(format!(
+        "{grid_n}×{grid_n} point lights: max bias {:.1}% of peak (needs ≥ {:.0}%)",
+        100.0 * bias,
+        100.0 * GRID_BIAS_MIN
+    ))
+}

@@ -1,0 +1,166 @@
+//! Building the suite's small scenes through the tracer's own loader types, and sampling them
+//! through its real code paths (camera → `render_pixel`, or a given ray → the integrator with
+//! the pixel sampler's per-dimension sets, exactly as `render_pixel` drives them).
+
+use crate::validate::case::Panel;
+use glam::DVec3;
+use serde_json::Value;
+use snell_core::integrator::{Integrator, SampleCtx};
+use snell_core::light::Light;
+use snell_core::math::Ray;
+use snell_core::render::{Film, PixelStats, Plan, render, render_pixel};
+use snell_core::sampling::PixelSampler;
+use snell_core::scene::{Scene, SceneDesc, parse_and_validate};
+use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// NaN or infinite samples met by the suite's renders so far (all of `render_all`,
+/// `Pixels::pixel` and `Pixels::along`); the suite fails any case during which it grows.
+static NON_FINITE: AtomicU64 = AtomicU64::new(0);
+
+/// The count of non-finite samples the suite's renders have produced in this process.
+pub fn non_finite_count() -> u64 {
+    NON_FINITE.load(Ordering::Relaxed)
+}
+
+/// Build a scene from its JSON description (DESIGN.md's scene format), through the loader's
+/// own parser and validator. The suite's scenes are fixed and valid, so a failure here is a bug
+/// in the suite: panic with the loader's message.
+pub fn build(v: Value) -> Scene {
+    let desc: SceneDesc = parse_and_validate(&v.to_string())
+        .unwrap_or_else(|e| panic!("suite scene is invalid: {e}"));
+    Scene::build(&desc, Path::new(".")).expect("suite scene builds")
+}
+
+/// A parallelogram light as JSON (two-sided, distribution shadows).
+pub fn light(corner: [f64; 3], a: [f64; 3], b: [f64; 3], radiance: f64) -> Value {
+    serde_json::json!({"type": "parallelogram", "corner": corner, "edge_a": a, "edge_b": b,
+                       "radiance": [radiance, radiance, radiance], "two_sided": true})
+}
+
+/// Render the whole image.
+pub fn render_all(scene: &Scene) -> Film {
+    let film = render(scene, &|| {});
+    NON_FINITE.fetch_add(film.non_finite, Ordering::Relaxed);
+    film
+}
+
+/// A scene plus what `render_pixel` needs, to estimate chosen pixels only.
+pub struct Pixels<'a> {
+    pub scene: &'a Scene,
+    integrator: Integrator<'a>,
+    plan: Plan,
+    area_lights: u32,
+}
+
+impl<'a> Pixels<'a> {
+    pub fn new(scene: &'a Scene) -> Self {
+        Pixels {
+            scene,
+            integrator: Integrator::new(scene),
+            plan: Plan::of(scene),
+            area_lights: area_lights(scene),
+        }
+    }
+
+    /// `render_pixel` of pixel `(i, j)`.
+    pub fn pixel(&self, i: u32, j: u32) -> PixelStats {
+        let p = render_pixel(
+            self.scene,
+            &self.integrator,
+            &self.plan,
+            self.area_lights,
+            i,
+            j,
+        );
+        NON_FINITE.fetch_add(p.non_finite as u64, Ordering::Relaxed);
+        p
+    }
+
+    /// The mean of `scene.settings.spp` samples along one fixed ray, with the sample sets of
+    /// pixel number `pixel` (so different `pixel` values are independent streams). This is
+    /// `render_pixel` with the camera replaced by the given ray: the integrator, sample sets
+    /// and dimension bookkeeping are the tracer's.
+    pub fn along(&self, ray: &Ray, pixel: u64) -> DVec3 {
+        let s = self.scene.settings;
+        let sampler = PixelSampler {
+            kind: s.sampler,
+            spp: s.spp,
+            seed: s.seed,
+            pixel,
+        };
+        let mut ctx = SampleCtx::new(&sampler, self.area_lights);
+        let mut sum = DVec3::ZERO;
+        for k in 0..s.spp as usize {
+            ctx.k = k;
+            let l = self.integrator.li(ray, 0, &mut ctx).as_dvec3();
+            if !l.is_finite() {
+                NON_FINITE.fetch_add(1, Ordering::Relaxed);
+            }
+            sum += l;
+        }
+        sum / s.spp as f64
+    }
+}
+
+fn area_lights(scene: &Scene) -> u32 {
+    scene
+        .lights
+        .iter()
+        .filter(|l| matches!(l, Light::Area(_)))
+        .count() as u32
+}
+
+/// Mean of the three channels.
+pub fn grey(v: DVec3) -> f64 {
+    (v.x + v.y + v.z) / 3.0
+}
+
+/// The partly covered pixels of `reps` independent renders of one square image.
+pub struct Replicates {
+    /// Red channel of every pixel whose oracle value is strictly inside (0, 1), all replicates.
+    pub estimate: Vec<f64>,
+    /// The oracle values of those pixels, in the same order.
+    pub oracle: Vec<f64>,
+    /// The first replicate beside the oracle image.
+    pub panel: Panel,
+}
+
+/// Render `scene(r)` for `r` in `0..reps` (each a `size × size` image, typically a sub-seed
+/// apart) and collect the pixels the oracle image `want` (row-major) has partly covered.
+pub fn replicates(
+    reps: u64,
+    size: u32,
+    want: &[f64],
+    title: String,
+    scene: impl Fn(u64) -> Value,
+) -> Replicates {
+    assert!(reps > 0 && want.len() == (size * size) as usize);
+    let (mut estimate, mut oracle, mut first) = (Vec::new(), Vec::new(), None);
+    for r in 0..reps {
+        let img: Vec<f64> = render_all(&build(scene(r)))
+            .mean
+            .iter()
+            .map(|p| p.x)
+            .collect();
+        for (k, &w) in want.iter().enumerate() {
+            if w > 1e-9 && w < 1.0 - 1e-9 {
+                estimate.push(img[k]);
+                oracle.push(w);
+            }
+        }
+        first.get_or_insert(img);
+    }
+    let panel = Panel {
+        title,
+        width: size,
+        height: size,
+        render: first.expect("reps > 0"),
+        oracle: want.to_vec(),
+    };
+    Replicates {
+        estimate,
+        oracle,
+        panel,
+    }
+}

@@ -1,0 +1,166 @@
+//! The mutant catalogue: classic chapter-13 bugs that `snell validate --mutant NAME` injects,
+//! one at a time, into the tracer's real code path, to prove that the validation suite has the
+//! power to catch them (a suite that passes a known-wrong tracer is worth nothing).
+//!
+//! Mechanism: one process-global selection ([`select`]) read with a relaxed atomic load at each
+//! injection point, `if mutant::active(Mutant::X) { … }`. With no mutant selected (every
+//! `snell render`, every test that does not ask for one) each check is one load and one compare
+//! of a byte that never changes, so the branch is perfectly predicted; `README.md` gives the
+//! measured cost. Only `snell validate` (and tests) ever select a mutant.
+
+use std::sync::atomic::{AtomicU8, Ordering};
+
+/// One injected bug. Each names the exact place it is injected and what it breaks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u8)]
+pub enum Mutant {
+    /// Schlick's approximation with the cosine on the inside of the solid when leaving it
+    /// (FCG 13.1 wants the air-side cosine). `integrator::whitted` dielectric.
+    SchlickInsideCosine = 1,
+    /// No total internal reflection: `refract` takes `√|radicand|` instead of reporting TIR.
+    NoTir,
+    /// Beer's law applied on the segment entering the solid instead of the one inside it.
+    BeerEntering,
+    /// Instance normals transformed by `M` instead of `(M⁻¹)ᵀ`.
+    NormalByM,
+    /// Instance rays normalised in object space while keeping the world t.
+    InstanceNormalizedDir,
+    /// Per-dimension sample sets (light, lens, time, glossy) left unshuffled against the pixel
+    /// set, so sample k of every dimension comes from the same cell.
+    Unshuffled,
+    /// Lens samples taken from the pixel samples (perfectly correlated).
+    LensCorrelated,
+    /// Glossy rays perturbed below the surface are traced instead of being black.
+    GlossyBelowKept,
+    /// A moving sphere's BVH bounds cover its position at the shutter's start only.
+    MotionBoundsT0,
+    /// CSG without its thin-interval tolerance (slivers of rounding width survive).
+    NoCsgTolerance,
+    /// The right operand of a CSG difference keeps its outward normals (not flipped).
+    CsgNoFlip,
+    /// A fixed self-intersection epsilon (1e-4 along the normal) instead of error bounds.
+    FixedEpsilon,
+    /// The light-side cosine `cosθ'` missing from the area-light estimator.
+    NoLightCosine,
+    /// The light's area not multiplied into the area-light estimator (pdf forgotten).
+    NoLightArea,
+    /// The stochastic reflect/refract split chooses with probability ½ and does not weight.
+    SplitCoinFlip,
+    /// The regular sampler puts its samples at cell corners instead of cell centres.
+    RegularCorner,
+    /// The naive f32 sphere quadratic `(−b ± √(b² − 4ac))/2a` instead of the stable f64 one.
+    SphereNaive,
+    /// The exact Fresnel equations with the incident cosine used for the transmitted one too
+    /// (cos θt never computed). (Swapping the two cosines, or the two indices, would be an
+    /// *equivalent* mutant: the unpolarised reflectance is symmetric under either swap.)
+    FresnelSameCosine,
+    /// The camera's time sample used as the time itself, ignoring the shutter `[t0, t1]`.
+    ShutterUnscaled,
+}
+
+/// Every mutant, in catalogue order.
+pub const ALL: [Mutant; 19] = [
+    Mutant::SchlickInsideCosine,
+    Mutant::NoTir,
+    Mutant::BeerEntering,
+    Mutant::NormalByM,
+    Mutant::InstanceNormalizedDir,
+    Mutant::Unshuffled,
+    Mutant::LensCorrelated,
+    Mutant::GlossyBelowKept,
+    Mutant::MotionBoundsT0,
+    Mutant::NoCsgTolerance,
+    Mutant::CsgNoFlip,
+    Mutant::FixedEpsilon,
+    Mutant::NoLightCosine,
+    Mutant::NoLightArea,
+    Mutant::SplitCoinFlip,
+    Mutant::RegularCorner,
+    Mutant::SphereNaive,
+    Mutant::FresnelSameCosine,
+    Mutant::ShutterUnscaled,
+];
+
+impl Mutant {
+    /// The command-line name (kebab case).
+    pub fn name(self) -> &'static str {
+        match self {
+            Mutant::SchlickInsideCosine => "schlick-inside-cosine",
+            Mutant::NoTir => "no-tir",
+            Mutant::BeerEntering => "beer-entering",
+            Mutant::NormalByM => "normal-by-m",
+            Mutant::InstanceNormalizedDir => "instance-normalized-dir",
+            Mutant::Unshuffled => "unshuffled",
+            Mutant::LensCorrelated => "lens-correlated",
+            Mutant::GlossyBelowKept => "glossy-below-kept",
+            Mutant::MotionBoundsT0 => "motion-bounds-t0",
+            Mutant::NoCsgTolerance => "no-csg-tolerance",
+            Mutant::CsgNoFlip => "csg-no-flip",
+            Mutant::FixedEpsilon => "fixed-epsilon",
+            Mutant::NoLightCosine => "no-light-cosine",
+            Mutant::NoLightArea => "no-light-area",
+            Mutant::SplitCoinFlip => "split-coin-flip",
+            Mutant::RegularCorner => "regular-corner",
+            Mutant::SphereNaive => "sphere-naive",
+            Mutant::FresnelSameCosine => "fresnel-same-cosine",
+            Mutant::ShutterUnscaled => "shutter-unscaled",
+        }
+    }
+
+    /// Parse a command-line name.
+    pub fn parse(s: &str) -> Option<Mutant> {
+        ALL.into_iter().find(|m| m.name() == s)
+    }
+}
+
+/// The selected mutant (0 = none).
+static ACTIVE: AtomicU8 = AtomicU8::new(0);
+
+/// Whether mutant `m` is injected. With the cargo feature `mutants` (which `snell-check`, and
+/// so the `snell` binary, turns on) it is one relaxed load, the hook's whole cost; without it
+/// (the tracer built alone) it is the constant `false` and the hooks compile away.
+#[inline(always)]
+pub fn active(m: Mutant) -> bool {
+    cfg!(feature = "mutants") && ACTIVE.load(Ordering::Relaxed) == m as u8
+}
+
+/// Select `m` (or none) for the whole process. Scenes built before the call keep what their
+/// build-time hooks (BVH bounds, CSG tolerance) decided.
+pub fn select(m: Option<Mutant>) {
+    ACTIVE.store(m.map_or(0, |m| m as u8), Ordering::Relaxed);
+}
+
+/// The selected mutant, if any.
+pub fn selected() -> Option<Mutant> {
+    let v = ACTIVE.load(Ordering::Relaxed);
+    ALL.into_iter().find(|m| *m as u8 == v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip_and_are_unique() {
+        for m in ALL {
+            assert_eq!(Mutant::parse(m.name()), Some(m));
+        }
+        let mut names: Vec<_> = ALL.iter().map(|m| m.name()).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), ALL.len());
+        assert_eq!(Mutant::parse("nope"), None);
+        // Discriminants are 1..=N in catalogue order, so `selected` can find them.
+        for (k, m) in ALL.iter().enumerate() {
+            assert_eq!(*m as u8 as usize, k + 1);
+        }
+    }
+
+    #[test]
+    fn nothing_is_selected_by_default() {
+        // Unit tests never select a mutant (that is the integration tests' job, in their own
+        // process), so the default state is observable here.
+        assert_eq!(selected(), None);
+        assert!(ALL.iter().all(|m| !active(*m)));
+    }
+}
