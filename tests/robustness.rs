@@ -3,9 +3,10 @@
 //! do not leak through edges or vertices; grazing rays and rays from inside behave.
 
 use glam::{DVec3, Vec3A};
-use snell_core::accel::{Accel, Prim, Shape};
+use snell_core::accel::Accel;
 use snell_core::geometry::{AaBox, Parallelogram, Plane, Sphere, Triangle};
 use snell_core::math::{Interval, Ray, offset_ray_origin};
+use snell_core::primitive::{Prim, Shape};
 use snell_core::sampling::SampleRng;
 use snell_core::scene::mesh::icosphere;
 

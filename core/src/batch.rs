@@ -38,10 +38,11 @@
 //! OBJ or .npy file, a NaN, a zero direction) exits 2 with a message naming the file, the row
 //! and the problem, and writes nothing. The output is written atomically.
 
-use crate::accel::{Accel, Prim, Shape};
+use crate::accel::Accel;
 use crate::geometry::Triangle;
 use crate::math::{Interval, Ray};
 use crate::output::npy;
+use crate::primitive::{Prim, Shape};
 use crate::scene::mesh;
 use glam::Vec3A;
 use rayon::prelude::*;

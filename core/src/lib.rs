@@ -1,6 +1,7 @@
 //! snell-core: the tracer of "More Ray Tracing" (FCG chapter 13).
 //!
-//! Scene loading ([`scene`]), shapes ([`geometry`]), the BVH and nested primitives ([`accel`]),
+//! Scene loading ([`scene`]), shapes ([`geometry`]), primitives with instances and CSG ([`primitive`]), the BVH
+//! ([`accel`]),
 //! sampling patterns ([`sampling`]), the Whitted/distribution integrator ([`integrator`]), the
 //! deterministic parallel renderer ([`render`]), image output ([`output`]) and batch ray queries
 //! ([`batch`]). It depends on nothing of the checking tools: the oracle, the validation suite,
@@ -19,6 +20,7 @@ pub mod material;
 pub mod math;
 pub mod mutant;
 pub mod output;
+pub mod primitive;
 pub mod render;
 pub mod sampling;
 pub mod scene;

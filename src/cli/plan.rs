@@ -2,8 +2,8 @@
 
 use super::CliError;
 use super::render::load;
-use snell_core::accel::Shape;
 use snell_core::light::Light;
+use snell_core::primitive::Shape;
 use snell_core::render::Plan;
 use std::collections::BTreeMap;
 use std::path::Path;

@@ -14,8 +14,8 @@ use crate::validate::stat;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use glam::{DVec3, Vec3A};
 use serde_json::{Value, json};
-use snell_core::accel::Hit;
 use snell_core::math::{Interval, Ray};
+use snell_core::primitive::Hit;
 use snell_core::scene::Scene;
 use snell_oracle::{fresnel, instancing::Ellipsoid};
 

@@ -8,22 +8,14 @@
 //! instances.
 
 mod crossings;
-mod csg;
 #[cfg(target_arch = "x86_64")]
 mod dispatch;
-mod hit;
-mod instance;
-pub mod intervals;
-mod prim;
 mod query;
 mod slab;
 mod traverse;
 mod wide;
 
-pub use csg::{CSG_TOLERANCE, Csg, CsgNode};
-pub use hit::{Hit, MAX_LEVELS};
-pub use instance::Instance;
-pub use prim::{Prim, Shape};
+use crate::primitive::{Csg, Hit, Instance, Prim, Shape};
 
 use crate::geometry::{Aabb, SurfacePoint, TriangleHit, WatertightRay};
 use crate::math::{Interval, Ray};

@@ -1,12 +1,12 @@
 //! The recursive radiance estimate.
 
 use super::{SampleCtx, fresnel_exact, reflect, refract, schlick};
-use crate::accel::Hit;
 use crate::geometry::SurfacePoint;
 use crate::light::{AreaLight, Light};
 use crate::material::Material;
 use crate::math::{Frame, Interval, Ray, offset_ray_origin};
 use crate::mutant::{self, Mutant};
+use crate::primitive::Hit;
 use crate::scene::Scene;
 use crate::scene::desc::SplitKind;
 use glam::{Vec3, Vec3A};

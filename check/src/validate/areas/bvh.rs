@@ -6,9 +6,10 @@ use crate::validate::case::Case;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use glam::Vec3A;
 use rayon::prelude::*;
-use snell_core::accel::{Accel, Prim, Shape};
+use snell_core::accel::Accel;
 use snell_core::geometry::{AaBox, Parallelogram, Sphere, Triangle, WatertightRay};
 use snell_core::math::{Interval, Ray};
+use snell_core::primitive::{Prim, Shape};
 use snell_core::sampling::SampleRng;
 
 pub fn cases() -> Vec<CaseDef> {

@@ -11,8 +11,9 @@
 //! slivers or cracks of rounding-error width (no speckle), while any feature thicker than
 //! `CSG_TOLERANCE · scale` survives.
 
+use super::Hit;
 use super::intervals::{SetOp, Span, close_gaps, combine, drop_thin, from_crossings};
-use super::{Accel, Hit};
+use crate::accel::Accel;
 use crate::geometry::Aabb;
 use crate::math::{Interval, Ray};
 use crate::mutant::{self, Mutant};

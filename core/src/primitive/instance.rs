@@ -2,7 +2,7 @@
 //! object space by `M⁻¹` without renormalising the direction, so t is the same in both spaces;
 //! normals come back by the inverse transpose `(M⁻¹)ᵀ`, then are renormalised.
 
-use super::Accel;
+use crate::accel::Accel;
 use crate::geometry::{Aabb, SurfacePoint, aabb_from_f64};
 use crate::math::{Ray, gamma};
 use crate::mutant::{self, Mutant};
