@@ -213,14 +213,21 @@ fn cli_md_documents_every_command_and_every_flag_of_its_help() {
             continue;
         }
         commands += 1;
-        let Some(text) = section(&doc, &words) else {
+        if section(&doc, &words).is_none() {
             missing.push(format!("a section for `snell {}`", words.join(" ")));
             continue;
-        };
+        }
+        // A flag is documented in the command's own section or, for flags a parent declares
+        // for all its subcommands (clap's `global`), in a parent's section.
+        let sections: Vec<&str> = (1..=words.len())
+            .filter_map(|k| section(&doc, &words[..k]))
+            .collect();
         for f in flags {
-            let documented = text.match_indices(&f).any(|(i, _)| {
-                let next = text[i + f.len()..].chars().next();
-                !next.is_some_and(|c| c.is_ascii_alphanumeric() || c == '-')
+            let documented = sections.iter().any(|text| {
+                text.match_indices(&f).any(|(i, _)| {
+                    let next = text[i + f.len()..].chars().next();
+                    !next.is_some_and(|c| c.is_ascii_alphanumeric() || c == '-')
+                })
             });
             if !documented && f != "--help" {
                 missing.push(format!("{f} of `snell {}`", words.join(" ")));
