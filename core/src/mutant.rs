@@ -5,7 +5,7 @@
 //! Mechanism: one process-global selection ([`select`]) read with a relaxed atomic load at each
 //! injection point, `if mutant::active(Mutant::X) { … }`. With no mutant selected (every
 //! `snell render`, every test that does not ask for one) each check is one load and one compare
-//! of a byte that never changes, so the branch is perfectly predicted; `README.md` gives the
+//! of a byte that never changes, so the branch is perfectly predicted; `CHANGELOG.md` gives the
 //! measured cost. Only `snell validate` (and tests) ever select a mutant.
 
 use std::sync::atomic::{AtomicU8, Ordering};
