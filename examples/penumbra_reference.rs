@@ -8,14 +8,14 @@
 //! The scene must be one the oracle solves exactly: an **orthographic** camera that sees only
 //! a diffuse receiver `plane`, one `parallelogram` light, and parallelogram occluders (objects
 //! of type `parallelogram`) in planes parallel to the light; the light must not be visible.
-//! Each pixel is DESIGN.md's box filter over the pixel's area, `albedo/π · E_visible(x)`,
+//! Each pixel is docs/conventions.md's box filter over the pixel's area, `albedo/π · E_visible(x)`,
 //! integrated by the midpoint rule on `SUBPIXELS × SUBPIXELS` points (default 16); the
 //! integrand is continuous (only its derivative jumps at the umbra and penumbra edges), so the
 //! rule's error falls as `SUBPIXELS⁻²` — the program prints the change from half as many
 //! subpixels so the caller can see it is negligible.
 //!
 //! Only the scene *description* is read here (with `serde_json`, not snell's loader), and the
-//! camera is DESIGN.md's raster convention in f64: no code that renders is involved.
+//! camera is docs/conventions.md's raster convention in f64: no code that renders is involved.
 
 use serde_json::Value;
 use snell_oracle::penumbra::{ParallelogramLight, diffuse_radiance};

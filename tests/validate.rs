@@ -1,5 +1,5 @@
 //! The validation suite end to end: the quick profile passes with the default seed, the JSON
-//! report has DESIGN.md's schema (snapshot of a structured summary, never floating noise), the
+//! report has docs/report-schema.md's schema (snapshot of a structured summary, never floating noise), the
 //! HTML page is self-contained, and the suite has power: a 2% error in an oracle (or the
 //! biased grid shadow estimator) is caught.
 

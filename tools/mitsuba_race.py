@@ -6,7 +6,7 @@
   oracle gives every pixel). Ground truth: `examples/penumbra_reference.rs`, i.e.
   `snell_oracle::penumbra` (Lambert's formula for the visible part of the light) box-filtered
   over each pixel. Mitsuba: `direct` integrator with one emitter sample and no BSDF sample per
-  camera sample — the same estimator as snell's (DESIGN.md: one shadow ray toward a point
+  camera sample — the same estimator as snell's (docs/conventions.md: one shadow ray toward a point
   chosen uniformly on the light).
 - **glass**: clear dielectric sphere and box (exact Fresnel, ior 1.5, in air of ior exactly
   1) in front of coloured rectangular area lights and a constant background, seen by a

@@ -1,4 +1,4 @@
-//! Cameras per DESIGN.md's raster convention (FCG 4.3, 13.4.3): perspective or orthographic,
+//! Cameras per docs/conventions.md's raster convention (FCG 4.3, 13.4.3): perspective or orthographic,
 //! optionally a thin lens, and a shutter interval.
 
 use crate::math::Ray;

@@ -1,8 +1,8 @@
-//! Exact pixel coverage: the area of an axis-aligned rectangle (a pixel of DESIGN.md's raster,
+//! Exact pixel coverage: the area of an axis-aligned rectangle (a pixel of docs/conventions.md's raster,
 //! `[i, i+1] × [j, j+1]`) covered by a half-plane or by a disk, plus the 2D polygon clipping
 //! and shoelace helpers other modules reuse (glossy, depth of field, penumbra).
 //!
-//! With DESIGN.md's box filter, a pixel straddling a straight edge between radiance `L_in`
+//! With docs/conventions.md's box filter, a pixel straddling a straight edge between radiance `L_in`
 //! (inside) and `L_out` has the exact expected value `c·L_in + (1 − c)·L_out` with `c` the
 //! covered fraction of the pixel (`mix`). Any unbiased sampler (random, jittered, regular
 //! excepted) must average to it.
@@ -23,7 +23,7 @@ impl Rect {
     pub const fn new(x0: f64, y0: f64, x1: f64, y1: f64) -> Self {
         Rect { x0, y0, x1, y1 }
     }
-    /// Pixel `(i, j)` of DESIGN.md's raster: `[i, i+1] × [j, j+1]` (row `j = 0` at the top).
+    /// Pixel `(i, j)` of docs/conventions.md's raster: `[i, i+1] × [j, j+1]` (row `j = 0` at the top).
     pub fn pixel(i: u32, j: u32) -> Self {
         let (x, y) = (f64::from(i), f64::from(j));
         Rect::new(x, y, x + 1.0, y + 1.0)

@@ -1,5 +1,5 @@
 //! Beer's law and the exact radiance seen through a dielectric slab at normal incidence under
-//! snell's depth convention (DESIGN.md "Depth", FCG 4th ed. §13.1).
+//! snell's depth convention (docs/conventions.md "Depth", FCG 4th ed. §13.1).
 //!
 //! Model. A slab of thickness `d`, index `n` and per-unit-distance attenuation `a` (Beer's law:
 //! radiance is scaled by `a^s` after a distance `s` inside) is hit at normal incidence by a
@@ -22,7 +22,7 @@
 //! surfaces), so that the depth accounting above is the whole story. Apply per channel.
 
 /// Beer's law per channel: `a^s` with `a` the fraction left after one unit of distance and `s`
-/// the distance travelled (DESIGN.md; FCG 4th ed. §13.1 writes `exp(−a′ s)` with `a = e^{−a′}`;
+/// the distance travelled (docs/conventions.md; FCG 4th ed. §13.1 writes `exp(−a′ s)` with `a = e^{−a′}`;
 /// Beer–Lambert law).
 pub fn beer(a: [f64; 3], s: f64) -> [f64; 3] {
     a.map(|c| beer_scalar(c, s))

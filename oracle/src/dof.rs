@@ -1,4 +1,4 @@
-//! Thin-lens depth of field for DESIGN.md's camera: circle of confusion and the exact
+//! Thin-lens depth of field for docs/conventions.md's camera: circle of confusion and the exact
 //! edge-spread profile of a defocused straight edge, for square and disk lenses.
 //!
 //! Derivation (perspective camera; `forward`, `right`, `up` orthonormal). The pinhole ray of
@@ -12,7 +12,7 @@
 //!
 //! So an object point at depth `z` with pinhole coordinate `q` is seen by the image points
 //! `w = q + k ℓ`: the lens shape scaled by `|k|` (and point-mirrored when `z < F`). Its circle of
-//! confusion in the normalised image-plane units `u, v` of DESIGN.md's raster convention has
+//! confusion in the normalised image-plane units `u, v` of docs/conventions.md's raster convention has
 //! diameter (disk) or side (square) `size·|z − F| / (z F)`; in pixels multiply by `H/(2s)`
 //! (`s = tan(vfov/2)`), since `du/dx = dv/dy (in magnitude) = 2s/H`. This is the classic
 //! `size·|z − F|/z` blur on the focus plane, divided by `F` to bring it to unit distance.
@@ -20,7 +20,7 @@
 use crate::antialias::{Rect, disk_halfplane_area, rect_halfplane_area};
 use crate::quadrature::{GaussLegendre, V3, integrate_adaptive};
 
-/// Lens aperture shapes of DESIGN.md's thin lens.
+/// Lens aperture shapes of docs/conventions.md's thin lens.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LensShape {
     /// Square of side `size`, axis-aligned with (right, up).
@@ -37,7 +37,7 @@ pub struct ThinLens {
     pub focus_distance: f64,
 }
 
-/// DESIGN.md's raster-to-image-plane map for a perspective camera:
+/// docs/conventions.md's raster-to-image-plane map for a perspective camera:
 /// `u = (2x/W − 1)(W/H) s`, `v = (1 − 2y/H) s`, `s = tan(vfov/2)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RasterCamera {

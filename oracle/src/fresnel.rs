@@ -1,4 +1,4 @@
-//! Fresnel reflectance of a dielectric embedded in air (DESIGN.md: air has n = 1, normals point
+//! Fresnel reflectance of a dielectric embedded in air (docs/conventions.md: air has n = 1, normals point
 //! out of solids): the exact unpolarised Fresnel equations, Schlick's approximation with the
 //! cosine taken on the air side (FCG 4th ed. §13.1), total internal reflection, the critical
 //! angle, Snell refraction of a direction, and tables of R(θ).
@@ -71,7 +71,7 @@ pub fn schlick(cos: f64, n: f64) -> f64 {
     r + (1.0 - r) * (1.0 - cos.clamp(0.0, 1.0)).powi(5)
 }
 
-/// Schlick reflectance with DESIGN.md's / FCG §13.1's convention that the cosine is always the
+/// Schlick reflectance with docs/conventions.md's / FCG §13.1's convention that the cosine is always the
 /// one on the air side: entering, `c = cosθi`; leaving, `c = cosθt` (the transmitted angle in
 /// air), and `R = 1` under total internal reflection. With this convention Schlick is
 /// reciprocal: `schlick_dielectric(cosθi, n, true) = schlick_dielectric(cosθt, n, false)`.
@@ -117,7 +117,7 @@ pub struct FresnelRow {
 pub const TABLE_IORS: [f64; 4] = [1.33, 1.5, 1.92, 2.42];
 
 /// Rows of `R(θ)` for θ = 0, step, 2·step, … up to 90° inclusive (θ on the incident side), the
-/// exact Fresnel value, DESIGN.md's Schlick value and their difference.
+/// exact Fresnel value, docs/conventions.md's Schlick value and their difference.
 pub fn fresnel_table(n: f64, step_deg: f64, entering: bool) -> Vec<FresnelRow> {
     assert!(step_deg > 0.0, "table step must be positive");
     let count = (90.0 / step_deg + 1e-9).floor() as usize;

@@ -1,11 +1,11 @@
 //! The analytic ellipse/ellipsoid of FCG 4th ed. §13.2 ("Instancing"), computed directly from
 //! its quadric, independently of the tracer (which transforms rays into a unit sphere's frame).
 //!
-//! A unit sphere scaled by `s`, rotated by `R` and translated by `c` (DESIGN.md's transform order:
+//! A unit sphere scaled by `s`, rotated by `R` and translated by `c` (docs/scene-format.md's transform order:
 //! scale, then rotate, then translate) is the quadric `(x − c)ᵀ A (x − c) = 1` with
 //! `A = R diag(1/s²) Rᵀ`; more generally the image `x = M y + c` of the unit sphere `|y| = 1`
 //! under an invertible linear map `M` has `A = (M Mᵀ)⁻¹`. A ray `a + t b` (any non-zero `b`;
-//! DESIGN.md: `b` need not be unit length) meets it where
+//! docs/conventions.md: `b` need not be unit length) meets it where
 //! `(bᵀAb) t² + 2 (oᵀAb) t + (oᵀAo − 1) = 0`, `o = a − c`; the outward normal is the gradient
 //! `2A(x − c)`, normalised. The same code serves `N = 2` (ellipse) and `N = 3` (ellipsoid).
 

@@ -1,5 +1,5 @@
 //! Motion blur: the fraction of the shutter `[t0, t1]` during which a fixed point (or ray) is
-//! covered by a disk/sphere whose centre moves linearly (DESIGN.md:
+//! covered by a disk/sphere whose centre moves linearly (docs/conventions.md:
 //! `c(t) = lerp(c0, c1, (t − t0)/(t1 − t0))`, radius `r`), and its exact average over a pixel.
 //!
 //! With camera-ray times uniform on the shutter (FCG 4th ed. §13.4.5; Cook, Porter & Carpenter

@@ -1,5 +1,5 @@
 //! Exact soft shadows: irradiance from a polygonal area light of uniform radiance by Lambert's
-//! formula, for DESIGN.md's parallelogram light, with and without a planar polygonal occluder
+//! formula, for docs/conventions.md's parallelogram light, with and without a planar polygonal occluder
 //! parallel to the light (whose shadow on the light is an exactly computable polygon).
 //!
 //! Lambert (1760, "Photometria"; Arvo 1995, "Applications of irradiance tensors to the
@@ -44,7 +44,7 @@ pub fn polygon_irradiance(x: V3, n: V3, poly: &[V3], radiance: f64) -> f64 {
     lambert_irradiance(x, n, &clip_to_horizon(x, n, poly), radiance)
 }
 
-/// DESIGN.md's parallelogram light: points `c + ξ1 a + ξ2 b`, `ξ ∈ [0, 1]²`, radiance `L` from the
+/// docs/conventions.md's parallelogram light: points `c + ξ1 a + ξ2 b`, `ξ ∈ [0, 1]²`, radiance `L` from the
 /// side of `normalize(a × b)` (both sides if `two_sided`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParallelogramLight {
@@ -149,7 +149,7 @@ impl ParallelogramLight {
     }
 
     /// Point-light limit of a small or distant light: `L · area · cosθ · cosθ' / r²` with the
-    /// light's centre `c + (a + b)/2` (DESIGN.md's one-sample estimator at the centre).
+    /// light's centre `c + (a + b)/2` (docs/conventions.md's one-sample estimator at the centre).
     pub fn point_limit(&self, x: V3, n: V3) -> f64 {
         if !self.illuminates(x) {
             return 0.0;
@@ -163,7 +163,7 @@ impl ParallelogramLight {
     }
 }
 
-/// Radiance leaving a diffuse receiver: `albedo/π · E` (DESIGN.md's diffuse BRDF).
+/// Radiance leaving a diffuse receiver: `albedo/π · E` (docs/conventions.md's diffuse BRDF).
 pub fn diffuse_radiance(albedo: f64, irradiance: f64) -> f64 {
     albedo / std::f64::consts::PI * irradiance
 }

@@ -1,4 +1,4 @@
-//! The `snell` command line (DESIGN.md "Command line"). Exit status: 0 success or pass,
+//! The `snell` command line (docs/cli.md). Exit status: 0 success or pass,
 //! 1 a check failed, 2 bad input or usage.
 
 mod bench;

@@ -21,7 +21,7 @@ pub struct ValidateArgs {
     /// Run only the cases whose id matches: a glob (`*`, `?`) or else a substring.
     #[arg(long)]
     pub only: Option<String>,
-    /// Write the report as JSON (DESIGN.md "Validation report").
+    /// Write the report as JSON (docs/report-schema.md).
     #[arg(long)]
     pub json: Option<PathBuf>,
     /// Write a self-contained HTML page (table, convergence plots, image panels).

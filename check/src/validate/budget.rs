@@ -1,4 +1,4 @@
-//! The suite's false-alarm budget (DESIGN.md "Validation report"): the family-wise α of the
+//! The suite's false-alarm budget (docs/validation.md, `family_alpha` in docs/report-schema.md): the family-wise α of the
 //! whole suite is fixed once and divided among the statistical cases that run, by Šidák's
 //! correction, so the probability that a correct tracer fails any case is at most α.
 

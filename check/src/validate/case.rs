@@ -1,4 +1,4 @@
-//! One validation case's result: exactly the `cases[]` object of DESIGN.md's report, plus
+//! One validation case's result: exactly the `cases[]` object of docs/report-schema.md, plus
 //! material for the HTML page (a convergence plot, image panels) that the JSON leaves out.
 
 use super::stat;
@@ -27,7 +27,7 @@ pub mod test {
     pub const BIAS_SHOWN: &str = "bias_shown";
 }
 
-/// A case's result. Field order and names are DESIGN.md's.
+/// A case's result. Field order and names are docs/report-schema.md's.
 #[derive(Debug, Clone, Serialize)]
 pub struct Case {
     pub id: String,

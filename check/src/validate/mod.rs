@@ -1,4 +1,4 @@
-//! `snell validate`: the validation suite, snell's main job (DESIGN.md "Validation report").
+//! `snell validate`: the validation suite, snell's main job (docs/validation.md; report: docs/report-schema.md).
 //!
 //! Every case renders or samples through the tracer's real code paths (scenes built from the
 //! scene format, `render`/`render_pixel`, the integrator with its sample sets, the camera, the

@@ -1,5 +1,5 @@
 //! Cases added because a mutant of the catalogue (`snell_core::mutant`) got through the rest of the
-//! suite: each closes one hole in the suite's power. They belong to the DESIGN.md area whose
+//! suite: each closes one hole in the suite's power. They belong to the area (docs/report-schema.md) whose
 //! estimator they check.
 //!
 //! - `antialiasing.regular.exact` (mutant `regular-corner`): the regular sampler is

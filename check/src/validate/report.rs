@@ -1,4 +1,4 @@
-//! The suite's report: the stdout table and the `--json` file, exactly DESIGN.md's schema
+//! The suite's report: the stdout table and the `--json` file, exactly docs/report-schema.md's schema
 //! (`snell_version`, `profile`, `seed`, `duration_s`, `cases[]`, `summary`).
 
 use super::case::Case;

@@ -23,7 +23,7 @@ pub fn non_finite_count() -> u64 {
     NON_FINITE.load(Ordering::Relaxed)
 }
 
-/// Build a scene from its JSON description (DESIGN.md's scene format), through the loader's
+/// Build a scene from its JSON description (docs/scene-format.md), through the loader's
 /// own parser and validator. The suite's scenes are fixed and valid, so a failure here is a bug
 /// in the suite: panic with the loader's message.
 pub fn build(v: Value) -> Scene {

@@ -1,4 +1,4 @@
-//! The scene file's data model: plain serde structs that mirror DESIGN.md's JSON one to one.
+//! The scene file's data model: plain serde structs that mirror docs/scene-format.md one to one.
 //!
 //! Field names are the JSON keys. Unknown fields are rejected everywhere. Vectors are `[f64; 3]`
 //! here; the builder converts them to the tracer's types after validation. Nothing in this file

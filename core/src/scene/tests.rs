@@ -1,9 +1,11 @@
-//! Unit tests across the loader and validator: DESIGN.md's example, and hostile input.
+//! Unit tests across the loader and validator: the founding contract's example scene
+//! (docs/scene-format.md), and hostile input.
 
 use super::desc::*;
 use super::{parse_and_validate, parse_scene};
 
-/// The example scene of DESIGN.md, verbatim.
+/// The founding contract's example scene, verbatim (docs/scene-format.md's complete scene is
+/// this with the mesh path resolvable from fixtures/scenes/ and a mirror parallelogram).
 pub(crate) const DESIGN_EXAMPLE: &str = r#"{
   "render":  {"width": 256, "height": 256, "spp": 16, "sampler": "jittered", "seed": 0, "max_depth": 8},
   "camera":  {"projection": "perspective", "eye": [0,1,5], "look_at": [0,0,0], "up": [0,1,0], "vfov": 40,

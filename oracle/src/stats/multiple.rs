@@ -1,7 +1,7 @@
 //! Multiple-test correction: one false-alarm budget for a whole validation suite.
 //!
 //! A suite of `m` tests each run at level `a` raises a false alarm with probability
-//! `1 − (1 − a)^m` when all nulls hold and the tests are independent. DESIGN.md fixes the
+//! `1 − (1 − a)^m` when all nulls hold and the tests are independent. snell fixes the
 //! *family* level (`family_alpha` = 0.01 for `snell validate`) and divides it among cases:
 //!
 //! * **Šidák** (1967): `a = 1 − (1 − α)^{1/m}`, exact for independent tests (and conservative

@@ -77,7 +77,7 @@ pub fn edge_setup(sampler: &str, spp: u32, seed: u64) -> EdgeSetup {
                          [2.0 * big * e[0], 2.0 * big * e[1], 0.0],
                          [big * n[0], big * n[1], 0.0], 1.0)]
     }));
-    // World (u, v) = (α x + β, γ y + δ) in raster coordinates (DESIGN.md's raster convention).
+    // World (u, v) = (α x + β, γ y + δ) in raster coordinates (docs/conventions.md's raster convention).
     let s = VIEW / 2.0;
     let h = EDGE_IMAGE as f64;
     let (alpha, beta, gamma, delta) = (2.0 * s / h, -s, -2.0 * s / h, s);

@@ -1,4 +1,4 @@
-//! The cases, one file per DESIGN.md `area`.
+//! The cases, one file per `area` of docs/report-schema.md.
 
 pub mod antialiasing;
 pub mod beer;
