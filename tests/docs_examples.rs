@@ -8,7 +8,9 @@ use std::path::Path;
 use std::process::Command;
 
 fn read_doc(name: &str) -> String {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs").join(name);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("docs")
+        .join(name);
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
@@ -104,7 +106,11 @@ fn scene_format_examples_show_every_kind_and_choice() {
         "sampler=random",
         "sampler=jittered",
     ];
-    let missing: Vec<&str> = wanted.iter().copied().filter(|w| !seen.contains(*w)).collect();
+    let missing: Vec<&str> = wanted
+        .iter()
+        .copied()
+        .filter(|w| !seen.contains(*w))
+        .collect();
     assert!(missing.is_empty(), "no example shows {missing:?}");
     for key in [
         "\"scale\"",
@@ -136,9 +142,12 @@ fn parse_help(help: &str) -> (Vec<String>, Vec<String>) {
         match section {
             "Options:" => {
                 let t = t.strip_prefix("-h, ").unwrap_or(t);
-                let t = t.split_once(", ").map_or(t, |(short, long)| {
-                    if short.len() == 2 { long } else { t }
-                });
+                let t = t.split_once(", ").map_or(
+                    t,
+                    |(short, long)| {
+                        if short.len() == 2 { long } else { t }
+                    },
+                );
                 if let Some(rest) = t.strip_prefix("--") {
                     let name: String = rest
                         .chars()
