@@ -13,12 +13,9 @@ pub mod budget;
 pub mod calibrate;
 pub mod case;
 pub mod html;
-pub mod mutant_cases;
 pub mod mutants;
 pub mod report;
 pub mod scenes;
-pub mod stability;
-pub mod stability_inputs;
 pub mod stat;
 pub mod suite;
 

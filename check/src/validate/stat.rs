@@ -45,6 +45,19 @@ pub fn loglog(counts: &[f64], errors: &[f64]) -> stats::LinearFit {
     stats::loglog_fit(counts, errors).expect("positive, finite errors at distinct counts")
 }
 
+/// Pearson correlation of the first coordinate of two equally long point lists.
+pub fn pearson(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len() as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        sab += (x - ma) * (y - mb);
+        saa += (x - ma) * (x - ma);
+        sbb += (y - mb) * (y - mb);
+    }
+    sab / (saa * sbb).sqrt()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

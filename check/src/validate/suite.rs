@@ -1,5 +1,6 @@
 //! The registry of cases, the `--only` filter, profiles and seeds, and the run loop.
 
+use super::areas::AREAS;
 use super::budget::{FAMILY_ALPHA, sidak};
 use super::case::Case;
 use super::report::{Report, Summary};
@@ -70,7 +71,6 @@ impl Ctx {
 #[derive(Clone, Copy)]
 pub struct CaseDef {
     pub id: &'static str,
-    pub area: &'static str,
     pub kind: Kind,
     /// Run only in the full profile.
     pub full_only: bool,
@@ -78,19 +78,18 @@ pub struct CaseDef {
 }
 
 impl CaseDef {
-    pub const fn new(
-        id: &'static str,
-        area: &'static str,
-        kind: Kind,
-        run: fn(&Ctx) -> Case,
-    ) -> Self {
+    pub const fn new(id: &'static str, kind: Kind, run: fn(&Ctx) -> Case) -> Self {
         CaseDef {
             id,
-            area,
             kind,
             full_only: false,
             run,
         }
+    }
+
+    /// The case's area: the first component of its id.
+    pub fn area(&self) -> &'static str {
+        self.id.split('.').next().unwrap_or(self.id)
     }
 
     pub const fn full_only(mut self) -> Self {
@@ -99,28 +98,9 @@ impl CaseDef {
     }
 }
 
-/// Every case, in report order.
+/// Every case, in report order: the areas of [`AREAS`] in turn.
 pub fn registry() -> Vec<CaseDef> {
-    use super::areas::*;
-    [
-        fresnel::cases(),
-        beer::cases(),
-        refraction::cases(),
-        instancing::cases(),
-        csg::cases(),
-        antialiasing::cases(),
-        soft_shadows::cases(),
-        depth_of_field::cases(),
-        glossy::cases(),
-        motion_blur::cases(),
-        bvh::cases(),
-        convergence::cases(),
-        stability::cases(),
-        super::stability::cases(),
-        super::stability_inputs::cases(),
-        super::mutant_cases::cases(),
-    ]
-    .concat()
+    AREAS.iter().flat_map(|(_, cases)| cases()).collect()
 }
 
 /// The cases a run executes: those of the profile, filtered by `only` — a glob (`*`, `?`) when
@@ -212,7 +192,7 @@ pub fn run_one(d: &CaseDef, opts: &Options, alpha: f64) -> Case {
         c.note = format!("{non_finite} NaN/Inf samples; {}", c.note);
     }
     c.id = d.id.to_string();
-    c.area = d.area.to_string();
+    c.area = d.area().to_string();
     c.alpha = ctx.alpha;
     c
 }
@@ -246,30 +226,20 @@ mod tests {
     }
 
     #[test]
-    fn case_ids_are_unique_and_areas_are_designs() {
-        const AREAS: [&str; 13] = [
-            "fresnel",
-            "beer",
-            "refraction",
-            "instancing",
-            "csg",
-            "antialiasing",
-            "soft_shadows",
-            "depth_of_field",
-            "glossy",
-            "motion_blur",
-            "bvh",
-            "convergence",
-            "stability",
-        ];
+    fn case_ids_are_unique_and_each_case_is_in_the_area_its_id_names() {
         let r = registry();
         let mut ids: Vec<_> = r.iter().map(|c| c.id).collect();
         ids.sort();
         ids.dedup();
         assert_eq!(ids.len(), r.len());
-        assert!(
-            r.iter()
-                .all(|c| AREAS.contains(&c.area) && c.id.starts_with(c.area))
-        );
+        for (area, cases) in AREAS {
+            for c in cases() {
+                assert_eq!(c.area(), area, "{} is registered in {area}", c.id);
+            }
+        }
+        let mut names: Vec<_> = AREAS.iter().map(|(a, _)| *a).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), AREAS.len(), "an area is listed twice");
     }
 }

@@ -23,7 +23,6 @@ const AMBIGUOUS: f64 = 1e-4;
 pub fn cases() -> Vec<CaseDef> {
     vec![CaseDef::new(
         "csg.box_sphere.random_rays",
-        "csg",
         Kind::Deterministic,
         rays,
     )]

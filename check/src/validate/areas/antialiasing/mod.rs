@@ -7,6 +7,8 @@
 //! Disk scene: a black sphere (mirror of reflectance 0) on a white background; orthographically
 //! its silhouette is a disk of its radius.
 
+mod regular;
+
 use crate::validate::case::{Case, test};
 use crate::validate::scenes::{Pixels, build, light, replicates};
 use crate::validate::stat;
@@ -25,31 +27,22 @@ const VIEW: f64 = 2.0;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new(
-            "antialiasing.edge.random",
-            "antialiasing",
-            Kind::Null,
-            |c| edge(c, "random", 0.0),
-        ),
-        CaseDef::new(
-            "antialiasing.edge.jittered",
-            "antialiasing",
-            Kind::Null,
-            |c| edge(c, "jittered", 0.0),
-        ),
-        CaseDef::new(
-            "antialiasing.disk.jittered",
-            "antialiasing",
-            Kind::Null,
-            |c| disk(c, "jittered", 0.0),
-        ),
-        CaseDef::new(
-            "antialiasing.disk.random",
-            "antialiasing",
-            Kind::Null,
-            |c| disk(c, "random", 0.0),
-        )
+        CaseDef::new("antialiasing.edge.random", Kind::Null, |c| {
+            edge(c, "random", 0.0)
+        }),
+        CaseDef::new("antialiasing.edge.jittered", Kind::Null, |c| {
+            edge(c, "jittered", 0.0)
+        }),
+        CaseDef::new("antialiasing.disk.jittered", Kind::Null, |c| {
+            disk(c, "jittered", 0.0)
+        }),
+        CaseDef::new("antialiasing.disk.random", Kind::Null, |c| {
+            disk(c, "random", 0.0)
+        })
         .full_only(),
+        CaseDef::new("antialiasing.regular.exact", Kind::Deterministic, |_| {
+            regular::regular_exact()
+        }),
     ]
 }
 

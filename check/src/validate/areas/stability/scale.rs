@@ -15,13 +15,8 @@ pub const TOL_SCALE: f64 = 5e-4;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new(
-            "stability.scale_invariance",
-            "stability",
-            Kind::Deterministic,
-            scale,
-        ),
-        CaseDef::new("stability.no_nan", "stability", Kind::Deterministic, no_nan),
+        CaseDef::new("stability.scale_invariance", Kind::Deterministic, scale),
+        CaseDef::new("stability.no_nan", Kind::Deterministic, no_nan),
     ]
 }
 

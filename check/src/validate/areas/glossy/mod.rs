@@ -19,10 +19,10 @@ const BACKGROUND: f64 = 2.0;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new("glossy.background.blur0_8", "glossy", Kind::Null, |c| {
+        CaseDef::new("glossy.background.blur0_8", Kind::Null, |c| {
             glossy(c, 0.8, 80.0, 0.0)
         }),
-        CaseDef::new("glossy.background.blur1_2", "glossy", Kind::Null, |c| {
+        CaseDef::new("glossy.background.blur1_2", Kind::Null, |c| {
             glossy(c, 1.2, 55.0, 0.0)
         }),
     ]

@@ -24,15 +24,10 @@ pub const TOL_RADIANCE: f64 = 1e-5;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new(
-            "beer.slab.deterministic",
-            "beer",
-            Kind::Deterministic,
-            |_| deterministic(),
-        ),
-        CaseDef::new("beer.slab.stochastic", "beer", Kind::Null, |c| {
-            stochastic(c, 0.0)
+        CaseDef::new("beer.slab.deterministic", Kind::Deterministic, |_| {
+            deterministic()
         }),
+        CaseDef::new("beer.slab.stochastic", Kind::Null, |c| stochastic(c, 0.0)),
     ]
 }
 

@@ -3,6 +3,8 @@
 //! `1 −` the exact pixel-and-shutter average coverage by the moving disk
 //! (`snell_oracle::motion::pixel_average_coverage`).
 
+mod shutter;
+
 use crate::validate::case::Case;
 use crate::validate::scenes::replicates;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
@@ -16,12 +18,12 @@ const SIZE: u32 = 64;
 const VIEW: f64 = 2.0;
 
 pub fn cases() -> Vec<CaseDef> {
-    vec![CaseDef::new(
-        "motion_blur.sphere.coverage",
-        "motion_blur",
-        Kind::Null,
-        |c| coverage(c, 0.0),
-    )]
+    vec![
+        CaseDef::new("motion_blur.sphere.coverage", Kind::Null, |c| {
+            coverage(c, 0.0)
+        }),
+        CaseDef::new("motion_blur.shutter.offset", Kind::Null, shutter::shutter),
+    ]
 }
 
 /// Pooled z over every pixel the moving silhouette touches. `perturb` scales the oracle.

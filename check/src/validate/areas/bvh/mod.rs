@@ -15,7 +15,6 @@ use snell_core::sampling::SampleRng;
 pub fn cases() -> Vec<CaseDef> {
     vec![CaseDef::new(
         "bvh.brute_force.random_rays",
-        "bvh",
         Kind::Deterministic,
         brute_force,
     )]

@@ -23,15 +23,11 @@ pub const TOL_HIT: f64 = 2e-5;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new(
-            "instancing.ellipse.silhouette",
-            "instancing",
-            Kind::Null,
-            |c| silhouette(c, 0.0),
-        ),
+        CaseDef::new("instancing.ellipse.silhouette", Kind::Null, |c| {
+            silhouette(c, 0.0)
+        }),
         CaseDef::new(
             "instancing.ellipsoid.hits_normals",
-            "instancing",
             Kind::Deterministic,
             hits,
         ),

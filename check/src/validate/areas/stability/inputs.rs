@@ -2,7 +2,7 @@
 //! and degenerate geometry — zero-area triangles (collinear, repeated vertices) and degenerate
 //! BVH inputs (all primitives identical, one primitive, huge next to tiny).
 
-use super::stability::Gen;
+use super::stress::Gen;
 use crate::validate::case::Case;
 use crate::validate::scenes::{build, render_all};
 use crate::validate::suite::{CaseDef, Kind};
@@ -13,18 +13,12 @@ use snell_core::scene::Scene;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new(
-            "stability.csg.coincident",
-            "stability",
-            Kind::Deterministic,
-            |c| csg_coincident(c.seed),
-        ),
-        CaseDef::new(
-            "stability.degenerate",
-            "stability",
-            Kind::Deterministic,
-            |c| degenerate(c.seed),
-        ),
+        CaseDef::new("stability.csg.coincident", Kind::Deterministic, |c| {
+            csg_coincident(c.seed)
+        }),
+        CaseDef::new("stability.degenerate", Kind::Deterministic, |c| {
+            degenerate(c.seed)
+        }),
     ]
 }
 

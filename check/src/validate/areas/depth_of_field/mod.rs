@@ -3,6 +3,8 @@
 //! pixel's expected value is the exact defocused edge-spread profile integrated over the pixel
 //! (`snell_oracle::dof::ThinLens::pixel_edge_spread`), for square and disk apertures.
 
+mod columns;
+
 use crate::validate::case::{Case, Panel};
 use crate::validate::scenes::{Pixels, build, light};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
@@ -21,17 +23,16 @@ const DEPTH: f64 = 5.0;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
+        CaseDef::new("depth_of_field.edge.disk", Kind::Null, |c| {
+            edge(c, "disk", 0.0)
+        }),
+        CaseDef::new("depth_of_field.edge.square", Kind::Null, |c| {
+            edge(c, "square", 0.0)
+        }),
         CaseDef::new(
-            "depth_of_field.edge.disk",
-            "depth_of_field",
+            "depth_of_field.edge.per_column",
             Kind::Null,
-            |c| edge(c, "disk", 0.0),
-        ),
-        CaseDef::new(
-            "depth_of_field.edge.square",
-            "depth_of_field",
-            Kind::Null,
-            |c| edge(c, "square", 0.0),
+            columns::dof_columns,
         ),
     ]
 }

@@ -2,7 +2,7 @@
 //! total internal reflection at the critical angle ± a few ulps, Fresnel reflectance as
 //! cos θ → 0, rays nearly tangent to spheres seen from far away, instances with extreme
 //! non-uniform scale, and scale invariance of a whole render by a pooled z-test. CSG and
-//! degenerate-input cases live in [`super::stability_inputs`].
+//! degenerate-input cases live in [`super::inputs`].
 //!
 //! Each deterministic case compares against f64 answers computed from the *f32 inputs the
 //! tracer actually received* (so input rounding is not counted as error) with a tolerance
@@ -26,36 +26,21 @@ const U: f64 = f32::EPSILON as f64 / 2.0;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new(
-            "stability.tir.critical",
-            "stability",
-            Kind::Deterministic,
-            |_| tir(),
-        ),
-        CaseDef::new(
-            "stability.fresnel.grazing",
-            "stability",
-            Kind::Deterministic,
-            |_| grazing_fresnel(),
-        ),
+        CaseDef::new("stability.tir.critical", Kind::Deterministic, |_| tir()),
+        CaseDef::new("stability.fresnel.grazing", Kind::Deterministic, |_| {
+            grazing_fresnel()
+        }),
         CaseDef::new(
             "stability.sphere.near_tangent",
-            "stability",
             Kind::Deterministic,
             near_tangent,
         ),
         CaseDef::new(
             "stability.instance.extreme_scale",
-            "stability",
             Kind::Deterministic,
             extreme_instance,
         ),
-        CaseDef::new(
-            "stability.scale.pooled",
-            "stability",
-            Kind::Null,
-            scale_pooled,
-        ),
+        CaseDef::new("stability.scale.pooled", Kind::Null, scale_pooled),
     ]
 }
 

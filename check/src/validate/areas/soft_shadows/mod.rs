@@ -7,6 +7,8 @@
 //! (every point unbiased, Šidák over the points), and the grid ("N point lights")
 //! approximation, which must show its bias where the distribution estimator shows none.
 
+mod decorrelation;
+
 use crate::validate::case::{Case, Panel, test};
 use crate::validate::scenes::{Pixels, build};
 use crate::validate::stat;
@@ -33,35 +35,25 @@ pub const GRID_BIAS_MIN: f64 = 0.05;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
+        CaseDef::new("soft_shadows.unoccluded.pooled", Kind::Null, |c| {
+            pooled(c, false, 0.0)
+        }),
+        CaseDef::new("soft_shadows.penumbra.pooled", Kind::Null, |c| {
+            pooled(c, true, 0.0)
+        }),
+        CaseDef::new("soft_shadows.unoccluded.per_point", Kind::Null, |c| {
+            per_point(c, false, 0.0)
+        }),
+        CaseDef::new("soft_shadows.penumbra.per_point", Kind::Null, |c| {
+            per_point(c, true, 0.0)
+        }),
+        CaseDef::new("soft_shadows.grid.biased", Kind::Deterministic, |_| {
+            grid_biased(2)
+        }),
         CaseDef::new(
-            "soft_shadows.unoccluded.pooled",
-            "soft_shadows",
+            "soft_shadows.sample_sets.decorrelated",
             Kind::Null,
-            |c| pooled(c, false, 0.0),
-        ),
-        CaseDef::new(
-            "soft_shadows.penumbra.pooled",
-            "soft_shadows",
-            Kind::Null,
-            |c| pooled(c, true, 0.0),
-        ),
-        CaseDef::new(
-            "soft_shadows.unoccluded.per_point",
-            "soft_shadows",
-            Kind::Null,
-            |c| per_point(c, false, 0.0),
-        ),
-        CaseDef::new(
-            "soft_shadows.penumbra.per_point",
-            "soft_shadows",
-            Kind::Null,
-            |c| per_point(c, true, 0.0),
-        ),
-        CaseDef::new(
-            "soft_shadows.grid.biased",
-            "soft_shadows",
-            Kind::Deterministic,
-            |_| grid_biased(2),
+            decorrelation::decorrelated,
         ),
     ]
 }

@@ -29,7 +29,6 @@ const GRAZING: f64 = 0.08;
 pub fn cases() -> Vec<CaseDef> {
     vec![CaseDef::new(
         "refraction.sphere.f64_trace",
-        "refraction",
         Kind::Deterministic,
         sphere,
     )]

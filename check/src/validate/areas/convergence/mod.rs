@@ -15,15 +15,12 @@ pub const SLOPE_JITTERED: f64 = -0.75;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new("convergence.edge.random", "convergence", Kind::Null, |c| {
+        CaseDef::new("convergence.edge.random", Kind::Null, |c| {
             slope(c, "random", SLOPE_RANDOM, SLOPE_JITTERED)
         }),
-        CaseDef::new(
-            "convergence.edge.jittered",
-            "convergence",
-            Kind::Null,
-            |c| slope(c, "jittered", SLOPE_JITTERED, SLOPE_RANDOM),
-        ),
+        CaseDef::new("convergence.edge.jittered", Kind::Null, |c| {
+            slope(c, "jittered", SLOPE_JITTERED, SLOPE_RANDOM)
+        }),
     ]
 }
 

@@ -20,42 +20,27 @@ const LIGHT_HEIGHT: f64 = 10.0;
 
 pub fn cases() -> Vec<CaseDef> {
     vec![
-        CaseDef::new(
-            "fresnel.schlick.deterministic",
-            "fresnel",
-            Kind::Deterministic,
-            |_| deterministic("schlick", &[1.5], true),
-        ),
-        CaseDef::new(
-            "fresnel.exact.deterministic",
-            "fresnel",
-            Kind::Deterministic,
-            |_| deterministic("exact", &fresnel::TABLE_IORS, true),
-        ),
-        CaseDef::new(
-            "fresnel.schlick.leaving",
-            "fresnel",
-            Kind::Deterministic,
-            |_| deterministic("schlick", &[1.5], false),
-        ),
-        CaseDef::new(
-            "fresnel.exact.leaving",
-            "fresnel",
-            Kind::Deterministic,
-            |_| deterministic("exact", &[1.33, 2.42], false),
-        ),
-        CaseDef::new("fresnel.schlick.stochastic", "fresnel", Kind::Null, |c| {
+        CaseDef::new("fresnel.schlick.deterministic", Kind::Deterministic, |_| {
+            deterministic("schlick", &[1.5], true)
+        }),
+        CaseDef::new("fresnel.exact.deterministic", Kind::Deterministic, |_| {
+            deterministic("exact", &fresnel::TABLE_IORS, true)
+        }),
+        CaseDef::new("fresnel.schlick.leaving", Kind::Deterministic, |_| {
+            deterministic("schlick", &[1.5], false)
+        }),
+        CaseDef::new("fresnel.exact.leaving", Kind::Deterministic, |_| {
+            deterministic("exact", &[1.33, 2.42], false)
+        }),
+        CaseDef::new("fresnel.schlick.stochastic", Kind::Null, |c| {
             stochastic(c, "schlick", 1.5, 60.0, 0.0)
         }),
-        CaseDef::new("fresnel.exact.stochastic", "fresnel", Kind::Null, |c| {
+        CaseDef::new("fresnel.exact.stochastic", Kind::Null, |c| {
             stochastic(c, "exact", 2.42, 75.0, 0.0)
         }),
-        CaseDef::new(
-            "fresnel.schlick.stochastic_grazing",
-            "fresnel",
-            Kind::Null,
-            |c| stochastic(c, "schlick", 1.33, 85.0, 0.0),
-        )
+        CaseDef::new("fresnel.schlick.stochastic_grazing", Kind::Null, |c| {
+            stochastic(c, "schlick", 1.33, 85.0, 0.0)
+        })
         .full_only(),
     ]
 }
