@@ -10,4 +10,4 @@ shift || true
 CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-target}/cargo-mutants cargo mutants --profile mutants \
     -p snell-core -f core/src/math/fp.rs -f core/src/accel/intervals.rs -f core/src/sampling/patterns.rs \
     -f core/src/geometry/sphere.rs -f core/src/integrator/optics.rs \
-    --exclude-re roots_naive --timeout 120 -j 1 -o "$out" "$@" -- --lib
+    --timeout 120 -j 1 -o "$out" "$@" -- --lib

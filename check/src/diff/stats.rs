@@ -34,12 +34,12 @@
 //!
 //! If TEST has no variance channels it is treated as exact (`var_t = 0`): right for a converged
 //! or deterministic image, too strict for a noisy one — the report says which was used.
-//! Statistics are computed with `statrs` (the `snell-oracle` statistics library has no
-//! z-test API yet).
+//! The normal tail, its quantile and the Šidák level come from `snell_oracle::stats`, the same
+//! statistics library the validation suite uses.
 
 use super::DiffImage;
 use serde::Serialize;
-use statrs::distribution::{ContinuousCDF, Normal};
+use snell_oracle::stats::{FamilyBudget, normal_two_sided_p, normal_upper_quantile};
 
 /// Family-wise false-alarm rate of the pooled bias tests (overall + R, G, B; Bonferroni over
 /// the four, each two-sided). 1e-3 keeps `fixtures check` over dozens of scenes quiet (about one
@@ -90,20 +90,19 @@ pub struct StatsReport {
     pub pass: bool,
 }
 
-/// Two-sided p-value of a standard normal statistic.
-pub fn two_sided_p(z: f64) -> f64 {
-    let n = Normal::standard();
-    (2.0 * n.sf(z.abs())).min(1.0)
+/// Two-sided p-value of a standard normal statistic, `P(|Z| ≥ |z|)`.
+fn two_sided_p(z: f64) -> f64 {
+    normal_two_sided_p(z).min(1.0)
 }
 
 /// The |z| that a two-sided test at level `alpha` rejects above.
-pub fn two_sided_critical(alpha: f64) -> f64 {
-    Normal::standard().inverse_cdf(1.0 - alpha / 2.0)
+fn two_sided_critical(alpha: f64) -> f64 {
+    normal_upper_quantile(alpha / 2.0)
 }
 
-/// Šidák per-test level for `m` tests with family level `alpha`: `1 − (1 − α)^(1/m)`.
-pub fn sidak_level(alpha: f64, m: u64) -> f64 {
-    -((-alpha).ln_1p() / m.max(1) as f64).exp_m1()
+/// Šidák per-test level for `m ≥ 1` tests sharing the family level `alpha`.
+fn sidak_level(alpha: f64, m: u64) -> f64 {
+    FamilyBudget::new(alpha, m.max(1) as usize).map_or(alpha, |b| b.sidak())
 }
 
 /// `Σ var_t / Σ var_r` over values where both are finite and positive: how much noisier TEST

@@ -30,8 +30,9 @@ impl Sphere {
     /// origins, and the roots as `c/q` and `q/a` with `q = −(b + sign(b)√Δ)`, which avoids the
     /// cancellation of `−b ± √Δ` (Press et al., Numerical Recipes §5.6).
     pub fn roots(&self, ray: &Ray) -> Option<(f64, f64)> {
+        #[cfg(feature = "mutants")]
         if crate::mutant::active(crate::mutant::Mutant::SphereNaive) {
-            return self.roots_naive(ray);
+            return crate::mutant::bodies::sphere_roots_naive(self.center, self.radius, ray);
         }
         let o = ray.origin.as_dvec3();
         let d = ray.dir.as_dvec3();
@@ -54,22 +55,6 @@ impl Sphere {
             std::mem::swap(&mut t0, &mut t1);
         }
         Some((t0, t1))
-    }
-
-    /// The textbook f32 quadratic, for the `sphere-naive` mutant only: loses the near root to
-    /// cancellation for distant origins and misses grazing hits.
-    #[cold]
-    fn roots_naive(&self, ray: &Ray) -> Option<(f64, f64)> {
-        let f = ray.origin - self.center.as_vec3a();
-        let d = ray.dir;
-        let r = self.radius as f32;
-        let (a, b, c) = (d.dot(d), 2.0 * f.dot(d), f.dot(f) - r * r);
-        let disc = b * b - 4.0 * a * c;
-        if disc < 0.0 || a == 0.0 {
-            return None;
-        }
-        let s = disc.sqrt();
-        Some((((-b - s) / (2.0 * a)) as f64, ((-b + s) / (2.0 * a)) as f64))
     }
 
     /// Nearest t strictly inside `range`.

@@ -8,6 +8,9 @@
 //! of a byte that never changes, so the branch is perfectly predicted; `README.md` gives the
 //! measured cost. Only `snell validate` (and tests) ever select a mutant.
 
+#[cfg(feature = "mutants")]
+pub(crate) mod bodies;
+
 use std::sync::atomic::{AtomicU8, Ordering};
 
 /// One injected bug. Each names the exact place it is injected and what it breaks.
