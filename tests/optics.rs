@@ -5,7 +5,7 @@ use glam::Vec3A;
 use snell_core::integrator::{Integrator, SampleCtx};
 use snell_core::math::{Interval, Ray};
 use snell_core::sampling::PixelSampler;
-use snell_core::scene::desc::SamplerKind;
+use snell_core::scene::format::SamplerKind;
 use snell_core::scene::{Scene, parse_and_validate};
 use snell_oracle::{beer, fresnel};
 

@@ -2,7 +2,7 @@
 //! bit-identical for any thread count.
 
 use snell_core::render::{Film, render};
-use snell_core::scene::desc::SamplerKind;
+use snell_core::scene::format::SamplerKind;
 use snell_core::scene::{Scene, load_and_validate};
 use std::path::{Path, PathBuf};
 

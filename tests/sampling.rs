@@ -6,7 +6,7 @@ use snell_core::camera::{Lens, lens_offset};
 use snell_core::integrator::glossy_direction;
 use snell_core::render::render;
 use snell_core::sampling::{PixelSampler, SampleRng, dim, pattern};
-use snell_core::scene::desc::{LensShape, SamplerKind};
+use snell_core::scene::format::{LensShape, SamplerKind};
 use snell_core::scene::{Scene, load_and_validate};
 use snell_oracle::antialias;
 use snell_oracle::stats::{FamilyBudget, chi2_gof_pooled, normal_two_sided_p};

@@ -2,7 +2,7 @@
 //! optionally a thin lens, and a shutter interval.
 
 use crate::math::Ray;
-use crate::scene::desc::{CameraDesc, LensShape, Projection};
+use crate::scene::format::{CameraDesc, LensShape, Projection};
 use glam::{DVec3, Vec2, Vec3A};
 
 /// A thin lens: aperture shape and size (side or diameter), and the focus distance along

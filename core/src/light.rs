@@ -1,8 +1,7 @@
 //! Lights: point lights (hard shadows) and parallelogram area lights (FCG 13.4.2).
 
 use crate::geometry::Parallelogram;
-use crate::scene::desc::{LightDesc, ShadowKind};
-use glam::{DVec3, Vec3, Vec3A};
+use glam::{Vec3, Vec3A};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Light {
@@ -28,40 +27,5 @@ impl AreaLight {
     pub fn emits_toward(&self, w: Vec3A) -> bool {
         let n = self.shape.normal().as_vec3a();
         self.two_sided || w.dot(n) > 0.0
-    }
-}
-
-fn v3(a: [f64; 3]) -> Vec3 {
-    Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32)
-}
-
-impl Light {
-    pub fn from_desc(d: &LightDesc) -> Self {
-        match *d {
-            LightDesc::Point {
-                position,
-                intensity,
-            } => Light::Point {
-                position: DVec3::from(position).as_vec3a(),
-                intensity: v3(intensity),
-            },
-            LightDesc::Parallelogram {
-                corner,
-                edge_a,
-                edge_b,
-                radiance,
-                two_sided,
-                shadow,
-                grid_n,
-            } => Light::Area(AreaLight {
-                shape: Parallelogram::new(corner.into(), edge_a.into(), edge_b.into()),
-                radiance: v3(radiance),
-                two_sided,
-                grid: match shadow {
-                    ShadowKind::Distribution => None,
-                    ShadowKind::Grid => Some(grid_n.unwrap_or(1).max(1)),
-                },
-            }),
-        }
     }
 }

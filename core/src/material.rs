@@ -1,6 +1,6 @@
 //! Materials: a closed set dispatched by `match` in the integrator.
 
-use crate::scene::desc::{FresnelKind, MaterialDesc, SplitKind};
+use crate::scene::format::{FresnelKind, SplitKind};
 use glam::Vec3;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -20,35 +20,7 @@ pub enum Material {
     Glossy { reflectance: Vec3, blur: f32 },
 }
 
-fn v3(a: [f64; 3]) -> Vec3 {
-    Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32)
-}
-
 impl Material {
-    pub fn from_desc(d: &MaterialDesc) -> Self {
-        match *d {
-            MaterialDesc::Diffuse { albedo } => Material::Diffuse { albedo: v3(albedo) },
-            MaterialDesc::Mirror { reflectance } => Material::Mirror {
-                reflectance: v3(reflectance),
-            },
-            MaterialDesc::Dielectric {
-                ior,
-                attenuation,
-                fresnel,
-                split,
-            } => Material::Dielectric {
-                ior: ior as f32,
-                attenuation: v3(attenuation),
-                fresnel,
-                split,
-            },
-            MaterialDesc::Glossy { reflectance, blur } => Material::Glossy {
-                reflectance: v3(reflectance),
-                blur: blur as f32,
-            },
-        }
-    }
-
     /// Whether light can pass through (so shadow rays need more than an any-hit query).
     pub fn is_transmissive(&self) -> bool {
         matches!(self, Material::Dielectric { .. })

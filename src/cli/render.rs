@@ -4,7 +4,7 @@ use super::{CliError, progress_bar};
 use clap::Args;
 use snell_core::output::{Format, write_film};
 use snell_core::render::render;
-use snell_core::scene::desc::SamplerKind;
+use snell_core::scene::format::SamplerKind;
 use snell_core::scene::{Scene, load_with_overrides};
 use std::path::PathBuf;
 use std::time::Instant;

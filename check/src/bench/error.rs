@@ -7,7 +7,7 @@ use crate::Error as CliError;
 use crate::progress::progress_bar;
 use snell_core::output::write_atomically;
 use snell_core::render::{Film, render};
-use snell_core::scene::desc::{
+use snell_core::scene::format::{
     LightDesc, MaterialDesc, SamplerKind, SceneDesc, ShadowKind, SplitKind,
 };
 use snell_core::scene::{Scene, load_and_validate};

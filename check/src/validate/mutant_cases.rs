@@ -20,7 +20,7 @@ use crate::validate::stat;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use serde_json::json;
 use snell_core::sampling::{PixelSampler, dim};
-use snell_core::scene::desc::SamplerKind;
+use snell_core::scene::format::SamplerKind;
 use snell_oracle::motion::{covered_interval, stratified_count_variance};
 
 pub fn cases() -> Vec<CaseDef> {

@@ -8,7 +8,7 @@ use crate::math::{Frame, Interval, Ray, offset_ray_origin};
 use crate::mutant::{self, Mutant};
 use crate::primitive::Hit;
 use crate::scene::Scene;
-use crate::scene::desc::SplitKind;
+use crate::scene::format::SplitKind;
 use glam::{Vec3, Vec3A};
 use std::f32::consts::FRAC_1_PI;
 
@@ -129,8 +129,8 @@ impl<'a> Integrator<'a> {
                             cos_t
                         };
                         let r = match fresnel {
-                            crate::scene::desc::FresnelKind::Schlick => schlick(cos_air, ior),
-                            crate::scene::desc::FresnelKind::Exact => {
+                            crate::scene::format::FresnelKind::Schlick => schlick(cos_air, ior),
+                            crate::scene::format::FresnelKind::Exact => {
                                 if mutant::active(Mutant::FresnelSameCosine) {
                                     fresnel_exact(cos_i, cos_i, n_i, n_t)
                                 } else {

@@ -37,7 +37,7 @@ impl Plan {
             matches!(
                 m,
                 Material::Dielectric {
-                    split: crate::scene::desc::SplitKind::Stochastic,
+                    split: crate::scene::format::SplitKind::Stochastic,
                     ..
                 }
             )

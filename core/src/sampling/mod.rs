@@ -11,7 +11,7 @@ mod rng;
 pub use patterns::{pattern, shuffle};
 pub use rng::{SampleRng, uniform_f32};
 
-use crate::scene::desc::SamplerKind;
+use crate::scene::format::SamplerKind;
 use glam::Vec2;
 
 /// Dimension numbers: each kind of random decision draws from its own stream.

@@ -1,7 +1,7 @@
 //! Sample patterns on `[0, 1)²` (FCG 13.4.1) and the shuffle of FCG 13.4.2.
 
 use super::{SampleRng, is_square};
-use crate::scene::desc::SamplerKind;
+use crate::scene::format::SamplerKind;
 use glam::Vec2;
 
 /// `n` points in `[0, 1)²`:

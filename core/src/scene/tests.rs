@@ -1,7 +1,15 @@
-//! Unit tests across the loader and validator: DESIGN.md's example, and hostile input.
+//! Unit tests across the loader and builder: DESIGN.md's example, and hostile input.
 
-use super::desc::*;
-use super::{parse_and_validate, parse_scene};
+use super::format::*;
+use super::{Scene, locate, parse_scene};
+
+/// Parses `text` and checks that it builds, with mesh paths relative to `fixtures/`.
+fn parse_and_validate(text: &str) -> Result<SceneDesc, SceneError> {
+    let desc = parse_scene(text)?;
+    let base = concat!(env!("CARGO_MANIFEST_DIR"), "/../fixtures");
+    Scene::build(&desc, std::path::Path::new(base)).map_err(|e| locate(e, text))?;
+    Ok(desc)
+}
 
 /// The example scene of DESIGN.md, verbatim.
 pub(crate) const DESIGN_EXAMPLE: &str = r#"{

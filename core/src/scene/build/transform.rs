@@ -3,7 +3,7 @@
 //! Matrices are row-major and act on column vectors: a point `p` maps to `M p`. Steps apply
 //! first to last, so `compose([S1, ..., Sn]) = Sn ⋯ S1`.
 
-use super::desc::{Scale, TransformStep};
+use crate::scene::format::{Scale, TransformStep};
 
 /// A 4×4 matrix, row-major (`m[row][col]`), acting on column vectors.
 pub type Mat4 = [[f64; 4]; 4];
@@ -131,7 +131,7 @@ pub fn hadamard_ratio(m: &Mat4) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::desc::Rotation;
+    use crate::scene::format::Rotation;
 
     fn rot(axis: [f64; 3], degrees: f64) -> TransformStep {
         TransformStep::Rotate(Rotation { axis, degrees })

@@ -1,19 +1,11 @@
-//! Semantic checks of a parsed scene: ranges, references, geometry that would be degenerate,
-//! and resource bounds. Every error names the JSON path of the offending value.
+//! The checks every part of the builder shares: the named limits, finite and bounded numbers,
+//! ranges, directions, parallelogram edges, and the render settings. Every error names the JSON
+//! path of the offending value.
 //!
-//! Checks run in document order (render, camera, background, materials, lights, shapes,
-//! objects) and the first failure is returned. Numbers must be finite and at most
-//! [`MAX_MAGNITUDE`] in magnitude everywhere, so later arithmetic (and the tracer's f32
-//! geometry) cannot overflow.
+//! Numbers must be finite and at most [`MAX_MAGNITUDE`] in magnitude everywhere, so later
+//! arithmetic (and the tracer's f32 geometry) cannot overflow.
 
-mod objects;
-pub(crate) use objects::closed_mesh;
-mod transforms;
-
-use super::desc::{
-    CameraDesc, LightDesc, MaterialDesc, Projection, RenderDesc, SceneDesc, ShadowKind, V3,
-};
-use super::error::SceneError;
+use crate::scene::format::{SceneError, Settings, V3};
 
 /// Largest image width or height, in pixels.
 pub const MAX_SIDE: u32 = 1 << 16;
@@ -41,20 +33,6 @@ pub const MIN_TRANSFORM_SCALE: f64 = 1e-9;
 pub const MAX_INSTANCE_DEPTH: usize = 32;
 /// Deepest nesting of CSG nodes.
 pub const MAX_CSG_DEPTH: usize = 64;
-
-/// Checks every semantic rule of the scene format; the error names the JSON path.
-pub fn validate(desc: &SceneDesc) -> Result<(), SceneError> {
-    render(&desc.render)?;
-    camera(&desc.camera)?;
-    nonnegative("background", &desc.background)?;
-    for (name, m) in &desc.materials {
-        material(&format!("materials.{name}"), m)?;
-    }
-    for (i, l) in desc.lights.iter().enumerate() {
-        light(&format!("lights[{i}]"), l)?;
-    }
-    objects::objects(desc)
-}
 
 pub(crate) fn err(path: impl Into<String>, message: impl Into<String>) -> SceneError {
     SceneError::new(path, message)
@@ -111,7 +89,7 @@ pub(crate) fn positive(path: &str, x: f64, what: &str) -> Result<(), SceneError>
 }
 
 /// Components in `[lo, hi]`, or `(lo, hi]` when `open_lo`.
-fn in_range(
+pub(crate) fn in_range(
     path: &str,
     v: &V3,
     lo: f64,
@@ -131,7 +109,7 @@ fn in_range(
     Ok(())
 }
 
-fn nonnegative(path: &str, v: &V3) -> Result<(), SceneError> {
+pub(crate) fn nonnegative(path: &str, v: &V3) -> Result<(), SceneError> {
     vec3(path, v)?;
     for (i, x) in v.iter().enumerate() {
         if *x < 0.0 {
@@ -207,7 +185,8 @@ pub(crate) fn edges(path: &str, a: &V3, b: &V3) -> Result<(), SceneError> {
     Ok(())
 }
 
-fn render(r: &RenderDesc) -> Result<(), SceneError> {
+/// The render settings are within the named limits, and `spp` suits the sampler.
+pub(crate) fn settings(r: &Settings) -> Result<(), SceneError> {
     for (name, v) in [("width", r.width), ("height", r.height)] {
         if v == 0 {
             return Err(err(format!("render.{name}"), "must be at least 1 pixel"));
@@ -267,147 +246,4 @@ fn render(r: &RenderDesc) -> Result<(), SceneError> {
         ));
     }
     Ok(())
-}
-
-fn camera(c: &CameraDesc) -> Result<(), SceneError> {
-    vec3("camera.eye", &c.eye)?;
-    vec3("camera.look_at", &c.look_at)?;
-    vec3("camera.up", &c.up)?;
-    let forward = std::array::from_fn(|i| c.look_at[i] - c.eye[i]);
-    if unit(&forward).is_none() {
-        return Err(err(
-            "camera.look_at",
-            "equals camera.eye, so the camera has no viewing direction",
-        ));
-    }
-    if unit(&c.up).is_none() {
-        return Err(err("camera.up", "must not be the zero vector"));
-    }
-    if sin_between(&forward, &c.up) <= PARALLEL_TOLERANCE {
-        let message = format!(
-            "{} is parallel to the viewing direction look_at − eye = {}; choose another up",
-            show_v(&c.up),
-            show_v(&forward)
-        );
-        return Err(err("camera.up", message));
-    }
-    let vfov = num("camera.vfov", c.vfov)?;
-    if c.projection == Projection::Perspective && !(vfov > 0.0 && vfov < 180.0) {
-        let message = format!(
-            "must be between 0 and 180 degrees (exclusive); got {}",
-            show(vfov)
-        );
-        return Err(err("camera.vfov", message));
-    }
-    if c.projection == Projection::Orthographic {
-        positive("camera.height", c.height, "the orthographic view height")?;
-    }
-    if let Some(lens) = &c.lens {
-        if num("camera.lens.size", lens.size)? < 0.0 {
-            return Err(err(
-                "camera.lens.size",
-                format!("must not be negative; got {}", show(lens.size)),
-            ));
-        }
-        positive(
-            "camera.lens.focus_distance",
-            lens.focus_distance,
-            "the focus distance",
-        )?;
-    }
-    if let Some([t0, t1]) = c.shutter {
-        num("camera.shutter[0]", t0)?;
-        num("camera.shutter[1]", t1)?;
-        if t0 > t1 {
-            let message = format!(
-                "opens at {} after it closes at {}; need t0 ≤ t1",
-                show(t0),
-                show(t1)
-            );
-            return Err(err("camera.shutter", message));
-        }
-    }
-    Ok(())
-}
-
-fn material(path: &str, m: &MaterialDesc) -> Result<(), SceneError> {
-    match m {
-        MaterialDesc::Diffuse { albedo } => {
-            in_range(&format!("{path}.albedo"), albedo, 0.0, 1.0, false, "albedo")
-        }
-        MaterialDesc::Mirror { reflectance } => in_range(
-            &format!("{path}.reflectance"),
-            reflectance,
-            0.0,
-            1.0,
-            false,
-            "reflectance",
-        ),
-        MaterialDesc::Dielectric {
-            ior, attenuation, ..
-        } => {
-            positive(&format!("{path}.ior"), *ior, "the index of refraction")?;
-            in_range(
-                &format!("{path}.attenuation"),
-                attenuation,
-                0.0,
-                1.0,
-                true,
-                "attenuation",
-            )
-        }
-        MaterialDesc::Glossy { reflectance, blur } => {
-            in_range(
-                &format!("{path}.reflectance"),
-                reflectance,
-                0.0,
-                1.0,
-                false,
-                "reflectance",
-            )?;
-            let p = format!("{path}.blur");
-            if num(&p, *blur)? < 0.0 {
-                return Err(err(p, format!("must not be negative; got {}", show(*blur))));
-            }
-            Ok(())
-        }
-    }
-}
-
-fn light(path: &str, l: &LightDesc) -> Result<(), SceneError> {
-    match l {
-        LightDesc::Point {
-            position,
-            intensity,
-        } => {
-            vec3(&format!("{path}.position"), position)?;
-            nonnegative(&format!("{path}.intensity"), intensity)
-        }
-        LightDesc::Parallelogram {
-            corner,
-            edge_a,
-            edge_b,
-            radiance,
-            shadow,
-            grid_n,
-            ..
-        } => {
-            vec3(&format!("{path}.corner"), corner)?;
-            edges(path, edge_a, edge_b)?;
-            nonnegative(&format!("{path}.radiance"), radiance)?;
-            let p = format!("{path}.grid_n");
-            match (shadow, grid_n) {
-                (ShadowKind::Grid, None) => Err(err(p, "required when \"shadow\" is \"grid\"")),
-                (ShadowKind::Grid, Some(0)) => Err(err(p, "must be at least 1")),
-                (ShadowKind::Grid, Some(n)) if *n > MAX_GRID_N => {
-                    Err(err(p, format!("{n} exceeds the limit of {MAX_GRID_N}")))
-                }
-                (ShadowKind::Distribution, Some(_)) => Err(err(
-                    p,
-                    "only meaningful with \"shadow\": \"grid\"; remove it or set the shadow",
-                )),
-                _ => Ok(()),
-            }
-        }
-    }
 }

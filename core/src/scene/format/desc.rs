@@ -1,8 +1,9 @@
 //! The scene file's data model: plain serde structs that mirror DESIGN.md's JSON one to one.
 //!
 //! Field names are the JSON keys. Unknown fields are rejected everywhere. Vectors are `[f64; 3]`
-//! here; the builder converts them to the tracer's types after validation. Nothing in this file
-//! checks values (ranges, references); `validate.rs` does that and names the JSON path.
+//! here; `scene::build` checks values (ranges, references) as it converts them to the tracer's
+//! types, and names the JSON path of anything wrong. The small enums (sampler, projection, lens
+//! shape, Fresnel and split modes) are shared with the tracer as they are.
 
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -15,7 +16,7 @@ pub type V3 = [f64; 3];
 #[serde(deny_unknown_fields)]
 pub struct SceneDesc {
     #[serde(default)]
-    pub render: RenderDesc,
+    pub render: Settings,
     pub camera: CameraDesc,
     /// Radiance of rays that escape the scene.
     #[serde(default)]
@@ -31,10 +32,11 @@ pub struct SceneDesc {
     pub objects: Vec<ObjectDesc>,
 }
 
-/// Render settings; every field has a default.
-#[derive(Debug, Clone, Deserialize)]
+/// Render settings (the file's `render` object, after command-line overrides the settings a
+/// [`Scene`](crate::scene::Scene) renders with); every field has a default.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields, default)]
-pub struct RenderDesc {
+pub struct Settings {
     pub width: u32,
     pub height: u32,
     /// Samples per pixel; a square for `regular` and `jittered`.
@@ -44,9 +46,9 @@ pub struct RenderDesc {
     pub max_depth: u32,
 }
 
-impl Default for RenderDesc {
+impl Default for Settings {
     fn default() -> Self {
-        RenderDesc {
+        Settings {
             width: 256,
             height: 256,
             spp: 16,

@@ -1,6 +1,6 @@
 //! Triangle meshes from OBJ files (through `tobj`) or inline vertex data.
 
-use super::SceneError;
+use super::error::SceneError;
 use glam::Vec3A;
 use std::path::Path;
 

@@ -6,7 +6,7 @@
 //!   innermost offending value (`objects[1].transform[0].rotate.degrees`) and the line:column
 //!   where that value (for an object member: its key) starts in the text.
 //!
-//! Semantic checks (ranges, references) are `validate.rs`'s job.
+//! Semantic checks (ranges, references) are `scene::build`'s job.
 
 use super::desc::SceneDesc;
 use super::error::SceneError;
@@ -19,7 +19,7 @@ use std::path::Path;
 /// Largest scene file `load_scene` reads (256 MiB); inline meshes of millions of triangles fit.
 pub const MAX_SCENE_FILE_BYTES: u64 = 256 << 20;
 
-/// Parses a scene from JSON text. Does not validate values; see [`super::validate::validate`].
+/// Parses a scene from JSON text. Does not check values; `scene::build` does.
 pub fn parse_scene(text: &str) -> Result<SceneDesc, SceneError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut de = serde_json::Deserializer::from_str(text);

@@ -1,0 +1,23 @@
+//! The scene file as written: the serde description ([`SceneDesc`] and its parts), reading and
+//! parsing it with errors that name the place ([`SceneError`], [`locate`]), and reading OBJ
+//! meshes ([`mesh`]).
+//!
+//! This layer knows nothing of the tracer's runtime types: it depends on no module outside
+//! `scene::format` (only serde, serde_json, tobj and glam). `scene::build` turns a description
+//! into the runtime [`Scene`](crate::scene::Scene), checking it as it goes.
+
+mod desc;
+mod error;
+mod load;
+pub mod mesh;
+mod spans;
+mod tagged;
+
+pub use desc::{
+    CameraDesc, CsgOp, FresnelKind, LensDesc, LensShape, LightDesc, MaterialDesc, ObjectDesc,
+    Projection, Rotation, SamplerKind, Scale, SceneDesc, Settings, ShadowKind, SplitKind,
+    TransformStep, V3,
+};
+pub use error::SceneError;
+pub use load::{MAX_SCENE_FILE_BYTES, load_scene, parse_scene, read_scene_text};
+pub use spans::{find, find_or_parent, locate};
