@@ -22,6 +22,7 @@ pub const MAX_SCENE_FILE_BYTES: u64 = 256 << 20;
 /// Parses a scene from JSON text. Does not check values; `scene::build` does.
 pub fn parse_scene(text: &str) -> Result<SceneDesc, SceneError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    not_an_object(text)?;
     let mut de = serde_json::Deserializer::from_str(text);
     let desc: SceneDesc = serde_path_to_error::deserialize(&mut de).map_err(|err| {
         let path = path_string(err.path());
@@ -30,6 +31,28 @@ pub fn parse_scene(text: &str) -> Result<SceneDesc, SceneError> {
     de.end()
         .map_err(|err| json_error(String::new(), err, text))?;
     Ok(desc)
+}
+
+/// A document that is a JSON value but not an object (`[...]`, `5`) is refused as such, not with
+/// serde's view of it ("expected struct SceneDesc with 7 elements").
+fn not_an_object(text: &str) -> Result<(), SceneError> {
+    let Some(at) = text.find(|c: char| !c.is_ascii_whitespace()) else {
+        return Ok(());
+    };
+    let what = match text.as_bytes()[at] {
+        b'[' => "an array",
+        b'"' => "a string",
+        b'-' | b'0'..=b'9' => "a number",
+        b't' | b'f' => "a boolean",
+        b'n' => "null",
+        _ => return Ok(()),
+    };
+    let message = format!(
+        "the scene must be a JSON object ({{\"camera\": ..., \"objects\": [...]}}), not {what}"
+    );
+    let mut err = SceneError::new("", message);
+    err.line_col = spans::find(text, "");
+    Err(err)
 }
 
 /// Reads and parses the scene file at `path`. Errors name the file as given.
@@ -77,6 +100,46 @@ pub fn read_scene_text(path: &Path) -> Result<String, SceneError> {
     }
 }
 
+/// What a parser message that would mislead means in the scene's terms: a `NaN` or `Infinity`
+/// literal, a transform step with two keys, a triangle with more than three indices.
+fn plainer(path: &str, message: &str, line: usize, column: usize, text: &str) -> Option<String> {
+    let last = path.rsplit('.').next().unwrap_or(path);
+    match message {
+        "expected value" | "invalid number" => {
+            let at = text.lines().nth(line.checked_sub(1)?)?;
+            let from = at
+                .get(..column.saturating_sub(1))?
+                .trim_end_matches('-')
+                .len();
+            let word: String = at
+                .get(from..)?
+                .trim_start_matches('-')
+                .chars()
+                .take(8)
+                .collect();
+            let word = word.to_ascii_lowercase();
+            if ["nan", "inf"].iter().any(|w| word.starts_with(w)) {
+                return Some(
+                    "NaN and Infinity are not JSON numbers; every number in a scene must be finite"
+                        .to_owned(),
+                );
+            }
+            (last.starts_with("transform[") && last.ends_with(']')).then(|| {
+                "a transform step has exactly one key (scale, rotate, translate or matrix); \
+                 write each step as its own object in the list"
+                    .to_owned()
+            })
+        }
+        "trailing characters" if last.starts_with("indices[") => Some(
+            "a triangle has exactly 3 vertex indices; split polygons into triangles".to_owned(),
+        ),
+        "trailing characters" if !path.is_empty() => {
+            Some("the array has more elements than this value holds".to_owned())
+        }
+        _ => None,
+    }
+}
+
 /// Turns a serde_json error met at `path` into a `SceneError`.
 fn json_error(path: String, err: serde_json::Error, text: &str) -> SceneError {
     let mut message = err.to_string();
@@ -93,6 +156,9 @@ fn json_error(path: String, err: serde_json::Error, text: &str) -> SceneError {
     };
     if message == "number out of range" {
         message.push_str(" (too large for a 64-bit float)");
+    }
+    if let Some(better) = plainer(&path, &message, err.line(), err.column(), text) {
+        message = better;
     }
     // Name the missing field itself; it is located at the object that lacks it.
     let path = match message

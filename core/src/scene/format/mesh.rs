@@ -2,6 +2,7 @@
 
 use super::error::SceneError;
 use glam::Vec3A;
+use std::io::Read;
 use std::path::Path;
 
 /// Vertex positions and triangle indices.
@@ -11,21 +12,53 @@ pub struct MeshData {
     pub indices: Vec<[u32; 3]>,
 }
 
+/// Largest OBJ file read (256 MiB, as for scene files): an endless or huge file (`/dev/zero`)
+/// is refused after reading at most this much, before anything is parsed.
+pub const MAX_OBJ_FILE_BYTES: u64 = 256 << 20;
+
+/// Most triangles one OBJ file may hold (2^24, after triangulating polygons), counted before the
+/// parser allocates: the limit `snell intersect` needs (its triangle indices are exact in
+/// float32), and the most a rendered scene takes from one file.
+pub const MAX_OBJ_TRIANGLES: usize = 1 << 24;
+
 /// Load every model of an OBJ file into one triangle list (polygons are triangulated).
-/// `place` is the JSON path named in errors.
+/// `place` is the JSON path named in errors, which name the file, the line where one is at
+/// fault and the operating system's reason. Bytes that are not UTF-8 (a Latin-1 comment or
+/// group name) are read as U+FFFD: OBJ data is ASCII, so only names and comments hold them.
 pub fn load_obj(path: &Path, place: &str) -> Result<MeshData, SceneError> {
+    load_obj_bounded(path, place, MAX_OBJ_FILE_BYTES, MAX_OBJ_TRIANGLES)
+}
+
+fn load_obj_bounded(
+    path: &Path,
+    place: &str,
+    max_bytes: u64,
+    max_triangles: usize,
+) -> Result<MeshData, SceneError> {
+    let fail =
+        |message: String| SceneError::new(place, format!("OBJ file {}: {message}", path.display()));
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(max_bytes + 1).read_to_end(&mut bytes))
+        .map_err(|e| fail(format!("cannot read it: {e}")))?;
+    if bytes.len() as u64 > max_bytes {
+        return Err(fail(format!(
+            "larger than the limit of {} MiB",
+            max_bytes >> 20
+        )));
+    }
+    let text = String::from_utf8_lossy(&bytes);
+    prescan(&text, max_triangles).map_err(fail)?;
     let opts = tobj::LoadOptions {
         triangulate: true,
         single_index: true,
         ignore_points: true,
         ignore_lines: true,
     };
-    let (models, _) = tobj::load_obj(path, &opts).map_err(|e| {
-        SceneError::new(
-            place,
-            format!("cannot read OBJ file {}: {e}", path.display()),
-        )
-    })?;
+    // Materials are not used; `mtllib` lines are skipped.
+    let no_materials = |_: &Path| Err(tobj::LoadError::OpenFileFailed);
+    let (models, _) = tobj::load_obj_buf(&mut text.as_bytes(), &opts, no_materials)
+        .map_err(|e| fail(format!("{e}")))?;
     let mut out = MeshData::default();
     for m in models {
         let base = out.positions.len() as u32;
@@ -33,31 +66,86 @@ pub fn load_obj(path: &Path, place: &str) -> Result<MeshData, SceneError> {
         for p in pos.chunks_exact(3) {
             let v = Vec3A::new(p[0], p[1], p[2]);
             if !v.is_finite() {
-                return Err(SceneError::new(
-                    place,
-                    format!("OBJ file {} has a non-finite vertex", path.display()),
-                ));
+                return Err(fail("a vertex is not finite in 32-bit floats".to_owned()));
             }
             out.positions.push(v);
         }
         let n = (pos.len() / 3) as u32;
         for t in m.mesh.indices.chunks_exact(3) {
             if t.iter().any(|&i| i >= n) {
-                return Err(SceneError::new(
-                    place,
-                    format!("OBJ file {} has a face index out of range", path.display()),
-                ));
+                return Err(fail("a face index is out of range".to_owned()));
             }
             out.indices.push([base + t[0], base + t[1], base + t[2]]);
         }
     }
     if out.indices.is_empty() {
-        return Err(SceneError::new(
-            place,
-            format!("OBJ file {} has no triangles", path.display()),
-        ));
+        return Err(fail("no triangles".to_owned()));
     }
     Ok(out)
+}
+
+/// Checks the vertex and face lines of `text` before the parser sees it, so an error names its
+/// line, and counts triangles so a file with more than `max_triangles` is refused before
+/// anything is allocated for them.
+fn prescan(text: &str, max_triangles: usize) -> Result<(), String> {
+    let vertices = text.lines().filter(|l| keyword(l) == Some("v")).count() as i64;
+    let mut seen = 0i64;
+    let mut triangles = 0usize;
+    for (n, line) in text.lines().enumerate() {
+        let at = |what: String| format!("line {}: {what}", n + 1);
+        let mut words = line.split_whitespace();
+        match words.next() {
+            Some("v") => {
+                seen += 1;
+                let xyz: Vec<&str> = words.take(3).collect();
+                let parsed: Vec<f32> = xyz.iter().filter_map(|w| w.parse().ok()).collect();
+                if parsed.len() < 3 {
+                    return Err(at(format!(
+                        "a vertex needs three numbers, not {:?}",
+                        line.trim()
+                    )));
+                }
+                if parsed.iter().any(|x| !x.is_finite()) {
+                    return Err(at("a vertex is not finite in 32-bit floats".to_owned()));
+                }
+            }
+            Some("f") => {
+                let mut corners = 0usize;
+                for w in words {
+                    corners += 1;
+                    let index = w.split('/').next().unwrap_or("");
+                    let resolved = match index.parse::<i64>() {
+                        Ok(i) if i > 0 => i,
+                        Ok(i) if i < 0 => seen + 1 + i,
+                        _ => 0,
+                    };
+                    if resolved < 1 || resolved > vertices {
+                        return Err(at(format!(
+                            "face vertex {w:?} does not name one of the {vertices} vertices"
+                        )));
+                    }
+                }
+                if corners < 3 {
+                    return Err(at(format!(
+                        "a face needs at least 3 vertices, not {corners}"
+                    )));
+                }
+                triangles += corners - 2;
+                if triangles > max_triangles {
+                    return Err(at(format!(
+                        "more than {max_triangles} triangles, the most one OBJ file may hold"
+                    )));
+                }
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+/// The first word of an OBJ line.
+fn keyword(line: &str) -> Option<&str> {
+    line.split_whitespace().next()
 }
 
 /// Write a mesh as OBJ text (used to generate fixtures).
@@ -180,9 +268,54 @@ mod tests {
         let _ = std::fs::remove_dir_all(&dir);
     }
 
+    /// Writes `text` as an OBJ file in a fresh temporary directory.
+    fn obj_file(name: &str, text: &[u8]) -> (std::path::PathBuf, std::path::PathBuf) {
+        let dir = std::env::temp_dir().join(format!("snell-obj-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("m.obj");
+        std::fs::write(&path, text).unwrap();
+        (dir, path)
+    }
+
+    #[test]
+    fn more_triangles_than_the_limit_are_refused_at_the_line_that_passes_it() {
+        let (dir, path) = obj_file(
+            "limit",
+            b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 1 2 4 3\nf 1 2 3\n",
+        );
+        assert!(load_obj_bounded(&path, "o", 1 << 20, 4).is_ok());
+        let e = load_obj_bounded(&path, "o", 1 << 20, 3).unwrap_err();
+        assert!(
+            e.message
+                .ends_with("line 7: more than 3 triangles, the most one OBJ file may hold"),
+            "{e}"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_file_larger_than_the_byte_limit_is_refused_unparsed() {
+        let (dir, path) = obj_file("bytes", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        let e = load_obj_bounded(&path, "o", 8, MAX_OBJ_TRIANGLES).unwrap_err();
+        assert!(e.message.ends_with("larger than the limit of 0 MiB"), "{e}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn negative_indices_count_back_from_the_last_vertex() {
+        let (dir, path) = obj_file(
+            "neg",
+            b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nf -4 -2 -1\n",
+        );
+        let e = load_obj(&path, "o").unwrap_err();
+        assert!(e.message.contains("line 5: face vertex \"-4\""), "{e}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
     #[test]
     fn missing_obj_file_names_the_place() {
         let e = load_obj(Path::new("/nonexistent/x.obj"), "objects[3].obj").unwrap_err();
         assert_eq!(e.path, "objects[3].obj");
+        assert!(e.message.contains("No such file or directory"), "{e}");
     }
 }
