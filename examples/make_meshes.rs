@@ -4,7 +4,7 @@
 use glam::Vec3A;
 use snell_core::scene::mesh::{icosphere, to_obj};
 
-fn main() -> std::io::Result<()> {
+fn main() -> Result<(), snell_core::output::WriteError> {
     // 20·4⁶ = 81 920 triangles: the ≥ 50k-triangle benchmark and cross-check mesh.
     let m = icosphere(Vec3A::ZERO, 1.0, 6);
     let text = format!(
@@ -14,7 +14,7 @@ fn main() -> std::io::Result<()> {
     );
     snell_core::output::write_atomically(
         std::path::Path::new("fixtures/meshes/icosphere.obj"),
-        |p| std::fs::write(p, &text),
+        |w| std::io::Write::write_all(w, text.as_bytes()),
     )?;
     println!(
         "wrote fixtures/meshes/icosphere.obj ({} triangles)",

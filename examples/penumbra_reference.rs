@@ -214,7 +214,7 @@ fn run() -> Result<(), String> {
         channels,
     };
     snell_core::output::write_exr(std::path::Path::new(out), &img)
-        .map_err(|e| format!("{out}: {e}"))?;
+        .map_err(|e| e.to_string())?;
     println!(
         "wrote {out} ({}x{}, {sub}x{sub} subpixels; max change from {h}x{h}: {change:.3e})",
         s.width,

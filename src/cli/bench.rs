@@ -21,17 +21,17 @@ pub enum BenchKind {
         #[arg(long, default_value = "fixtures/meshes/icosphere.obj")]
         mesh: PathBuf,
         /// Rays per kind (coherent rays come as a square grid of about this many).
-        #[arg(long, default_value_t = 1 << 20)]
+        #[arg(long, default_value_t = 1 << 20, value_parser = super::positive_u32())]
         rays: u32,
         /// Repetitions; the best is reported (the least disturbed by other load).
-        #[arg(long, default_value_t = 3)]
+        #[arg(long, default_value_t = 3, value_parser = super::positive_u32())]
         repeat: u32,
     },
 }
 
 pub fn run(a: BenchArgs) -> Result<(), CliError> {
     match a.what {
-        BenchKind::Rays { mesh, rays, repeat } => rays_bench(&mesh, rays, repeat.max(1)),
+        BenchKind::Rays { mesh, rays, repeat } => rays_bench(&mesh, rays, repeat),
         BenchKind::Error(a) => error::run(error::ErrorOptions {
             out: a.out,
             width: a.width,
@@ -48,14 +48,14 @@ pub struct ErrorArgs {
     #[arg(long, default_value = "benchmarks")]
     pub out: PathBuf,
     /// Image width (height follows the scene's aspect ratio).
-    #[arg(long, default_value_t = 64)]
+    #[arg(long, default_value_t = 64, value_parser = super::positive_u32())]
     pub width: u32,
     /// Samples per pixel of the reference (16× the sweep's largest, so its noise, which is
     /// subtracted, stays well below the errors measured).
-    #[arg(long, default_value_t = 4096)]
+    #[arg(long, default_value_t = 4096, value_parser = super::spp_parser())]
     pub ref_spp: u32,
     /// Largest spp of the sweep (1, 4, 16, … up to this).
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = 256, value_parser = super::spp_parser())]
     pub max_spp: u32,
     #[arg(short, long)]
     pub quiet: bool,

@@ -7,9 +7,9 @@ use super::CliError;
 use clap::Args;
 use snell_check::diff::{
     DiffImage, DiffOptions, DiffReport, FlipMode, Thresholds, Verdict, VerdictMode, diff,
-    flip::write_error_map,
+    flip::stage_error_map,
 };
-use snell_core::output::write_atomically;
+use snell_core::output::{Staged, refuse_overwrite};
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Args)]
@@ -142,12 +142,17 @@ impl DiffArgs {
     }
 }
 
-/// Write a serialisable value as pretty JSON, atomically.
-pub fn write_json(path: &Path, value: &impl serde::Serialize) -> Result<(), CliError> {
+/// Stage a serialisable value as pretty JSON.
+fn stage_json(
+    staged: &mut Staged,
+    path: &Path,
+    value: &impl serde::Serialize,
+) -> Result<(), CliError> {
     let text = serde_json::to_string_pretty(value)
         .map_err(|e| CliError::Input(format!("cannot encode JSON: {e}")))?;
-    write_atomically(path, |tmp| std::fs::write(tmp, text.as_bytes() as &[u8]))
-        .map_err(|e| CliError::Input(format!("cannot write {}: {e}", path.display())))
+    staged
+        .stage_bytes(path, text.as_bytes())
+        .map_err(|e| CliError::Input(e.to_string()))
 }
 
 #[derive(serde::Serialize)]
@@ -163,13 +168,26 @@ pub fn run(a: DiffArgs) -> Result<(), CliError> {
     if a.map.is_some() && opts.flip == FlipMode::Off {
         return Err(CliError::Input("--map needs FLIP (not --flip off)".into()));
     }
+    if opts.flip == FlipMode::Off && a.flip_fail.is_some() {
+        return Err(CliError::Input(
+            "--flip-fail needs FLIP (not --flip off)".into(),
+        ));
+    }
+    let outputs: Vec<(&str, &Path)> = [("--map", &a.map), ("--json", &a.json)]
+        .into_iter()
+        .filter_map(|(t, p)| p.as_deref().map(|p| (t, p)))
+        .collect();
+    refuse_overwrite(&[("REF", &a.reference), ("TEST", &a.test)], &outputs)
+        .map_err(CliError::Input)?;
     let input = |e: snell_check::diff::DiffError| CliError::Input(e.to_string());
     let reference = DiffImage::load(&a.reference).map_err(input)?;
     let test = DiffImage::load(&a.test).map_err(input)?;
     let outcome = diff(&reference, &test, &opts).map_err(input)?;
     let report = &outcome.report;
+    // The map and the JSON land together or not at all.
+    let mut staged = Staged::new();
     if let (Some(path), Some(map)) = (&a.map, &outcome.flip_map) {
-        write_error_map(path, report.width, report.height, map).map_err(input)?;
+        stage_error_map(&mut staged, path, report.width, report.height, map).map_err(input)?;
     }
     if let Some(path) = &a.json {
         let out = JsonOut {
@@ -177,8 +195,11 @@ pub fn run(a: DiffArgs) -> Result<(), CliError> {
             test: a.test.display().to_string(),
             report,
         };
-        write_json(path, &out)?;
+        stage_json(&mut staged, path, &out)?;
     }
+    staged
+        .commit()
+        .map_err(|e| CliError::Input(e.to_string()))?;
     for n in &report.notes {
         eprintln!("snell: note: {n}");
     }

@@ -3,7 +3,8 @@
 use super::CliError;
 use clap::{Args, Subcommand};
 use snell_check::fixtures::{check::check, generate, pool, scenes};
-use std::path::PathBuf;
+use snell_core::output::refuse_overwrite;
+use std::path::{Path, PathBuf};
 
 #[derive(Debug, Args)]
 pub struct FixturesArgs {
@@ -15,8 +16,8 @@ pub struct FixturesArgs {
     /// Only scenes whose name contains this.
     #[arg(long, global = true)]
     pub only: Option<String>,
-    /// Worker threads (default: all cores).
-    #[arg(long, global = true)]
+    /// Worker threads (default: all cores; at most 1024).
+    #[arg(long, global = true, value_parser = super::threads_parser())]
     pub threads: Option<usize>,
     /// No progress bars.
     #[arg(short, long, global = true)]
@@ -27,14 +28,15 @@ pub struct FixturesArgs {
 pub enum FixturesCmd {
     /// Render the references (high spp) and their provenance.
     Generate {
-        /// Reference spp for every scene (a square), instead of the recorded or probed one.
-        #[arg(long)]
+        /// Reference spp for every scene (a square, at least 256), instead of the recorded or
+        /// probed one.
+        #[arg(long, value_parser = super::spp_parser())]
         spp: Option<u32>,
     },
     /// Re-render each scene at low spp and diff it against its reference.
     Check {
-        /// Check spp (a square) instead of the recorded one.
-        #[arg(long)]
+        /// Check spp (a square, at least 64) instead of the recorded one.
+        #[arg(long, value_parser = super::spp_parser())]
         spp: Option<u32>,
         /// Stale or missing references are reported but do not fail the check.
         #[arg(long)]
@@ -47,6 +49,25 @@ pub enum FixturesCmd {
 
 pub fn run(a: FixturesArgs) -> Result<(), CliError> {
     let list = scenes(&a.dir, a.only.as_deref())?;
+    if let FixturesCmd::Check {
+        json: Some(json), ..
+    } = &a.what
+    {
+        // The report must not replace a scene, a reference or its provenance.
+        let inputs: Vec<PathBuf> = list
+            .iter()
+            .flat_map(|(name, scene)| {
+                let r = a.dir.join("ref");
+                [
+                    scene.clone(),
+                    r.join(format!("{name}.exr")),
+                    r.join(format!("{name}.json")),
+                ]
+            })
+            .collect();
+        let tagged: Vec<(&str, &Path)> = inputs.iter().map(|p| ("fixture", p.as_path())).collect();
+        refuse_overwrite(&tagged, &[("--json", json)]).map_err(CliError::Input)?;
+    }
     let pool = pool(a.threads)?;
     pool.install(|| match a.what {
         FixturesCmd::Generate { spp } => generate(&a.dir, &list, spp, a.quiet),

@@ -27,7 +27,7 @@ pub struct IntersectArgs {
     #[arg(long)]
     pub occluded: bool,
     /// Worker threads (default 1). The output is identical for any count.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = super::threads_parser())]
     pub threads: usize,
     /// Print the query time (excluding file I/O and BVH build) to stderr.
     #[arg(long)]
@@ -43,9 +43,11 @@ fn read_rays(path: &Path) -> Result<Vec<Query>, CliError> {
 }
 
 pub fn run(a: IntersectArgs) -> Result<(), CliError> {
-    if a.threads == 0 {
-        return Err(CliError::Input("--threads must be at least 1".into()));
-    }
+    snell_core::output::refuse_overwrite(
+        &[("--mesh", &a.mesh), ("--rays", &a.rays)],
+        &[("--out", &a.out)],
+    )
+    .map_err(CliError::Input)?;
     let data = mesh::load_obj(&a.mesh, "--mesh")?;
     if data.indices.len() > MAX_TRIANGLES {
         return Err(CliError::Input(format!(
@@ -79,8 +81,8 @@ pub fn run(a: IntersectArgs) -> Result<(), CliError> {
         report_timing(a.timing, queries.len(), build, secs);
         npy::encode_f32_2d(queries.len(), HIT_COLS, &out)
     };
-    write_atomically(&a.out, |tmp| std::fs::write(tmp, &bytes))
-        .map_err(|e| CliError::Input(format!("cannot write {}: {e}", a.out.display())))
+    write_atomically(&a.out, |w| std::io::Write::write_all(w, &bytes))
+        .map_err(|e| CliError::Input(e.to_string()))
 }
 
 fn report_timing(on: bool, n: usize, build: f64, query: f64) {

@@ -46,6 +46,27 @@ pub enum Command {
 }
 
 pub use snell_check::Error as CliError;
+
+/// Most worker threads a command starts: far above any machine's cores, far below the count
+/// whose stack reservations exhaust memory (`--threads 100000` spent 11 s and 234 MB before
+/// the OS refused).
+pub const MAX_THREADS: u64 = 1024;
+
+/// `--threads N`: 1..=[`MAX_THREADS`].
+pub fn threads_parser() -> clap::builder::RangedU64ValueParser<usize> {
+    clap::builder::RangedU64ValueParser::<usize>::new().range(1..=MAX_THREADS)
+}
+
+/// `--spp N`: 1..=2^20 (`scene::validate::MAX_SPP`), the range a scene accepts.
+pub fn spp_parser() -> clap::builder::RangedU64ValueParser<u32> {
+    clap::builder::RangedU64ValueParser::<u32>::new()
+        .range(1..=snell_core::scene::validate::MAX_SPP as u64)
+}
+
+/// A count that must be at least 1 (`--rays`, `--repeat`, `--width`).
+pub fn positive_u32() -> clap::builder::RangedU64ValueParser<u32> {
+    clap::builder::RangedU64ValueParser::<u32>::new().range(1..=u32::MAX as u64)
+}
 pub(crate) use snell_check::progress::progress_bar;
 
 /// Parse the process arguments and run. Usage errors exit 2 (clap's own convention).

@@ -2,8 +2,7 @@
 
 use super::{CliError, progress_bar};
 use clap::Args;
-use snell_core::output::{Format, write_film};
-use snell_core::render::render;
+use snell_core::output::{Format, refuse_overwrite, render_to_file};
 use snell_core::scene::desc::SamplerKind;
 use snell_core::scene::{Scene, load_with_overrides};
 use std::path::PathBuf;
@@ -17,7 +16,7 @@ pub struct RenderArgs {
     #[arg(short, long)]
     pub output: PathBuf,
     /// Samples per pixel (overrides the scene; a square for regular and jittered).
-    #[arg(long)]
+    #[arg(long, value_parser = super::spp_parser())]
     pub spp: Option<u32>,
     /// Sampler: regular, random or jittered (overrides the scene).
     #[arg(long, value_parser = parse_sampler)]
@@ -25,14 +24,15 @@ pub struct RenderArgs {
     /// Random seed (overrides the scene).
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Worker threads (default: all cores). The image is bit-identical for any count.
-    #[arg(long)]
+    /// Worker threads (default: all cores; at most 1024). The image is bit-identical for any
+    /// count.
+    #[arg(long, value_parser = super::threads_parser())]
     pub threads: Option<usize>,
     /// Add per-pixel variance-of-the-mean channels (EXR only).
     #[arg(long)]
     pub variance: bool,
-    /// PNG exposure in stops.
-    #[arg(long, default_value_t = 0.0)]
+    /// PNG exposure in stops (-64 to 64; PNG output only).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, value_parser = parse_stops)]
     pub exposure: f32,
     /// No progress bar.
     #[arg(short, long)]
@@ -47,6 +47,16 @@ pub fn parse_sampler(s: &str) -> Result<SamplerKind, String> {
         _ => Err(format!(
             "unknown sampler \"{s}\" (expected regular, random or jittered)"
         )),
+    }
+}
+
+/// `--exposure`: a finite number of stops in [-64, 64] (2^±64 takes any radiance to black or
+/// white; NaN would make every pixel black).
+pub fn parse_stops(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(v) if v.is_finite() && v.abs() <= 64.0 => Ok(v),
+        Ok(v) => Err(format!("{v} is not a number of stops in -64..=64")),
+        Err(_) => Err(format!("\"{s}\" is not a number")),
     }
 }
 
@@ -70,9 +80,13 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
     if a.variance && format != Format::Exr {
         return Err(CliError::Input("--variance needs an .exr output".into()));
     }
-    if a.threads == Some(0) {
-        return Err(CliError::Input("--threads must be at least 1".into()));
+    if a.exposure != 0.0 && format != Format::Png {
+        return Err(CliError::Input(format!(
+            "{}: --exposure applies to PNG previews only (an EXR stores linear radiance)",
+            a.output.display()
+        )));
     }
+    refuse_overwrite(&[("SCENE", &a.scene)], &[("--output", &a.output)]).map_err(CliError::Input)?;
     let scene = load(&a.scene, a.spp, a.sampler, a.seed)?;
     let s = scene.settings;
     if a.variance && s.spp < 2 {
@@ -86,11 +100,15 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
         .map_err(|e| CliError::Input(format!("cannot start threads: {e}")))?;
     let pb = progress_bar(s.height as u64, a.quiet, "render");
     let start = Instant::now();
-    let film = pool.install(|| render(&scene, &|| pb.inc(1)));
+    let non_finite = pool
+        .install(|| {
+            render_to_file(&scene, &a.output, format, a.variance, a.exposure, &|| {
+                pb.inc(1)
+            })
+        })
+        .map_err(CliError::Input)?;
     pb.finish_and_clear();
     let secs = start.elapsed().as_secs_f64();
-    write_film(&a.output, &film, a.variance, a.exposure)
-        .map_err(|e| CliError::Input(format!("cannot write {}: {e}", a.output.display())))?;
     println!(
         "wrote {} ({}x{}, {} spp {}, seed {}, {:.2} s, {:.2} M samples/s)",
         a.output.display(),
@@ -102,10 +120,9 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
         secs,
         (s.width as f64 * s.height as f64 * s.spp as f64) / secs / 1e6
     );
-    if film.non_finite > 0 {
+    if non_finite > 0 {
         return Err(CliError::Failed(format!(
-            "{} samples were NaN or infinite (dropped); this is a bug",
-            film.non_finite
+            "{non_finite} samples were NaN or infinite (dropped); this is a bug"
         )));
     }
     Ok(())

@@ -5,7 +5,8 @@
 use super::{CliError, progress_bar};
 use clap::Args;
 use snell_check::validate::calibrate::calibrate;
-use snell_check::validate::html::write_html;
+use snell_check::validate::html::page;
+use snell_core::output::{Staged, WriteError, refuse_overwrite};
 use snell_check::validate::mutants::{run_catalogue, table};
 use snell_check::validate::suite::{Options, Profile, run, select};
 use std::path::PathBuf;
@@ -52,6 +53,16 @@ fn parse_profile(s: &str) -> Result<Profile, String> {
 }
 
 pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
+    let outputs: Vec<(&str, &std::path::Path)> = [("--json", &args.json), ("--html", &args.html)]
+        .into_iter()
+        .filter_map(|(t, p)| p.as_deref().map(|p| (t, p)))
+        .collect();
+    refuse_overwrite(&[], &outputs).map_err(CliError::Input)?;
+    if args.calibrate && args.seeds == 0 {
+        return Err(CliError::Input(
+            "--seeds must be at least 1 (the false-alarm rate of 0 runs is undefined)".into(),
+        ));
+    }
     let opts = Options {
         profile: args.profile,
         seed: args.seed,
@@ -96,15 +107,16 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
     });
     pb.finish_and_clear();
     print!("{}", report.table());
-    let io = |what: &str, p: &PathBuf, e: std::io::Error| {
-        CliError::Input(format!("cannot write {what} {}: {e}", p.display()))
-    };
+    // The JSON report and the HTML page land together or not at all.
+    let written = |e: WriteError| CliError::Input(e.to_string());
+    let mut staged = Staged::new();
     if let Some(p) = &args.json {
-        report.write_json(p).map_err(|e| io("JSON report", p, e))?;
+        staged.stage_bytes(p, report.to_json().as_bytes()).map_err(written)?;
     }
     if let Some(p) = &args.html {
-        write_html(&report, p).map_err(|e| io("HTML page", p, e))?;
+        staged.stage_bytes(p, page(&report).as_bytes()).map_err(written)?;
     }
+    staged.commit().map_err(written)?;
     if let Some(m) = mutant {
         return if report.all_passed() {
             Err(CliError::Failed(format!(

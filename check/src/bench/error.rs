@@ -5,11 +5,12 @@
 
 use crate::Error as CliError;
 use crate::progress::progress_bar;
-use snell_core::output::write_atomically;
+use snell_core::output::{Staged, WriteError};
 use snell_core::render::{Film, render};
 use snell_core::scene::desc::{
     LightDesc, MaterialDesc, SamplerKind, SceneDesc, ShadowKind, SplitKind,
 };
+use snell_core::scene::validate::MAX_PIXELS;
 use snell_core::scene::{Scene, load_and_validate};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -113,8 +114,14 @@ fn scene_at(
 ) -> Result<Scene, CliError> {
     let mut d = desc.clone();
     let aspect = d.render.height as f64 / d.render.width as f64;
+    let height = (width as f64 * aspect).round().max(1.0);
+    if width as f64 * height > MAX_PIXELS as f64 {
+        return Err(CliError::Input(format!(
+            "--width {width}: {width} × {height} pixels exceeds the limit of {MAX_PIXELS} (2^26)"
+        )));
+    }
     d.render.width = width;
-    d.render.height = ((width as f64 * aspect).round() as u32).max(1);
+    d.render.height = height as u32;
     d.render.spp = spp;
     d.render.sampler = sampler;
     d.render.seed = seed;
@@ -136,6 +143,17 @@ fn rmse(test: &Film, reference: &Film) -> (f64, f64) {
 }
 
 pub fn run(a: ErrorOptions) -> Result<(), CliError> {
+    for (name, v) in [("--width", a.width), ("--ref-spp", a.ref_spp), ("--max-spp", a.max_spp)] {
+        if v == 0 {
+            return Err(CliError::Input(format!("{name} must be at least 1")));
+        }
+    }
+    if !snell_core::sampling::is_square(a.ref_spp) {
+        return Err(CliError::Input(format!(
+            "--ref-spp {}: the reference's jittered sampler needs a square sample count",
+            a.ref_spp
+        )));
+    }
     let mut spps = vec![];
     let mut s = 1;
     while s <= a.max_spp.max(1) {
@@ -198,11 +216,12 @@ pub fn run(a: ErrorOptions) -> Result<(), CliError> {
     }
     let csv_path = a.out.join("error.csv");
     let svg_path = a.out.join("error.svg");
-    let io =
-        |p: &Path, e: std::io::Error| CliError::Input(format!("cannot write {}: {e}", p.display()));
-    write_atomically(&csv_path, |p| std::fs::write(p, &csv)).map_err(|e| io(&csv_path, e))?;
+    let io = |e: WriteError| CliError::Input(e.to_string());
     let svg = plot(&rows);
-    write_atomically(&svg_path, |p| std::fs::write(p, &svg)).map_err(|e| io(&svg_path, e))?;
+    let mut staged = Staged::new();
+    staged.stage_bytes(&csv_path, csv.as_bytes()).map_err(io)?;
+    staged.stage_bytes(&svg_path, svg.as_bytes()).map_err(io)?;
+    staged.commit().map_err(io)?;
     println!(
         "{:<12} {:<28} {:>6} {:>10} {:>12}",
         "scene", "variant", "spp", "seconds", "rmse"

@@ -22,7 +22,7 @@
 
 use super::DiffError;
 use serde::Serialize;
-use snell_core::output::write_atomically;
+use snell_core::output::{Staged, write_rgb8_png};
 use std::path::Path;
 
 /// FLIP's default viewing condition: 0.7 m from a 0.7 m wide 4K monitor.
@@ -290,17 +290,20 @@ pub fn summarize(map: &[f32]) -> (f64, f64, f64, f64, f64) {
     (mean, q(0.5), q(0.95), q(0.99), v[v.len() - 1])
 }
 
-/// Write the error map as a PNG with FLIP's magma colour map, atomically.
-pub fn write_error_map(path: &Path, w: usize, h: usize, map: &[f32]) -> Result<(), DiffError> {
+/// Stage the error map as a PNG with FLIP's magma colour map (it lands when `staged` is
+/// committed, with the command's other outputs).
+pub fn stage_error_map(
+    staged: &mut Staged,
+    path: &Path,
+    w: usize,
+    h: usize,
+    map: &[f32],
+) -> Result<(), DiffError> {
     let img = nv_flip::FlipImageFloat::with_data(w as u32, h as u32, map);
     let rgb = img.apply_color_lut(&nv_flip::magma_lut()).to_vec();
-    let out = ::image::RgbImage::from_raw(w as u32, h as u32, rgb)
-        .ok_or_else(|| DiffError::new("error map size mismatch"))?;
-    write_atomically(path, |tmp| {
-        out.save_with_format(tmp, ::image::ImageFormat::Png)
-            .map_err(std::io::Error::other)
-    })
-    .map_err(|e| DiffError::new(format!("cannot write {}: {e}", path.display())))
+    staged
+        .stage(path, |out| write_rgb8_png(out, w as u32, h as u32, &rgb))
+        .map_err(|e| DiffError::new(e.to_string()))
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@
 //!   linear (IEC 61966-2-1). The 8-bit sRGB bytes are kept for LDR-FLIP, which wants them as is.
 
 use super::DiffError;
-use snell_core::output::{ExrImage, read_exr};
+use snell_core::output::{ExrImage, MAX_IMAGE_PIXELS, read_exr};
 use snell_core::render::Film;
 use std::path::Path;
 
@@ -146,10 +146,22 @@ impl DiffImage {
     }
 
     fn load_png(path: &Path) -> Result<DiffImage, DiffError> {
-        let img = ::image::ImageReader::open(path)
-            .map_err(|e| DiffError::new(format!("cannot open: {e}")))?
-            .with_guessed_format()
-            .map_err(|e| DiffError::new(format!("cannot read: {e}")))?
+        let open = || {
+            ::image::ImageReader::open(path)
+                .map_err(|e| DiffError::new(format!("cannot open: {e}")))?
+                .with_guessed_format()
+                .map_err(|e| DiffError::new(format!("cannot read: {e}")))
+        };
+        // The header's size is checked before any pixel is allocated.
+        let (w, h) = open()?
+            .into_dimensions()
+            .map_err(|e| DiffError::new(format!("cannot decode PNG: {e}")))?;
+        if w as u64 * h as u64 > MAX_IMAGE_PIXELS {
+            return Err(DiffError::new(format!(
+                "header claims {w} × {h} pixels; the limit is {MAX_IMAGE_PIXELS} (2^26)"
+            )));
+        }
+        let img = open()?
             .decode()
             .map_err(|e| DiffError::new(format!("cannot decode PNG: {e}")))?;
         let (width, height) = (img.width() as usize, img.height() as usize);

@@ -4,14 +4,14 @@
 
 use super::case::{Panel, Plot};
 use super::report::{Report, num};
-use snell_core::output::write_atomically;
+use snell_core::output::{WriteError, write_atomically};
 use std::fmt::Write as _;
 use std::path::Path;
 
 /// Write the page atomically.
-pub fn write_html(report: &Report, path: &Path) -> std::io::Result<()> {
+pub fn write_html(report: &Report, path: &Path) -> Result<(), WriteError> {
     let page = page(report);
-    write_atomically(path, |tmp| std::fs::write(tmp, page.as_bytes()))
+    write_atomically(path, |w| std::io::Write::write_all(w, page.as_bytes()))
 }
 
 /// The whole page.

@@ -3,7 +3,7 @@
 
 use super::case::Case;
 use serde::Serialize;
-use snell_core::output::write_atomically;
+use snell_core::output::{WriteError, write_atomically};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -36,9 +36,9 @@ impl Report {
     }
 
     /// Write the JSON report atomically.
-    pub fn write_json(&self, path: &Path) -> std::io::Result<()> {
+    pub fn write_json(&self, path: &Path) -> Result<(), WriteError> {
         let text = self.to_json();
-        write_atomically(path, |tmp| std::fs::write(tmp, text.as_bytes()))
+        write_atomically(path, |w| std::io::Write::write_all(w, text.as_bytes()))
     }
 
     /// The table printed on stdout: case, oracle, estimate ± stderr, statistic, verdict, time.

@@ -7,6 +7,7 @@
 //! so the top level is a BVH over instance bounds and memory grows with definitions, not
 //! instances.
 
+mod build;
 mod crossings;
 #[cfg(target_arch = "x86_64")]
 mod dispatch;
@@ -19,9 +20,7 @@ use crate::primitive::{Csg, Hit, Instance, Prim, Shape};
 
 use crate::geometry::{Aabb, SurfacePoint, TriangleHit, WatertightRay};
 use crate::math::{Interval, Ray};
-use obvhs::BvhBuildParams;
-use obvhs::bvh2::{Bvh2, leaf_collapser, reinsertion::ReinsertionOptimizer};
-use obvhs::ploc::PlocBuilder;
+use build::build_bvh2;
 use std::ops::Range;
 use traverse::{TraversalRay, traverse};
 use wide::{Child, WideBvh};
@@ -79,7 +78,7 @@ impl Accel {
         let bvh = if bounded.is_empty() {
             None
         } else {
-            let bvh = build_bvh2(&aabbs);
+            let bvh = build_bvh2(&aabbs, wide::MAX_LEAF);
             bounded = bvh
                 .primitive_indices
                 .iter()
@@ -302,26 +301,6 @@ impl Accel {
             s => (s.surface_point(ray, hit), prim.material),
         }
     }
-}
-
-/// SAH cost of a traversal step, in units of a primitive test, for obvhs's leaf collapse: a
-/// leaf of up to [`wide::MAX_LEAF`] triangles is one 4-wide packet test, nearly the price of one.
-const COLLAPSE_TRAVERSAL_COST: f32 = 3.0;
-
-/// obvhs's BVH2 over `aabbs`, as its `fast_build` CWBVH builder makes it (PLOC, then
-/// reinsertion), with leaves collapsed to at most [`wide::MAX_LEAF`] primitives by the SAH.
-fn build_bvh2(aabbs: &[Aabb]) -> Bvh2 {
-    let p = BvhBuildParams::fast_build();
-    let mut bvh2 = PlocBuilder::with_capacity(aabbs.len()).build(
-        p.ploc_search_distance,
-        aabbs,
-        (0..aabbs.len() as u32).collect(),
-        p.sort_precision,
-        p.search_depth_threshold,
-    );
-    ReinsertionOptimizer::default().run(&mut bvh2, p.reinsertion_batch_ratio, None);
-    leaf_collapser::collapse(&mut bvh2, wide::MAX_LEAF, COLLAPSE_TRAVERSAL_COST);
-    bvh2
 }
 
 /// Every primitive of a leaf.

@@ -297,7 +297,7 @@ mod tests {
             })
             .collect();
         let aabbs: Vec<_> = tris.iter().map(|t| super::super::pad(t.bounds())).collect();
-        let bvh2 = super::super::build_bvh2(&aabbs);
+        let bvh2 = super::super::build::build_bvh2(&aabbs, MAX_LEAF);
         let wide = WideBvh::new(&bvh2, |k| Some(tris[bvh2.primitive_indices[k] as usize]));
         let mut seen = vec![0u32; tris.len()];
         let mut slots = 0;

@@ -2,11 +2,19 @@
 //! unclamped); with `--variance`, `variance.R`, `variance.G`, `variance.B` hold the per-pixel
 //! variance of the mean (sample variance / n).
 
-use super::write_atomically;
+use super::{Staged, WriteError};
 use crate::render::Film;
 use exr::prelude::*;
 use std::io;
 use std::path::Path;
+
+/// Largest image read or written, in pixels: 2^26 (8192 × 8192), the render limit
+/// (`scene::validate::MAX_PIXELS`).
+pub const MAX_IMAGE_PIXELS: u64 = 1 << 26;
+
+/// Largest EXR read, in samples (pixels × channels): an 8192 × 8192 render with its variance
+/// channels (6 channels).
+pub const MAX_EXR_SAMPLES: u64 = 6 * MAX_IMAGE_PIXELS;
 
 /// Named f32 channels of one image, row-major, row 0 at the top.
 #[derive(Debug, Clone, PartialEq)]
@@ -51,26 +59,68 @@ impl ExrImage {
 }
 
 /// Write atomically, ZIP-compressed (lossless).
-pub fn write_exr(path: &Path, img: &ExrImage) -> io::Result<()> {
+pub fn write_exr(path: &Path, img: &ExrImage) -> std::result::Result<(), WriteError> {
+    let mut staged = Staged::new();
+    stage_exr(&mut staged, path, img)?;
+    staged.commit()
+}
+
+/// Stage an EXR, ZIP-compressed (lossless), to land with `staged`'s other outputs.
+pub fn stage_exr(
+    staged: &mut Staged,
+    path: &Path,
+    img: &ExrImage,
+) -> std::result::Result<(), WriteError> {
+    stage_exr_owned(staged, path, img.clone())
+}
+
+/// [`stage_exr`] of an image it may consume (no copy of the channels).
+pub fn stage_exr_owned(
+    staged: &mut Staged,
+    path: &Path,
+    img: ExrImage,
+) -> std::result::Result<(), WriteError> {
+    let (width, height) = (img.width, img.height);
     let list: SmallVec<[AnyChannel<FlatSamples>; 4]> = img
         .channels
-        .iter()
-        .map(|(n, v)| AnyChannel::new(n.as_str(), FlatSamples::F32(v.clone())))
+        .into_iter()
+        .map(|(n, v)| AnyChannel::new(n.as_str(), FlatSamples::F32(v)))
         .collect();
     let layer = Layer::new(
-        (img.width, img.height),
+        (width, height),
         LayerAttributes::default(),
         Encoding::SMALL_LOSSLESS,
         AnyChannels::sort(list),
     );
     let image = Image::from_layer(layer);
-    write_atomically(path, |tmp| {
-        image.write().to_file(tmp).map_err(io::Error::other)
-    })
+    staged.stage(path, |w| image.write().to_buffered(w).map_err(io::Error::other))
 }
 
-/// Read the first layer's channels (any sample type, converted to f32).
+/// Refuse, from its header alone, an EXR too large to read: every layer's data window at most
+/// [`MAX_IMAGE_PIXELS`] pixels and [`MAX_EXR_SAMPLES`] samples (pixels × channels), so a
+/// hostile header (a 200000 × 200000 window in an 8 KB file) is an error, not an abort.
+fn check_exr_header(path: &Path) -> io::Result<()> {
+    let bad = |m: String| io::Error::new(io::ErrorKind::InvalidData, m);
+    let meta = exr::meta::MetaData::read_from_file(path, false).map_err(|e| bad(e.to_string()))?;
+    for h in meta.headers.iter() {
+        let (w, hgt) = (h.layer_size.width() as u64, h.layer_size.height() as u64);
+        let pixels = w * hgt;
+        let samples = pixels.saturating_mul(h.channels.list.len() as u64);
+        if pixels > MAX_IMAGE_PIXELS || samples > MAX_EXR_SAMPLES {
+            return Err(bad(format!(
+                "header claims a {w} × {hgt} data window with {} channels ({samples} samples); \
+                 the limit is {MAX_IMAGE_PIXELS} pixels (2^26) and {MAX_EXR_SAMPLES} samples",
+                h.channels.list.len()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Read the first layer's channels (any sample type, converted to f32). The header is checked
+/// against the size limits before any pixel is allocated.
 pub fn read_exr(path: &Path) -> io::Result<ExrImage> {
+    check_exr_header(path)?;
     let image = read()
         .no_deep_data()
         .largest_resolution_level()

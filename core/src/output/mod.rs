@@ -1,16 +1,23 @@
 //! Image output: EXR (linear f32, unclamped, optional variance-of-mean channels) and PNG
-//! previews (exposure, sRGB encoding, clamp). Every file is written atomically: to a temporary
-//! file beside the target, then renamed, so a failed or interrupted write leaves nothing
-//! half-written.
+//! previews (exposure, sRGB encoding, clamp). Every file is written atomically and checked to
+//! the end: to a temporary file beside the target, flushed, synced, then renamed, so a failed
+//! or interrupted write (a full disk included) leaves nothing half-written; outputs are refused
+//! when they name an input ([`refuse_overwrite`]).
 
 mod atomic;
+mod banded;
+mod clobber;
 mod exr_io;
 pub mod npy;
 mod png;
 
-pub use atomic::write_atomically;
-pub use exr_io::{ExrImage, read_exr, write_exr};
-pub use png::{srgb_encode, write_png};
+pub use banded::render_to_file;
+pub use atomic::{Staged, WriteError, write_atomically};
+pub use clobber::refuse_overwrite;
+pub use exr_io::{
+    ExrImage, MAX_EXR_SAMPLES, MAX_IMAGE_PIXELS, read_exr, stage_exr, write_exr,
+};
+pub use png::{srgb_encode, write_png, write_rgb8_png};
 
 use crate::render::Film;
 use std::path::Path;
@@ -35,13 +42,32 @@ impl Format {
 }
 
 /// Write a film in the format its path names. `variance` adds the variance channels (EXR).
-pub fn write_film(path: &Path, film: &Film, variance: bool, exposure: f32) -> std::io::Result<()> {
+pub fn write_film(
+    path: &Path,
+    film: &Film,
+    variance: bool,
+    exposure: f32,
+) -> Result<(), WriteError> {
     match Format::from_path(path) {
         Some(Format::Exr) => write_exr(path, &ExrImage::from_film(film, variance)),
         Some(Format::Png) => write_png(path, film, exposure),
-        None => Err(std::io::Error::new(
-            std::io::ErrorKind::InvalidInput,
-            "output must end in .exr or .png",
-        )),
+        None => Err(WriteError {
+            path: path.to_path_buf(),
+            source: std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                "output must end in .exr or .png",
+            ),
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn image_size_limit_is_the_render_limit() {
+        assert_eq!(
+            super::MAX_IMAGE_PIXELS,
+            crate::scene::validate::MAX_PIXELS
+        );
     }
 }

@@ -1,8 +1,9 @@
 //! PNG previews: exposure `2^stops`, then the sRGB transfer function (IEC 61966-2-1), then clamp
 //! to [0, 1] and quantise to 8 bits.
 
-use super::write_atomically;
+use super::{WriteError, write_atomically};
 use crate::render::Film;
+use ::image::ImageEncoder;
 use std::io;
 use std::path::Path;
 
@@ -15,23 +16,25 @@ pub fn srgb_encode(x: f64) -> f64 {
     }
 }
 
-fn to_u8(x: f64) -> u8 {
+pub(super) fn to_u8(x: f64) -> u8 {
     (srgb_encode(x.clamp(0.0, 1.0)) * 255.0).round() as u8
 }
 
 /// Write the preview atomically. `exposure` is in stops.
-pub fn write_png(path: &Path, film: &Film, exposure: f32) -> io::Result<()> {
+pub fn write_png(path: &Path, film: &Film, exposure: f32) -> Result<(), WriteError> {
     let scale = 2f64.powf(exposure as f64);
     let mut buf = Vec::with_capacity(film.mean.len() * 3);
     for p in &film.mean {
         buf.extend([to_u8(p.x * scale), to_u8(p.y * scale), to_u8(p.z * scale)]);
     }
-    let img = ::image::RgbImage::from_raw(film.width, film.height, buf)
-        .ok_or_else(|| io::Error::other("PNG buffer size mismatch"))?;
-    write_atomically(path, |tmp| {
-        img.save_with_format(tmp, ::image::ImageFormat::Png)
-            .map_err(io::Error::other)
-    })
+    write_atomically(path, |w| write_rgb8_png(w, film.width, film.height, &buf))
+}
+
+/// Encode 8-bit RGB rows as a PNG into `w` (the caller checks the flush).
+pub fn write_rgb8_png(w: &mut impl io::Write, width: u32, height: u32, rgb: &[u8]) -> io::Result<()> {
+    ::image::codecs::png::PngEncoder::new(w)
+        .write_image(rgb, width, height, ::image::ExtendedColorType::Rgb8)
+        .map_err(io::Error::other)
 }
 
 #[cfg(test)]

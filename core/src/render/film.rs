@@ -1,6 +1,5 @@
 //! The rendered image: per-pixel mean radiance and variance of the mean, in f64.
 
-use super::PixelStats;
 use glam::DVec3;
 
 #[derive(Debug, Clone, PartialEq)]
@@ -15,22 +14,27 @@ pub struct Film {
 }
 
 impl Film {
-    pub fn from_rows(width: u32, height: u32, rows: Vec<Vec<PixelStats>>) -> Self {
+    /// A black film, or an error saying how much memory it needed if that cannot be had.
+    pub fn try_new(width: u32, height: u32) -> Result<Self, String> {
         let n = width as usize * height as usize;
-        let mut f = Film {
+        let zeros = || {
+            let mut v: Vec<DVec3> = Vec::new();
+            v.try_reserve_exact(n).map_err(|_| {
+                format!(
+                    "cannot allocate the {width} × {height} film: it needs {} MiB",
+                    (2 * n * std::mem::size_of::<DVec3>()) >> 20
+                )
+            })?;
+            v.resize(n, DVec3::ZERO);
+            Ok::<_, String>(v)
+        };
+        Ok(Film {
             width,
             height,
-            mean: Vec::with_capacity(n),
-            var_of_mean: Vec::with_capacity(n),
+            mean: zeros()?,
+            var_of_mean: zeros()?,
             non_finite: 0,
-        };
-        for p in rows.into_iter().flatten() {
-            f.mean.push(p.mean);
-            f.var_of_mean.push(p.var_of_mean);
-            f.non_finite += p.non_finite as u64;
-        }
-        assert_eq!(f.mean.len(), n);
-        f
+        })
     }
 
     pub fn pixel(&self, i: u32, j: u32) -> DVec3 {

@@ -1,6 +1,8 @@
 //! Deterministic parallel rendering: every pixel is a pure function of (scene, settings, seed,
 //! pixel), computed by rayon over rows and assembled in order, so any thread count gives the
-//! same bits.
+//! same bits. Rows are rendered in bands of [`BAND_ROWS`] and handed to a consumer in order, so
+//! a caller that stores less than the f64 statistics (an f32 EXR, an 8-bit PNG) needs memory
+//! for its own storage and one band, not for the whole f64 film.
 
 mod film;
 mod plan;
@@ -15,8 +17,39 @@ use crate::scene::Scene;
 use glam::{DVec3, Vec2};
 use rayon::prelude::*;
 
-/// Render `scene` with its settings. `on_row` is called once per finished row (any thread).
+/// Rows per band of [`render_banded`]: enough rows to keep every core busy, few enough that a
+/// band of an 8192-wide image is 32 MiB of statistics.
+pub const BAND_ROWS: u32 = 64;
+
+/// Render `scene` with its settings into an f64 film. `on_row` is called once per finished row
+/// (any thread). Panics if the film cannot be allocated (use [`try_render`] for user input).
 pub fn render(scene: &Scene, on_row: &(dyn Fn() + Sync)) -> Film {
+    try_render(scene, on_row).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// [`render`], with a failed allocation of the film reported as an error saying how much it
+/// needed.
+pub fn try_render(scene: &Scene, on_row: &(dyn Fn() + Sync)) -> Result<Film, String> {
+    let s = scene.settings;
+    let mut film = Film::try_new(s.width, s.height)?;
+    render_banded(scene, on_row, |first_row, band| {
+        let at = first_row as usize * s.width as usize;
+        for (k, p) in band.iter().enumerate() {
+            film.mean[at + k] = p.mean;
+            film.var_of_mean[at + k] = p.var_of_mean;
+            film.non_finite += p.non_finite as u64;
+        }
+    });
+    Ok(film)
+}
+
+/// Render `scene` band by band: `consume(first_row, pixels)` receives each band of up to
+/// [`BAND_ROWS`] rows (row-major), in order from the top, on the calling thread.
+pub fn render_banded(
+    scene: &Scene,
+    on_row: &(dyn Fn() + Sync),
+    mut consume: impl FnMut(u32, &[PixelStats]),
+) {
     let s = scene.settings;
     let integrator = Integrator::new(scene);
     let plan = Plan::of(scene);
@@ -25,17 +58,23 @@ pub fn render(scene: &Scene, on_row: &(dyn Fn() + Sync)) -> Film {
         .iter()
         .filter(|l| matches!(l, Light::Area(_)))
         .count() as u32;
-    let rows: Vec<Vec<PixelStats>> = (0..s.height)
-        .into_par_iter()
-        .map(|j| {
-            let row = (0..s.width)
-                .map(|i| render_pixel(scene, &integrator, &plan, area_lights, i, j))
-                .collect();
-            on_row();
-            row
-        })
-        .collect();
-    Film::from_rows(s.width, s.height, rows)
+    let width = s.width as usize;
+    let mut band = Vec::new();
+    for first in (0..s.height).step_by(BAND_ROWS as usize) {
+        let rows = BAND_ROWS.min(s.height - first);
+        band.clear();
+        band.resize(rows as usize * width, PixelStats::default());
+        band.par_chunks_mut(width.max(1))
+            .enumerate()
+            .for_each(|(r, row)| {
+                let j = first + r as u32;
+                for (i, px) in row.iter_mut().enumerate() {
+                    *px = render_pixel(scene, &integrator, &plan, area_lights, i as u32, j);
+                }
+                on_row();
+            });
+        consume(first, &band);
+    }
 }
 
 /// Mean, variance of the mean and the count of non-finite samples of one pixel.
