@@ -34,9 +34,25 @@ pub struct IntersectArgs {
     pub timing: bool,
 }
 
+/// Largest rays file read: 2^24 rays of 32 bytes (512 MiB) and its header. Read through a
+/// bounded reader, so a device (`/dev/zero`) or a huge file is refused, not swallowed.
+const MAX_RAYS_BYTES: u64 = (1 << 29) + 65_536;
+
 fn read_rays(path: &Path) -> Result<Vec<Query>, CliError> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| CliError::Input(format!("cannot read {}: {e}", path.display())))?;
+    use std::io::Read;
+    let cannot = |e: std::io::Error| CliError::Input(format!("cannot read {}: {e}", path.display()));
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(cannot)?
+        .take(MAX_RAYS_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() as u64 > MAX_RAYS_BYTES {
+        return Err(CliError::Input(format!(
+            "{}: more than {MAX_RAYS_BYTES} bytes (2^24 rays); split the queries",
+            path.display()
+        )));
+    }
     let arr = npy::read_f32_2d(&bytes, RAY_COLS)
         .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))?;
     parse_rays(&arr).map_err(|e| CliError::Input(format!("{}: {e}", path.display())))

@@ -97,3 +97,36 @@ pub fn render_to_file(
         })),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::output::write_film;
+    use crate::render::render;
+
+    #[test]
+    fn banded_output_has_the_bits_of_the_whole_film_written() {
+        let scene_path =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../fixtures/scenes/aa_9spp.json");
+        let scene =
+            crate::scene::load_with_overrides(&scene_path, Some(4), None, Some(7)).unwrap();
+        let dir = std::env::temp_dir().join(format!("snell-banded-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let film = render(&scene, &|| {});
+        for (name, format, variance, exposure) in [
+            ("a.exr", Format::Exr, true, 0.0),
+            ("b.exr", Format::Exr, false, 0.0),
+            ("c.png", Format::Png, false, 1.5),
+        ] {
+            let (whole, banded) = (dir.join(format!("w-{name}")), dir.join(name));
+            write_film(&whole, &film, variance, exposure).unwrap();
+            let nf = render_to_file(&scene, &banded, format, variance, exposure, &|| {}).unwrap();
+            assert_eq!(nf, film.non_finite);
+            assert!(
+                std::fs::read(&whole).unwrap() == std::fs::read(&banded).unwrap(),
+                "{name} differs"
+            );
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
