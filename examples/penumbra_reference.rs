@@ -213,8 +213,7 @@ fn run() -> Result<(), String> {
         height: s.height,
         channels,
     };
-    snell_core::output::write_exr(std::path::Path::new(out), &img)
-        .map_err(|e| e.to_string())?;
+    snell_core::output::write_exr(std::path::Path::new(out), &img).map_err(|e| e.to_string())?;
     println!(
         "wrote {out} ({}x{}, {sub}x{sub} subpixels; max change from {h}x{h}: {change:.3e})",
         s.width,

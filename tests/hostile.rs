@@ -12,7 +12,8 @@
 //!   ignored), so a write past it fails with EFBIG: a full disk any machine can make without
 //!   privileges;
 //! - `@close-stdout`: the reader of stdout is gone before the command starts
-//!   (`snell … | head -c0`).
+//!   (`snell … | head -c0`);
+//! - `@stdout`: the snapshot holds stdout too, each decimal number (timings) shown as `N`.
 //!
 //! Add a case: write the file, run `cargo insta test --test hostile` (or
 //! `INSTA_UPDATE=always cargo test --test hostile`) and review the new snapshot.
@@ -34,6 +35,7 @@ struct Case {
     copies: Vec<(String, String)>,
     fsize: Option<u64>,
     close_stdout: bool,
+    stdout: bool,
 }
 
 fn parse(text: &str, subst: &dyn Fn(&str) -> String) -> Case {
@@ -42,6 +44,7 @@ fn parse(text: &str, subst: &dyn Fn(&str) -> String) -> Case {
         copies: Vec::new(),
         fsize: None,
         close_stdout: false,
+        stdout: false,
     };
     for line in text.lines() {
         let line = line.trim_end();
@@ -53,6 +56,7 @@ fn parse(text: &str, subst: &dyn Fn(&str) -> String) -> Case {
             "@copy" => c.copies.push((subst(words[1]), subst(words[2]))),
             "@fsize" => c.fsize = Some(words[1].parse().expect("@fsize BYTES")),
             "@close-stdout" => c.close_stdout = true,
+            "@stdout" => c.stdout = true,
             d if d.starts_with('@') => panic!("unknown directive {d}"),
             _ => c.args.push(subst(line)),
         }
@@ -134,11 +138,11 @@ fn run(case_path: &Path, root: &Path, scratch: &Path) -> String {
     }
     let mut child = cmd.spawn().expect("spawn snell");
     let stdout = child.stdout.take().unwrap();
-    if case.close_stdout {
-        drop(stdout);
-    }
+    let out_reader = (!case.close_stdout)
+        .then(|| std::thread::spawn(move || std::io::read_to_string(stdout).unwrap_or_default()));
     let stderr = child.stderr.take().unwrap();
-    let err_reader = std::thread::spawn(move || std::io::read_to_string(stderr).unwrap_or_default());
+    let err_reader =
+        std::thread::spawn(move || std::io::read_to_string(stderr).unwrap_or_default());
     let start = Instant::now();
     let status = loop {
         if let Some(s) = child.try_wait().unwrap() {
@@ -147,11 +151,15 @@ fn run(case_path: &Path, root: &Path, scratch: &Path) -> String {
         if start.elapsed() > TIME_LIMIT {
             let _ = child.kill();
             let _ = child.wait();
-            panic!("{}: still running after {TIME_LIMIT:?}", case_path.display());
+            panic!(
+                "{}: still running after {TIME_LIMIT:?}",
+                case_path.display()
+            );
         }
         std::thread::sleep(Duration::from_millis(20));
     };
     let stderr = err_reader.join().unwrap();
+    let stdout = out_reader.map(|r| r.join().unwrap()).unwrap_or_default();
     let code = match (status.code(), status.signal()) {
         (Some(c), _) => format!("exit {c}"),
         (None, Some(libc::SIGPIPE)) => "killed by SIGPIPE (quietly, as Unix tools end)".into(),
@@ -171,10 +179,41 @@ fn run(case_path: &Path, root: &Path, scratch: &Path) -> String {
             .replace(dir.to_str().unwrap(), "{dir}")
             .replace(fixtures.to_str().unwrap(), "{fixtures}")
     };
-    format!(
+    let mut text = format!(
         "{code}\nnew files: {new:?}\nstderr:\n{}",
         scrub(&stderr).trim_end()
-    )
+    );
+    if case.stdout {
+        let numbers = decimals_as_n(&scrub(&stdout));
+        text += &format!("\nstdout:\n{}", numbers.trim_end());
+    }
+    text
+}
+
+/// Every decimal number (`12.34`) as `N`: timings vary from run to run.
+fn decimals_as_n(s: &str) -> String {
+    let c: Vec<char> = s.chars().collect();
+    let mut out = String::with_capacity(s.len());
+    let mut i = 0;
+    while i < c.len() {
+        let start = i;
+        while i < c.len() && c[i].is_ascii_digit() {
+            i += 1;
+        }
+        if i > start && i + 1 < c.len() && c[i] == '.' && c[i + 1].is_ascii_digit() {
+            i += 1;
+            while i < c.len() && c[i].is_ascii_digit() {
+                i += 1;
+            }
+            out.push('N');
+        } else if i > start {
+            out.extend(&c[start..i]);
+        } else {
+            out.push(c[i]);
+            i += 1;
+        }
+    }
+    out
 }
 
 #[test]

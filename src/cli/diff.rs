@@ -181,12 +181,17 @@ pub fn run(a: DiffArgs) -> Result<(), CliError> {
         .map_err(CliError::Input)?;
     let input = |e: snell_check::diff::DiffError| CliError::Input(e.to_string());
     let reference = DiffImage::load(&a.reference).map_err(input)?;
-    if matches!(opts.verdict, VerdictMode::Stats | VerdictMode::Both) && reference.variance.is_none()
+    if matches!(opts.verdict, VerdictMode::Stats | VerdictMode::Both)
+        && reference.variance.is_none()
     {
         return Err(CliError::Input(format!(
             "{}: --verdict {} needs REF's variance channels (variance.R/G/B); it has none",
             a.reference.display(),
-            if opts.verdict == VerdictMode::Stats { "stats" } else { "both" }
+            if opts.verdict == VerdictMode::Stats {
+                "stats"
+            } else {
+                "both"
+            }
         )));
     }
     let test = DiffImage::load(&a.test).map_err(input)?;

@@ -34,13 +34,14 @@ pub struct IntersectArgs {
     pub timing: bool,
 }
 
-/// Largest rays file read: 2^24 rays of 32 bytes (512 MiB) and its header. Read through a
+/// Largest rays file read: 2^22 rays of 32 bytes (128 MiB) and its header. Read through a
 /// bounded reader, so a device (`/dev/zero`) or a huge file is refused, not swallowed.
-const MAX_RAYS_BYTES: u64 = (1 << 29) + 65_536;
+const MAX_RAYS_BYTES: u64 = (1 << 27) + 65_536;
 
 fn read_rays(path: &Path) -> Result<Vec<Query>, CliError> {
     use std::io::Read;
-    let cannot = |e: std::io::Error| CliError::Input(format!("cannot read {}: {e}", path.display()));
+    let cannot =
+        |e: std::io::Error| CliError::Input(format!("cannot read {}: {e}", path.display()));
     let mut bytes = Vec::new();
     std::fs::File::open(path)
         .map_err(cannot)?
@@ -49,7 +50,7 @@ fn read_rays(path: &Path) -> Result<Vec<Query>, CliError> {
         .map_err(cannot)?;
     if bytes.len() as u64 > MAX_RAYS_BYTES {
         return Err(CliError::Input(format!(
-            "{}: more than {MAX_RAYS_BYTES} bytes (2^24 rays); split the queries",
+            "{}: more than {MAX_RAYS_BYTES} bytes (2^22 rays); split the queries",
             path.display()
         )));
     }

@@ -86,7 +86,8 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
             a.output.display()
         )));
     }
-    refuse_overwrite(&[("SCENE", &a.scene)], &[("--output", &a.output)]).map_err(CliError::Input)?;
+    refuse_overwrite(&[("SCENE", &a.scene)], &[("--output", &a.output)])
+        .map_err(CliError::Input)?;
     let scene = load(&a.scene, a.spp, a.sampler, a.seed)?;
     let s = scene.settings;
     if a.variance && s.spp < 2 {

@@ -6,9 +6,9 @@ use super::{CliError, progress_bar};
 use clap::Args;
 use snell_check::validate::calibrate::calibrate;
 use snell_check::validate::html::page;
-use snell_core::output::{Staged, WriteError, refuse_overwrite};
 use snell_check::validate::mutants::{run_catalogue, table};
 use snell_check::validate::suite::{Options, Profile, run, select};
+use snell_core::output::{Staged, WriteError, refuse_overwrite};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -111,10 +111,14 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
     let written = |e: WriteError| CliError::Input(e.to_string());
     let mut staged = Staged::new();
     if let Some(p) = &args.json {
-        staged.stage_bytes(p, report.to_json().as_bytes()).map_err(written)?;
+        staged
+            .stage_bytes(p, report.to_json().as_bytes())
+            .map_err(written)?;
     }
     if let Some(p) = &args.html {
-        staged.stage_bytes(p, page(&report).as_bytes()).map_err(written)?;
+        staged
+            .stage_bytes(p, page(&report).as_bytes())
+            .map_err(written)?;
     }
     staged.commit().map_err(written)?;
     if let Some(m) = mutant {

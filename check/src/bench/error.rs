@@ -143,7 +143,11 @@ fn rmse(test: &Film, reference: &Film) -> (f64, f64) {
 }
 
 pub fn run(a: ErrorOptions) -> Result<(), CliError> {
-    for (name, v) in [("--width", a.width), ("--ref-spp", a.ref_spp), ("--max-spp", a.max_spp)] {
+    for (name, v) in [
+        ("--width", a.width),
+        ("--ref-spp", a.ref_spp),
+        ("--max-spp", a.max_spp),
+    ] {
         if v == 0 {
             return Err(CliError::Input(format!("{name} must be at least 1")));
         }

@@ -148,7 +148,10 @@ mod tests {
         let t = Instant::now();
         let bvh = build_bvh2(&boxes, 4);
         assert!(t.elapsed().as_secs_f64() < 10.0, "{:?}", t.elapsed());
-        assert_eq!(leaf_members(&bvh), (0..boxes.len() as u32).collect::<Vec<_>>());
+        assert_eq!(
+            leaf_members(&bvh),
+            (0..boxes.len() as u32).collect::<Vec<_>>()
+        );
         for n in bvh.nodes.iter().filter(|n| n.is_leaf()) {
             assert!(n.prim_count <= 4, "leaf of {}", n.prim_count);
         }

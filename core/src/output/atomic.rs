@@ -55,8 +55,10 @@ impl Staged {
         // `into_inner` flushes and reports the error a dropped BufWriter would swallow.
         let file = w.into_inner().map_err(|e| err(e.into_error()))?;
         file.sync_all().map_err(err)?;
-        self.files
-            .push((NamedTempFile::from_parts(file, tmp_path), path.to_path_buf()));
+        self.files.push((
+            NamedTempFile::from_parts(file, tmp_path),
+            path.to_path_buf(),
+        ));
         Ok(())
     }
 

@@ -4,8 +4,8 @@
 //! values are the ones [`super::write_film`] would write: the same bits.
 
 use super::exr_io::ExrImage;
-use super::png::{to_u8, write_rgb8_png};
 use super::exr_io::stage_exr_owned;
+use super::png::{to_u8, write_rgb8_png};
 use super::{Format, Staged, WriteError, write_atomically};
 use crate::render::{PixelStats, render_banded};
 use crate::scene::Scene;
@@ -108,8 +108,7 @@ mod tests {
     fn banded_output_has_the_bits_of_the_whole_film_written() {
         let scene_path =
             Path::new(env!("CARGO_MANIFEST_DIR")).join("../fixtures/scenes/aa_9spp.json");
-        let scene =
-            crate::scene::load_with_overrides(&scene_path, Some(4), None, Some(7)).unwrap();
+        let scene = crate::scene::load_with_overrides(&scene_path, Some(4), None, Some(7)).unwrap();
         let dir = std::env::temp_dir().join(format!("snell-banded-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let film = render(&scene, &|| {});

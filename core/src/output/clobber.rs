@@ -74,7 +74,10 @@ mod tests {
         std::fs::write(&a, "x").unwrap();
         let spelled = dir.join(".").join("a.exr");
         let e = refuse_overwrite(&[("REF", &a)], &[("--json", &spelled)]).unwrap_err();
-        assert!(e.contains("--json is the same file as the input REF"), "{e}");
+        assert!(
+            e.contains("--json is the same file as the input REF"),
+            "{e}"
+        );
         #[cfg(unix)]
         {
             let link = dir.join("l.exr");

@@ -93,7 +93,9 @@ pub fn stage_exr_owned(
         AnyChannels::sort(list),
     );
     let image = Image::from_layer(layer);
-    staged.stage(path, |w| image.write().to_buffered(w).map_err(io::Error::other))
+    staged.stage(path, |w| {
+        image.write().to_buffered(w).map_err(io::Error::other)
+    })
 }
 
 /// Refuse, from its header alone, an EXR too large to read: every layer's data window at most

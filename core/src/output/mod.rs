@@ -11,12 +11,10 @@ mod exr_io;
 pub mod npy;
 mod png;
 
-pub use banded::render_to_file;
 pub use atomic::{Staged, WriteError, write_atomically};
+pub use banded::render_to_file;
 pub use clobber::refuse_overwrite;
-pub use exr_io::{
-    ExrImage, MAX_EXR_SAMPLES, MAX_IMAGE_PIXELS, read_exr, stage_exr, write_exr,
-};
+pub use exr_io::{ExrImage, MAX_EXR_SAMPLES, MAX_IMAGE_PIXELS, read_exr, stage_exr, write_exr};
 pub use png::{srgb_encode, write_png, write_rgb8_png};
 
 use crate::render::Film;
@@ -65,9 +63,6 @@ pub fn write_film(
 mod tests {
     #[test]
     fn image_size_limit_is_the_render_limit() {
-        assert_eq!(
-            super::MAX_IMAGE_PIXELS,
-            crate::scene::validate::MAX_PIXELS
-        );
+        assert_eq!(super::MAX_IMAGE_PIXELS, crate::scene::validate::MAX_PIXELS);
     }
 }

@@ -31,7 +31,12 @@ pub fn write_png(path: &Path, film: &Film, exposure: f32) -> Result<(), WriteErr
 }
 
 /// Encode 8-bit RGB rows as a PNG into `w` (the caller checks the flush).
-pub fn write_rgb8_png(w: &mut impl io::Write, width: u32, height: u32, rgb: &[u8]) -> io::Result<()> {
+pub fn write_rgb8_png(
+    w: &mut impl io::Write,
+    width: u32,
+    height: u32,
+    rgb: &[u8],
+) -> io::Result<()> {
     ::image::codecs::png::PngEncoder::new(w)
         .write_image(rgb, width, height, ::image::ExtendedColorType::Rgb8)
         .map_err(io::Error::other)
