@@ -62,7 +62,7 @@ fn mutate(base: &[u8], edits: &[Edit]) -> Vec<u8> {
             break;
         }
         let at = |i: usize, len: usize| {
-            if i % 2 == 0 {
+            if i.is_multiple_of(2) {
                 (i / 2) % len.min(512)
             } else {
                 (i / 2) % len

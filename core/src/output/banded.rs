@@ -65,11 +65,13 @@ pub fn render_to_file(
             non_finite += p.non_finite as u64;
             match &mut store {
                 Store::Exr(ch) => {
-                    for c in 0..3 {
-                        ch[c][at + k] = p.mean[c] as f32;
-                    }
-                    for c in 3..ch.len() {
-                        ch[c][at + k] = p.var_of_mean[c - 3] as f32;
+                    // Channels R, G, B, then variance.R, .G, .B when present.
+                    for (c, channel) in ch.iter_mut().enumerate() {
+                        channel[at + k] = if c < 3 {
+                            p.mean[c] as f32
+                        } else {
+                            p.var_of_mean[c - 3] as f32
+                        };
                     }
                 }
                 Store::Png { rgb, scale } => {
