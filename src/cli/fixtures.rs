@@ -35,7 +35,7 @@ pub enum FixturesCmd {
     },
     /// Re-render each scene at low spp and diff it against its reference.
     Check {
-        /// Check spp (a square, at least 64) instead of the recorded one.
+        /// Check spp (a square, at least 16) instead of the recorded one.
         #[arg(long, value_parser = super::spp_parser())]
         spp: Option<u32>,
         /// Stale or missing references are reported but do not fail the check.
