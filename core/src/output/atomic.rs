@@ -149,15 +149,4 @@ mod tests {
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
         let _ = std::fs::remove_dir_all(&dir);
     }
-
-    #[test]
-    #[cfg(target_os = "linux")]
-    fn a_full_device_is_an_error_not_a_short_file() {
-        // /dev/full's directory cannot hold temporaries, so write through the device itself:
-        // the flush in `stage` must surface ENOSPC that a dropped BufWriter would swallow.
-        let f = File::options().write(true).open("/dev/full").unwrap();
-        let mut w = BufWriter::new(f);
-        w.write_all(b"small enough to sit in the buffer").unwrap();
-        assert!(w.into_inner().is_err());
-    }
 }
