@@ -13,16 +13,7 @@ use std::sync::OnceLock;
 
 fn quick() -> &'static Report {
     static R: OnceLock<Report> = OnceLock::new();
-    R.get_or_init(|| {
-        run(
-            &Options {
-                profile: Profile::Quick,
-                seed: 0,
-                only: None,
-            },
-            &|_, _| {},
-        )
-    })
+    R.get_or_init(|| run(&Options::new(Profile::Quick, 0), &|_, _| {}).unwrap())
 }
 
 #[test]
@@ -74,6 +65,36 @@ fn json_report_has_designs_schema() {
         "summary": v["summary"],
         "cases": summary,
     }));
+}
+
+/// `--only` selects cases without changing any: each keeps its suite α, p-value and verdict.
+#[test]
+fn only_keeps_each_cases_suite_alpha_p_value_and_verdict() {
+    let only = Options {
+        only: Some("fresnel.*".into()),
+        ..Options::new(Profile::Quick, 0)
+    };
+    let r = run(&only, &|_, _| {}).unwrap();
+    assert!(r.cases.len() >= 2);
+    for c in &r.cases {
+        let s = quick().cases.iter().find(|s| s.id == c.id).unwrap();
+        assert_eq!(
+            (c.alpha, c.p_value, c.pass),
+            (s.alpha, s.p_value, s.pass),
+            "{}",
+            c.id
+        );
+    }
+    assert_eq!(r.provenance.only.as_deref(), Some("fresnel.*"));
+}
+
+#[test]
+fn junit_report_has_one_testcase_per_case_and_the_provenance() {
+    let r = quick();
+    let x = snell_check::junit::to_xml("snell validate", &r.provenance, &r.junit_cases());
+    assert_eq!(x.matches("<testcase ").count(), r.cases.len());
+    assert!(x.contains("<property name=\"profile\" value=\"quick\"/>"));
+    assert!(!x.contains("<failure"));
 }
 
 #[test]

@@ -39,8 +39,17 @@ step "Embree agrees with snell intersect (and the snell/Embree speed ratio)"
 step "OpenImageIO cross-check: read-back, idiff, FLIP (oiiotool, flip-evaluator)"
 "$venv/bin/python" tools/oiio_crosscheck.py target/release/snell | tee target/oiio-crosscheck.log | grep -E '^(  FAIL|==|oiio_crosscheck:)'
 
-step "snell validate"
-target/release/snell validate --quiet
+step "snell validate (JUnit report checked by junitparser)"
+mkdir -p target/junit
+target/release/snell validate --quiet --junit target/junit/validate.xml
+ncases=$(target/release/snell validate --list | grep -c ' α ')
+"$venv/bin/python" tools/junit_check.py target/junit/validate.xml --tests "$ncases" --property profile=quick
+# A report of a mutant says so, and its failures carry statistic, p and α.
+if target/release/snell validate --quiet --only 'refraction.*' --mutant no-tir --junit target/junit/mutant.xml >/dev/null; then
+    echo "mutant no-tir not caught"; exit 1
+fi
+"$venv/bin/python" tools/junit_check.py target/junit/mutant.xml --some-failures \
+    --tests "$(target/release/snell validate --list --only 'refraction.*' | grep -c ' α ')" --property mutant=no-tir
 
 step "snell validate --mutants (every injected bug caught; ~1 min)"
 target/release/snell validate --quiet --mutants

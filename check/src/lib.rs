@@ -10,7 +10,11 @@ pub mod diff;
 mod error;
 pub mod fixtures;
 pub mod json;
+pub mod junit;
+pub mod merge;
 pub mod progress;
+pub mod provenance;
+pub mod shard;
 pub mod validate;
 
 pub use error::Error;

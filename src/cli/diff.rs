@@ -64,6 +64,9 @@ pub struct DiffArgs {
     /// Write every figure to this JSON file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// Write a JUnit XML report (one testcase: TEST against REF) for CI systems.
+    #[arg(long)]
+    pub junit: Option<PathBuf>,
 }
 
 /// `START:STOP` in stops.
@@ -178,6 +181,16 @@ pub fn run(a: DiffArgs) -> Result<(), CliError> {
             report,
         };
         write_json(path, &out)?;
+    }
+    if let Some(path) = &a.junit {
+        let name = a.test.display().to_string();
+        let mut t = snell_check::junit::TestCase::new(&name, "diff", 0.0);
+        if report.verdict == Verdict::Fail {
+            t.failure = Some(report.summary_line());
+        }
+        let mut prov = super::provenance();
+        prov.only = None;
+        snell_check::junit::write(path, "snell diff", &prov, &[t])?;
     }
     for n in &report.notes {
         eprintln!("snell: note: {n}");

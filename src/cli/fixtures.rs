@@ -18,6 +18,9 @@ pub struct FixturesArgs {
     /// Worker threads (default: all cores).
     #[arg(long, global = true)]
     pub threads: Option<usize>,
+    /// Only shard I of N of the scenes (every N-th, by name): split a fixture set over machines.
+    #[arg(long, global = true, value_parser = snell_check::shard::Shard::parse)]
+    pub shard: Option<snell_check::shard::Shard>,
     /// No progress bars.
     #[arg(short, long, global = true)]
     pub quiet: bool,
@@ -42,11 +45,23 @@ pub enum FixturesCmd {
         /// Write every row and full diff report to this JSON file.
         #[arg(long)]
         json: Option<PathBuf>,
+        /// Write a JUnit XML report (one testcase per scene) for CI systems.
+        #[arg(long)]
+        junit: Option<PathBuf>,
     },
 }
 
 pub fn run(a: FixturesArgs) -> Result<(), CliError> {
-    let list = scenes(&a.dir, a.only.as_deref())?;
+    let list = scenes(&a.dir, a.only.as_deref()).map_err(|e| match e {
+        CliError::Input(m) if !a.dir.join("scenes").is_dir() => CliError::Input(format!(
+            "{m}\n  (no fixtures here: run from the repository root or point at them with --dir PATH/fixtures)"
+        )),
+        e => e,
+    })?;
+    let list = match a.shard {
+        Some(s) => s.slice(list),
+        None => list,
+    };
     let pool = pool(a.threads)?;
     pool.install(|| match a.what {
         FixturesCmd::Generate { spp } => generate(&a.dir, &list, spp, a.quiet),
@@ -54,6 +69,21 @@ pub fn run(a: FixturesArgs) -> Result<(), CliError> {
             spp,
             allow_stale,
             ref json,
-        } => check(&a.dir, &list, spp, allow_stale, json.as_deref(), a.quiet),
+            ref junit,
+        } => {
+            let mut prov = super::provenance();
+            prov.only = a.only.clone();
+            prov.shard = a.shard.map(|s| s.to_string());
+            let junit = junit.as_deref().map(|p| (p, &prov));
+            check(
+                &a.dir,
+                &list,
+                spp,
+                allow_stale,
+                json.as_deref(),
+                junit,
+                a.quiet,
+            )
+        }
     })
 }

@@ -5,6 +5,7 @@ mod bench;
 mod diff;
 mod fixtures;
 mod intersect;
+mod merge;
 mod plan;
 mod render;
 mod validate;
@@ -16,7 +17,7 @@ use std::process::ExitCode;
 #[derive(Debug, Parser)]
 #[command(
     name = "snell",
-    version,
+    version = VERSION,
     about = "A validated ray tracer for FCG chapter 13, and a test-oracle toolkit"
 )]
 pub struct Cli {
@@ -41,11 +42,28 @@ pub enum Command {
     Diff(diff::DiffArgs),
     /// Write (generate) or re-check (check) the reference renders in fixtures/.
     Fixtures(fixtures::FixturesArgs),
+    /// Join the shards of a calibration (`validate --calibrate --shard I/N --json`) into one report.
+    Merge(merge::MergeArgs),
     /// Batch ray queries against a mesh (.npy in and out), for cross-checks against Embree.
     Intersect(intersect::IntersectArgs),
 }
 
 pub use snell_check::Error as CliError;
+
+/// The git commit this binary was built from (build.rs), `unknown` outside a git checkout.
+pub const GIT_COMMIT: &str = env!("SNELL_GIT_COMMIT");
+/// `snell --version`: the version and the git commit.
+pub const VERSION: &str = concat!(
+    env!("CARGO_PKG_VERSION"),
+    " (commit ",
+    env!("SNELL_GIT_COMMIT"),
+    ")"
+);
+
+/// This process's provenance: version, commit, command line, threads, host.
+pub(crate) fn provenance() -> snell_check::provenance::Provenance {
+    snell_check::provenance::Provenance::of_this_process(env!("CARGO_PKG_VERSION"), GIT_COMMIT)
+}
 pub(crate) use snell_check::progress::progress_bar;
 
 /// Parse the process arguments and run. Usage errors exit 2 (clap's own convention).
@@ -80,5 +98,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Diff(args) => diff::run(args),
         Command::Fixtures(args) => fixtures::run(args),
         Command::Intersect(args) => intersect::run(args),
+        Command::Merge(args) => merge::run(args),
     }
 }

@@ -1,13 +1,16 @@
-//! `snell validate [--profile quick|full] [--seed N] [--only PATTERN] [--json FILE]
-//! [--html FILE] [--quiet]`, `--calibrate --seeds K`, and the mutant catalogue:
-//! `--mutant NAME` (the suite with one bug injected) and `--mutants` (every mutant in turn).
+//! `snell validate [--profile quick|full] [--seed N] [--only PATTERN] [--budget profile|selected]
+//! [--threads N] [--json FILE] [--html FILE] [--junit FILE] [--quiet]`, `--list`,
+//! `--calibrate --seeds K [--shard I/N]`, and the mutant catalogue: `--mutant NAME` (the suite
+//! with one bug injected) and `--mutants` (every mutant in turn).
 
-use super::{CliError, progress_bar};
+use super::{CliError, progress_bar, provenance};
 use clap::Args;
-use snell_check::validate::calibrate::calibrate;
+use snell_check::shard::Shard;
+use snell_check::validate::budget::FAMILY_ALPHA;
+use snell_check::validate::calibrate::{CalibrationReport, calibrate_runs};
 use snell_check::validate::html::write_html;
 use snell_check::validate::mutants::{run_catalogue, table};
-use snell_check::validate::suite::{Options, Profile, run, select};
+use snell_check::validate::suite::{Budget, Kind, Options, Profile, run};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -18,15 +21,29 @@ pub struct ValidateArgs {
     /// Suite seed: every case derives its own seed from it.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Run only the cases whose id matches: a glob (`*`, `?`) or else a substring.
+    /// Run only the cases whose id matches: a glob (`*`, `?`, `[…]`, `{a,b}`) or else a
+    /// substring. A case keeps its α (and so its verdict) of the whole suite.
     #[arg(long)]
     pub only: Option<String>,
-    /// Write the report as JSON (DESIGN.md "Validation report").
+    /// Share the family α over the whole profile (default: `--only` changes no verdict) or over
+    /// the `selected` cases only.
+    #[arg(long, default_value = "profile", value_parser = parse_budget)]
+    pub budget: Budget,
+    /// Print the cases (id, area, test kind, α share) of the profile and `--only`, and exit.
+    #[arg(long)]
+    pub list: bool,
+    /// Worker threads (default: all cores). Results are identical for every count.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Write the report as JSON (docs/report-schema.md).
     #[arg(long)]
     pub json: Option<PathBuf>,
     /// Write a self-contained HTML page (table, convergence plots, image panels).
     #[arg(long)]
     pub html: Option<PathBuf>,
+    /// Write a JUnit XML report (one testcase per case) for CI systems.
+    #[arg(long)]
+    pub junit: Option<PathBuf>,
     /// No progress bar.
     #[arg(short, long)]
     pub quiet: bool,
@@ -36,6 +53,10 @@ pub struct ValidateArgs {
     /// Number of seeds for `--calibrate`.
     #[arg(long, default_value_t = 50, requires = "calibrate")]
     pub seeds: u64,
+    /// With `--calibrate`: run only shard I of N (every N-th seed); join the parts' `--json`
+    /// files with `snell merge`.
+    #[arg(long, value_parser = Shard::parse, requires = "calibrate")]
+    pub shard: Option<Shard>,
     /// Inject one bug of the mutant catalogue (`--mutant list` names them) and run the suite:
     /// it must fail (exit 1).
     #[arg(long, conflicts_with_all = ["mutants", "calibrate"])]
@@ -51,18 +72,49 @@ fn parse_profile(s: &str) -> Result<Profile, String> {
     Profile::parse(s).ok_or_else(|| format!("unknown profile {s:?} (quick or full)"))
 }
 
+fn parse_budget(s: &str) -> Result<Budget, String> {
+    Budget::parse(s).ok_or_else(|| format!("unknown budget {s:?} (profile or selected)"))
+}
+
 pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
+    let pool = snell_check::fixtures::pool(args.threads)?;
+    pool.install(|| run_in_pool(args))
+}
+
+fn run_in_pool(args: ValidateArgs) -> Result<(), CliError> {
     let opts = Options {
         profile: args.profile,
         seed: args.seed,
         only: args.only.clone(),
+        budget: args.budget,
     };
-    let n = select(opts.profile, opts.only.as_deref()).len();
+    let defs = opts.cases().map_err(CliError::Input)?;
+    let n = defs.len();
     if n == 0 {
         return Err(CliError::Input(format!(
             "--only {:?} matches no case",
             args.only.unwrap_or_default()
         )));
+    }
+    if args.list {
+        let alpha = opts.case_alpha().map_err(CliError::Input)?;
+        for d in &defs {
+            let (kind, a) = match d.kind {
+                Kind::Null => ("null", format!("{alpha:.3e}")),
+                Kind::Power => ("power", format!("{alpha:.3e}")),
+                Kind::Deterministic => ("deterministic", "-".to_string()),
+            };
+            println!("{:<44} {:<16} {:<13} α {a}", d.id, d.area(), kind);
+        }
+        println!(
+            "{n} case(s); family α = {FAMILY_ALPHA} shared over the {}",
+            if args.budget == Budget::Selected {
+                "selected cases"
+            } else {
+                "whole profile"
+            }
+        );
+        return Ok(());
     }
     if args.mutant.as_deref() == Some("list") {
         for m in snell_core::mutant::ALL {
@@ -83,18 +135,22 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
     }
     snell_core::mutant::select(mutant);
     if args.calibrate {
-        let pb = progress_bar(args.seeds, args.quiet, "calibrate");
-        let c = calibrate(&opts, args.seeds, &|s| pb.set_position(s));
-        pb.finish_and_clear();
-        print!("{}", c.table());
-        return Ok(());
+        return calibrate_cmd(&args, &opts);
     }
     let pb = progress_bar(n as u64, args.quiet, "validate");
-    let report = run(&opts, &|i, id| {
+    let mut report = run(&opts, &|i, id| {
         pb.set_position(i as u64);
         pb.set_message(id.to_string());
-    });
+    })
+    .map_err(CliError::Input)?;
     pb.finish_and_clear();
+    report.provenance = Provenance {
+        profile: report.provenance.profile.take(),
+        seed: report.provenance.seed,
+        only: report.provenance.only.take(),
+        mutant: report.provenance.mutant.take(),
+        ..provenance()
+    };
     print!("{}", report.table());
     let io = |what: &str, p: &PathBuf, e: std::io::Error| {
         CliError::Input(format!("cannot write {what} {}: {e}", p.display()))
@@ -104,6 +160,9 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
     }
     if let Some(p) = &args.html {
         write_html(&report, p).map_err(|e| io("HTML page", p, e))?;
+    }
+    if let Some(p) = &args.junit {
+        report.write_junit(p)?;
     }
     if let Some(m) = mutant {
         return if report.all_passed() {
@@ -130,6 +189,51 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
     }
 }
 
+use snell_check::provenance::Provenance;
+
+/// `--calibrate [--shard I/N]`: the table (of the whole calibration; a shard prints what it
+/// ran), `--json` for `snell merge`, `--junit`.
+fn calibrate_cmd(args: &ValidateArgs, opts: &Options) -> Result<(), CliError> {
+    let mine = (0..args.seeds)
+        .filter(|k| args.shard.is_none_or(|s| s.includes(*k)))
+        .count();
+    let pb = progress_bar(mine as u64, args.quiet, "calibrate");
+    let runs = calibrate_runs(opts, args.seeds, args.shard, &|s| pb.set_position(s))
+        .map_err(CliError::Input)?;
+    pb.finish_and_clear();
+    let mut prov = provenance();
+    prov.profile = Some(opts.profile.name().to_string());
+    prov.seed = Some(opts.seed);
+    prov.only = opts.only.clone();
+    prov.shard = args.shard.map(|s| s.to_string());
+    let findings = runs.findings();
+    match args.shard {
+        None => print!("{}", findings.table()),
+        Some(s) => println!(
+            "shard {s}: {} of {} seeds run; join the parts' --json files with `snell merge`",
+            runs.runs.len(),
+            args.seeds
+        ),
+    }
+    if let Some(p) = &args.junit {
+        snell_check::junit::write(
+            p,
+            "snell validate --calibrate",
+            &prov,
+            &findings.junit_cases(),
+        )?;
+    }
+    if let Some(p) = &args.json {
+        let report = CalibrationReport {
+            provenance: prov,
+            calibration: args.shard.is_none().then_some(findings),
+            runs,
+        };
+        snell_check::json::write_json(p, &report)?;
+    }
+    Ok(())
+}
+
 /// `--mutants`: the catalogue table on stdout.
 fn run_catalogue_cmd(opts: &Options, n: usize, quiet: bool) -> Result<(), CliError> {
     let list = snell_core::mutant::ALL;
@@ -137,7 +241,8 @@ fn run_catalogue_cmd(opts: &Options, n: usize, quiet: bool) -> Result<(), CliErr
     let rows = run_catalogue(&list, opts, &|r, i, id| {
         pb.set_position((r * n + i) as u64);
         pb.set_message(id.to_string());
-    });
+    })
+    .map_err(CliError::Input)?;
     pb.finish_and_clear();
     print!("{}", table(&rows));
     let bad: Vec<String> = rows

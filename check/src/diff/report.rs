@@ -108,14 +108,14 @@ pub fn assemble(
         let c = &classic;
         if c.verdict > Verdict::Pass {
             reasons.push(format!(
-                "idiff: {} pixels ({:.3}%) over fail {}, {} ({:.3}%) over warn {}, max {:.4} at ({}, {}, {})",
+                "idiff: {} pixels ({:.3}%) over fail {}, {} ({:.3}%) over warn {}, max {} at ({}, {}, {})",
                 c.pixels_failed,
                 c.percent_failed,
                 c.thresholds.fail,
                 c.pixels_warned,
                 c.percent_warned,
                 c.thresholds.warn,
-                c.max_abs,
+                crate::validate::report::num(c.max_abs),
                 c.max_at.0,
                 c.max_at.1,
                 c.max_at.2
@@ -182,10 +182,16 @@ impl DiffReport {
             ));
         }
         let c = &self.classic;
-        parts.push(format!(
-            "RMSE {:.3e}, max {:.3e}, fail {:.2}%",
-            c.rmse, c.max_abs, c.percent_failed
-        ));
+        // idiff's failing-pixel count is a verdict only where the classic thresholds decide;
+        // inside a statistical PASS it would read as a contradiction.
+        if self.deciding.contains(&"classic") {
+            parts.push(format!(
+                "RMSE {:.3e}, max {:.3e}, fail {:.2}%",
+                c.rmse, c.max_abs, c.percent_failed
+            ));
+        } else {
+            parts.push(format!("RMSE {:.3e}, max {:.3e}", c.rmse, c.max_abs));
+        }
         if self.non_finite_test > 0 {
             parts.push(format!("{} NaN/Inf in TEST", self.non_finite_test));
         }

@@ -27,7 +27,7 @@ pub mod test {
     pub const BIAS_SHOWN: &str = "bias_shown";
 }
 
-/// A case's result. Field order and names are DESIGN.md's.
+/// A case's result. Field order and names are DESIGN.md's, with `note` added last.
 #[derive(Debug, Clone, Serialize)]
 pub struct Case {
     pub id: String,
@@ -42,8 +42,7 @@ pub struct Case {
     pub pass: bool,
     pub samples: u64,
     pub time_s: f64,
-    /// One line of context for the table and the HTML page.
-    #[serde(skip)]
+    /// One line of context (the table's note column): tolerances, rival theories, NaN counts.
     pub note: String,
     #[serde(skip)]
     pub plot: Option<Plot>,

@@ -37,6 +37,23 @@ pub fn page(r: &Report) -> String {
         sm.total,
         sm.family_alpha
     );
+    if let Some(m) = &r.provenance.mutant {
+        let _ = write!(
+            s,
+            "<p class=fail>Mutant <code>{}</code> injected: this is a report of a deliberately broken tracer.</p>",
+            esc(m)
+        );
+    }
+    s.push_str("<details><summary>Provenance</summary><table>");
+    for (k, v) in r.provenance.pairs() {
+        let _ = write!(
+            s,
+            "<tr><th class=l>{}</th><td class=l>{}</td></tr>",
+            esc(k),
+            esc(&v)
+        );
+    }
+    s.push_str("</table></details>");
     s.push_str(
         "<table><tr><th class=l>case</th><th class=l>area</th><th>oracle</th><th>estimate</th>\
          <th>stderr</th><th class=l>test</th><th>statistic</th><th>p</th><th>α</th>\
@@ -88,7 +105,7 @@ pub fn page(r: &Report) -> String {
     s
 }
 
-fn esc(s: &str) -> String {
+pub(crate) fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")

@@ -30,18 +30,23 @@ impl Row {
 }
 
 /// Run the suite with `m` injected (restoring "no mutant" afterwards).
-pub fn run_with(m: Option<Mutant>, opts: &Options, progress: &dyn Fn(usize, &str)) -> Row {
+pub fn run_with(
+    m: Option<Mutant>,
+    opts: &Options,
+    progress: &dyn Fn(usize, &str),
+) -> Result<Row, String> {
     mutant::select(m);
     let report = run(opts, progress);
     mutant::select(None);
+    let report = report?;
     let mut failed: Vec<Case> = report.cases.into_iter().filter(|c| !c.pass).collect();
     failed.sort_by(|a, b| a.p_value.total_cmp(&b.p_value));
-    Row {
+    Ok(Row {
         mutant: m,
         failed,
         cases: report.summary.total,
         duration_s: report.duration_s,
-    }
+    })
 }
 
 /// The unmodified tracer, then every mutant in `list`. `progress(row, case, id)`.
@@ -49,7 +54,7 @@ pub fn run_catalogue(
     list: &[Mutant],
     opts: &Options,
     progress: &dyn Fn(usize, usize, &str),
-) -> Vec<Row> {
+) -> Result<Vec<Row>, String> {
     std::iter::once(None)
         .chain(list.iter().copied().map(Some))
         .enumerate()

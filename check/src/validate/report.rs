@@ -1,7 +1,10 @@
-//! The suite's report: the stdout table and the `--json` file, exactly DESIGN.md's schema
-//! (`snell_version`, `profile`, `seed`, `duration_s`, `cases[]`, `summary`).
+//! The suite's report: the stdout table, the `--json` file (DESIGN.md's schema: `snell_version`,
+//! `profile`, `seed`, `duration_s`, `cases[]`, `summary`; plus `provenance` and each case's
+//! `note`) and the `--junit` file.
 
 use super::case::Case;
+use crate::junit::TestCase;
+use crate::provenance::Provenance;
 use serde::Serialize;
 use snell_core::output::write_atomically;
 use std::fmt::Write as _;
@@ -13,6 +16,8 @@ pub struct Report {
     pub profile: String,
     pub seed: u64,
     pub duration_s: f64,
+    /// Who made this report, from what and how (the mutant, if one was injected).
+    pub provenance: Provenance,
     pub cases: Vec<Case>,
     pub summary: Summary,
 }
@@ -23,6 +28,9 @@ pub struct Summary {
     pub passed: usize,
     pub failed: usize,
     pub family_alpha: f64,
+    /// Over which cases `family_alpha` is shared: `profile` (every budgeted case of the
+    /// profile, so `--only` changes no verdict) or `selected`.
+    pub budget: String,
 }
 
 impl Report {
@@ -39,6 +47,45 @@ impl Report {
     pub fn write_json(&self, path: &Path) -> std::io::Result<()> {
         let text = self.to_json();
         write_atomically(path, |tmp| std::fs::write(tmp, text.as_bytes()))
+    }
+
+    /// Write the JUnit XML report atomically: one testcase per case, classname its area; a
+    /// failing case's message carries test, statistic, p, α and the note.
+    pub fn write_junit(&self, path: &Path) -> Result<(), crate::Error> {
+        crate::junit::write(
+            path,
+            "snell validate",
+            &self.provenance,
+            &self.junit_cases(),
+        )
+    }
+
+    /// The JUnit test cases.
+    pub fn junit_cases(&self) -> Vec<TestCase> {
+        self.cases
+            .iter()
+            .map(|c| {
+                let mut t = TestCase::new(&c.id, &c.area, c.time_s);
+                if !c.pass {
+                    t.failure = Some(format!(
+                        "{} test: statistic {}, p {}, α {}; oracle {}, estimate {} ± {}{}",
+                        c.test,
+                        num(c.statistic),
+                        num(c.p_value),
+                        num(c.alpha),
+                        num(c.oracle),
+                        num(c.estimate),
+                        num(c.stderr),
+                        if c.note.is_empty() {
+                            String::new()
+                        } else {
+                            format!("; {}", c.note)
+                        }
+                    ));
+                }
+                t
+            })
+            .collect()
     }
 
     /// The table printed on stdout: case, oracle, estimate ± stderr, statistic, verdict, time.
@@ -83,14 +130,26 @@ impl Report {
         let sm = &self.summary;
         let _ = writeln!(
             s,
-            "\n{} passed, {} failed of {} ({} profile, seed {}, family α = {}, {:.1} s)",
+            "\n{} passed, {} failed of {} ({} profile, seed {}, family α = {} over the {}, {:.1} s){}",
             sm.passed,
             sm.failed,
             sm.total,
             self.profile,
             self.seed,
             sm.family_alpha,
-            self.duration_s
+            if sm.budget == "selected" {
+                "selected cases"
+            } else {
+                "whole profile"
+            },
+            self.duration_s,
+            self.provenance
+                .mutant
+                .as_ref()
+                .map(|m| format!(
+                    "\nmutant {m} injected: this is a report of a deliberately broken tracer"
+                ))
+                .unwrap_or_default()
         );
         s
     }

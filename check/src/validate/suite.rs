@@ -4,6 +4,7 @@ use super::areas::AREAS;
 use super::budget::{FAMILY_ALPHA, sidak};
 use super::case::Case;
 use super::report::{Report, Summary};
+use crate::provenance::Provenance;
 use std::time::Instant;
 
 /// How much work each case does. `quick` is the default and CI's profile (under 60 s on two
@@ -103,32 +104,78 @@ pub fn registry() -> Vec<CaseDef> {
     AREAS.iter().flat_map(|(_, cases)| cases()).collect()
 }
 
-/// The cases a run executes: those of the profile, filtered by `only` — a glob (`*`, `?`) when
-/// it contains one, else a substring of the id.
-pub fn select(profile: Profile, only: Option<&str>) -> Vec<CaseDef> {
+/// The cases a run executes: those of the profile, filtered by `only` — a glob (`*`, `?`,
+/// `[…]`, `{a,b}`) when it contains one of those, else a substring of the id. A malformed glob
+/// is an error naming it.
+pub fn select(profile: Profile, only: Option<&str>) -> Result<Vec<CaseDef>, String> {
+    let filter = only.map(Filter::new).transpose()?;
+    Ok(in_profile(profile)
+        .into_iter()
+        .filter(|c| filter.as_ref().is_none_or(|f| f.matches(c.id)))
+        .collect())
+}
+
+/// Every case of the profile, unfiltered.
+pub fn in_profile(profile: Profile) -> Vec<CaseDef> {
     registry()
         .into_iter()
         .filter(|c| profile == Profile::Full || !c.full_only)
-        .filter(|c| only.is_none_or(|p| matches(p, c.id)))
         .collect()
 }
 
-/// `--only` matching: glob if the pattern has `*` or `?`, otherwise substring.
-pub fn matches(pattern: &str, id: &str) -> bool {
-    if pattern.contains(['*', '?']) {
-        glob(pattern.as_bytes(), id.as_bytes())
-    } else {
-        id.contains(pattern)
+/// The `--only` filter: a glob (with `globset`'s syntax; `*` crosses the dots of an id) if the
+/// pattern has a glob metacharacter, otherwise a substring.
+#[derive(Debug, Clone)]
+pub enum Filter {
+    Glob(globset::GlobMatcher),
+    Substring(String),
+}
+
+impl Filter {
+    pub fn new(pattern: &str) -> Result<Filter, String> {
+        if pattern.contains(['*', '?', '[', '{']) {
+            let g = globset::Glob::new(pattern)
+                .map_err(|e| format!("--only {pattern:?}: not a valid glob: {e}"))?;
+            Ok(Filter::Glob(g.compile_matcher()))
+        } else {
+            Ok(Filter::Substring(pattern.to_string()))
+        }
+    }
+
+    pub fn matches(&self, id: &str) -> bool {
+        match self {
+            Filter::Glob(g) => g.is_match(id),
+            Filter::Substring(s) => id.contains(s.as_str()),
+        }
     }
 }
 
-fn glob(p: &[u8], s: &[u8]) -> bool {
-    match (p.first(), s.first()) {
-        (None, None) => true,
-        (Some(b'*'), _) => glob(&p[1..], s) || (!s.is_empty() && glob(p, &s[1..])),
-        (Some(b'?'), Some(_)) => glob(&p[1..], &s[1..]),
-        (Some(a), Some(b)) if a == b => glob(&p[1..], &s[1..]),
-        _ => false,
+/// Over which cases the family α is shared.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Budget {
+    /// Over every budgeted case of the profile, whatever `--only` selects: a case's α, and so
+    /// its verdict, is the same in a filtered run as in the whole suite (the default).
+    #[default]
+    Profile,
+    /// Over the selected cases only (`--budget selected`): a filtered run is a family of its
+    /// own, with larger α per case.
+    Selected,
+}
+
+impl Budget {
+    pub fn name(self) -> &'static str {
+        match self {
+            Budget::Profile => "profile",
+            Budget::Selected => "selected",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Budget> {
+        match s {
+            "profile" => Some(Budget::Profile),
+            "selected" => Some(Budget::Selected),
+            _ => None,
+        }
     }
 }
 
@@ -138,36 +185,73 @@ pub struct Options {
     pub profile: Profile,
     pub seed: u64,
     pub only: Option<String>,
+    pub budget: Budget,
 }
 
-/// Run the selected cases in order; `progress(i, id)` is called before case `i` starts.
-pub fn run(opts: &Options, progress: &dyn Fn(usize, &str)) -> Report {
+impl Options {
+    /// The whole profile at `seed`, budget shared over the profile.
+    pub fn new(profile: Profile, seed: u64) -> Options {
+        Options {
+            profile,
+            seed,
+            only: None,
+            budget: Budget::Profile,
+        }
+    }
+
+    /// The selected cases (an invalid `only` glob is an error).
+    pub fn cases(&self) -> Result<Vec<CaseDef>, String> {
+        select(self.profile, self.only.as_deref())
+    }
+
+    /// The α of each budgeted case: Šidák's share of [`FAMILY_ALPHA`] over the budgeted
+    /// (non-deterministic) cases of the profile, or of the selection with [`Budget::Selected`].
+    pub fn case_alpha(&self) -> Result<f64, String> {
+        let over = match self.budget {
+            Budget::Profile => in_profile(self.profile),
+            Budget::Selected => self.cases()?,
+        };
+        let budgeted = over
+            .iter()
+            .filter(|d| d.kind != Kind::Deterministic)
+            .count();
+        Ok(sidak(FAMILY_ALPHA, budgeted))
+    }
+}
+
+/// Run the selected cases in order; `progress(i, id)` is called before case `i` starts. The
+/// report's provenance names the settings; its build fields are this crate's version and an
+/// `unknown` commit until the caller (the binary, which knows its commit) fills them in.
+pub fn run(opts: &Options, progress: &dyn Fn(usize, &str)) -> Result<Report, String> {
     let start = Instant::now();
-    let defs = select(opts.profile, opts.only.as_deref());
-    let budgeted = defs
-        .iter()
-        .filter(|d| d.kind != Kind::Deterministic)
-        .count();
-    let alpha = sidak(FAMILY_ALPHA, budgeted);
+    let defs = opts.cases()?;
+    let alpha = opts.case_alpha()?;
     let mut cases = Vec::with_capacity(defs.len());
     for (i, d) in defs.iter().enumerate() {
         progress(i, d.id);
         cases.push(run_one(d, opts, alpha));
     }
     let passed = cases.iter().filter(|c| c.pass).count();
-    Report {
+    let mut provenance = Provenance::of_this_process(env!("CARGO_PKG_VERSION"), "unknown");
+    provenance.profile = Some(opts.profile.name().to_string());
+    provenance.seed = Some(opts.seed);
+    provenance.only = opts.only.clone();
+    provenance.mutant = snell_core::mutant::selected().map(|m| m.name().to_string());
+    Ok(Report {
         snell_version: env!("CARGO_PKG_VERSION").to_string(),
         profile: opts.profile.name().to_string(),
         seed: opts.seed,
         duration_s: start.elapsed().as_secs_f64(),
+        provenance,
         summary: Summary {
             total: cases.len(),
             passed,
             failed: cases.len() - passed,
             family_alpha: FAMILY_ALPHA,
+            budget: opts.budget.name().to_string(),
         },
         cases,
-    }
+    })
 }
 
 /// Run one case with its seed and α, and stamp id, area and time on the result.
@@ -218,11 +302,30 @@ mod tests {
 
     #[test]
     fn only_is_a_glob_with_wildcards_and_a_substring_without() {
-        assert!(matches("fresnel.*", "fresnel.schlick.deterministic"));
-        assert!(!matches("fresnel.*", "beer.slab"));
-        assert!(matches("*.jittered", "antialiasing.edge.jittered"));
-        assert!(matches("schlick", "fresnel.schlick.stochastic"));
-        assert!(matches("f?esnel*", "fresnel.x"));
+        let m = |p: &str, id: &str| Filter::new(p).unwrap().matches(id);
+        assert!(m("fresnel.*", "fresnel.schlick.deterministic"));
+        assert!(!m("fresnel.*", "beer.slab"));
+        assert!(m("*.jittered", "antialiasing.edge.jittered"));
+        assert!(m("schlick", "fresnel.schlick.stochastic"));
+        assert!(m("f?esnel*", "fresnel.x"));
+        assert!(m("{beer,fresnel}.*", "beer.slab"));
+        assert!(!m("fresnel", "Fresnel.x"));
+        assert!(Filter::new("fresnel.[").unwrap_err().contains("fresnel.["));
+    }
+
+    #[test]
+    fn only_keeps_each_cases_suite_alpha_unless_the_budget_is_the_selection() {
+        let suite = Options::new(Profile::Quick, 0);
+        let only = Options {
+            only: Some("fresnel.*".into()),
+            ..suite.clone()
+        };
+        assert_eq!(only.case_alpha(), suite.case_alpha());
+        let selected = Options {
+            budget: Budget::Selected,
+            ..only.clone()
+        };
+        assert!(selected.case_alpha().unwrap() > suite.case_alpha().unwrap());
     }
 
     #[test]
