@@ -55,7 +55,7 @@ mod tests {
     #[test]
     fn shards_are_disjoint_cover_every_item_and_differ_by_at_most_one() {
         for n in 1..=5u64 {
-            let mut seen = vec![0; 23];
+            let mut seen = [0; 23];
             let mut sizes = Vec::new();
             for i in 1..=n {
                 let s = Shard::parse(&format!("{i}/{n}")).unwrap();
