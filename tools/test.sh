@@ -45,17 +45,30 @@ target/release/snell validate --quiet --junit target/junit/validate.xml
 ncases=$(target/release/snell validate --list | grep -c ' α ')
 "$venv/bin/python" tools/junit_check.py target/junit/validate.xml --tests "$ncases" --property profile=quick
 # A report of a mutant says so, and its failures carry statistic, p and α.
-if target/release/snell validate --quiet --only 'refraction.*' --mutant no-tir --junit target/junit/mutant.xml >/dev/null; then
+if target/release/snell validate --quiet --only 'stability.tir.*' --mutant no-tir --junit target/junit/mutant.xml >/dev/null; then
     echo "mutant no-tir not caught"; exit 1
 fi
 "$venv/bin/python" tools/junit_check.py target/junit/mutant.xml --some-failures \
-    --tests "$(target/release/snell validate --list --only 'refraction.*' | grep -c ' α ')" --property mutant=no-tir
+    --tests "$(target/release/snell validate --list --only 'stability.tir.*' | grep -c ' α ')" --property mutant=no-tir
+
+step "sharded calibration joined by snell merge equals one run"
+cal=target/junit/cal
+mkdir -p "$cal"
+only='fresnel.*stochastic'
+target/release/snell validate --quiet --calibrate --seeds 6 --only "$only" --json "$cal/one.json" >/dev/null
+for i in 1 2 3; do
+    target/release/snell validate --quiet --calibrate --seeds 6 --only "$only" --shard "$i/3" --json "$cal/part$i.json" >/dev/null
+done
+target/release/snell merge "$cal"/part{3,1,2}.json -o "$cal/all.json" --junit target/junit/calibration.xml >/dev/null
+"$venv/bin/python" -c 'import json, sys; a, b = (json.load(open(f)) for f in sys.argv[1:]); sys.exit(a["calibration"] != b["calibration"] or a["runs"] != b["runs"])' "$cal/one.json" "$cal/all.json"
+"$venv/bin/python" tools/junit_check.py target/junit/calibration.xml --tests 3
 
 step "snell validate --mutants (every injected bug caught; ~1 min)"
 target/release/snell validate --quiet --mutants
 
-step "snell fixtures check (references in fixtures/ref)"
-target/release/snell fixtures check --quiet
+step "snell fixtures check (references in fixtures/ref; JUnit report checked)"
+target/release/snell fixtures check --quiet --junit target/junit/fixtures.xml
+"$venv/bin/python" tools/junit_check.py target/junit/fixtures.xml --tests "$(ls fixtures/scenes/*.json | wc -l)"
 
 # The plain closing line CI counts: every step above passed.
 passed=$(grep -hoE 'test result: ok\. [0-9]+ passed' target/cargo-test.log | awk '{s+=$4} END {print s+0}')
