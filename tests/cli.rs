@@ -162,3 +162,43 @@ fn instance_nesting_deeper_than_a_hit_can_record_is_a_clear_error() {
     assert!(msg.contains("levels deep"), "{msg}");
     assert!(!out.exists());
 }
+
+#[test]
+fn version_names_the_git_commit() {
+    let out = snell().arg("--version").output().unwrap();
+    let s = String::from_utf8(out.stdout).unwrap();
+    assert!(out.status.success());
+    assert!(
+        s.starts_with(&format!("snell {} (commit ", env!("CARGO_PKG_VERSION"))),
+        "{s}"
+    );
+}
+
+#[test]
+fn validate_list_and_bad_shards_and_merges_are_errors_naming_them() {
+    let out = snell()
+        .args(["validate", "--list", "--only", "fresnel.*"])
+        .output()
+        .unwrap();
+    let s = String::from_utf8(out.stdout).unwrap();
+    assert!(out.status.success());
+    assert!(s.contains("fresnel.schlick.stochastic") && s.contains("null"));
+    let out = snell()
+        .args(["validate", "--calibrate", "--shard", "4/3"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("4/3"));
+    let bad = tmp("not-a-part.json");
+    std::fs::write(&bad, "{}").unwrap();
+    let out = snell()
+        .arg("merge")
+        .arg(&bad)
+        .arg("-o")
+        .arg(tmp("merged.json"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("not-a-part.json"));
+    assert!(!tmp("merged.json").exists());
+}

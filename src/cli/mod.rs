@@ -34,7 +34,8 @@ pub enum Command {
         /// Scene file (JSON).
         scene: PathBuf,
     },
-    /// Benchmarks: ray throughput of the BVH.
+    /// Benchmarks: `rays` (ray throughput of the BVH) and `error` (error against run time per
+    /// sampler and strategy).
     Bench(bench::BenchArgs),
     /// The validation suite: every estimator checked against exact answers (exit 1 on failure).
     Validate(validate::ValidateArgs),
