@@ -1,6 +1,6 @@
-//! The suite's report: the stdout table, the `--json` file (DESIGN.md's schema: `snell_version`,
-//! `profile`, `seed`, `duration_s`, `cases[]`, `summary`; plus `provenance` and each case's
-//! `note`) and the `--junit` file.
+//! The suite's report: the stdout table, the `--json` file (docs/report-schema.md's schema:
+//! `snell_version`, `profile`, `seed`, `duration_s`, `cases[]`, `summary`; plus `provenance` and
+//! each case's `note`) and the `--junit` file.
 
 use super::case::Case;
 use crate::junit::TestCase;
