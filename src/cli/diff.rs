@@ -64,6 +64,9 @@ pub struct DiffArgs {
     /// Write every figure to this JSON file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// Write a JUnit XML report (one testcase: TEST against REF) for CI systems.
+    #[arg(long)]
+    pub junit: Option<PathBuf>,
 }
 
 /// `START:STOP` in stops.
@@ -173,10 +176,14 @@ pub fn run(a: DiffArgs) -> Result<(), CliError> {
             "--flip-fail needs FLIP (not --flip off)".into(),
         ));
     }
-    let outputs: Vec<(&str, &Path)> = [("--map", &a.map), ("--json", &a.json)]
-        .into_iter()
-        .filter_map(|(t, p)| p.as_deref().map(|p| (t, p)))
-        .collect();
+    let outputs: Vec<(&str, &Path)> = [
+        ("--map", &a.map),
+        ("--json", &a.json),
+        ("--junit", &a.junit),
+    ]
+    .into_iter()
+    .filter_map(|(t, p)| p.as_deref().map(|p| (t, p)))
+    .collect();
     refuse_overwrite(&[("REF", &a.reference), ("TEST", &a.test)], &outputs)
         .map_err(CliError::Input)?;
     let input = |e: snell_check::diff::DiffError| CliError::Input(e.to_string());
@@ -209,6 +216,19 @@ pub fn run(a: DiffArgs) -> Result<(), CliError> {
             report,
         };
         stage_json(&mut staged, path, &out)?;
+    }
+    if let Some(path) = &a.junit {
+        let name = a.test.display().to_string();
+        let mut t = snell_check::junit::TestCase::new(&name, "diff", 0.0);
+        if report.verdict == Verdict::Fail {
+            t.failure = Some(report.summary_line());
+        }
+        let mut prov = super::provenance();
+        prov.only = None;
+        let xml = snell_check::junit::to_xml("snell diff", &prov, &[t]);
+        staged
+            .stage_bytes(path, xml.as_bytes())
+            .map_err(|e| CliError::Input(e.to_string()))?;
     }
     staged
         .commit()
