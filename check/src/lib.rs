@@ -6,6 +6,7 @@
 //! with its `mutants` feature. The command line (`snell`) sits on top (ARCHITECTURE.md).
 
 pub mod bench;
+pub mod conformance;
 pub mod diff;
 mod error;
 pub mod fixtures;

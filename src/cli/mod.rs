@@ -2,6 +2,7 @@
 //! 1 a check failed, 2 bad input or usage.
 
 mod bench;
+mod conformance;
 mod diff;
 mod fixtures;
 mod intersect;
@@ -43,6 +44,8 @@ pub enum Command {
     Fixtures(fixtures::FixturesArgs),
     /// Batch ray queries against a mesh (.npy in and out), for cross-checks against Embree.
     Intersect(intersect::IntersectArgs),
+    /// The oracle suite for any renderer: export scenes and exact images, check renders, run.
+    Conformance(conformance::ConformanceArgs),
 }
 
 pub use snell_check::Error as CliError;
@@ -80,5 +83,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Diff(args) => diff::run(args),
         Command::Fixtures(args) => fixtures::run(args),
         Command::Intersect(args) => intersect::run(args),
+        Command::Conformance(args) => conformance::run(args),
     }
 }

@@ -126,25 +126,37 @@ pub struct Replicates {
     pub panel: Panel,
 }
 
-/// Render `scene(r)` for `r` in `0..reps` (each a `size × size` image, typically a sub-seed
-/// apart) and collect the pixels the oracle image `want` (row-major) has partly covered.
-pub fn replicates(
-    reps: u64,
-    size: u32,
-    want: &[f64],
-    title: String,
-    scene: impl Fn(u64) -> Value,
-) -> Replicates {
-    assert!(reps > 0 && want.len() == (size * size) as usize);
+/// A case posed as images (what `snell conformance export` writes out): replicate `r` renders
+/// `scenes[r]`, a `size × size` image whose expected red channel is `want` (row-major); the
+/// test uses the pixels [`partly_covered`] by the oracle.
+#[derive(Debug, Clone)]
+pub struct Posed {
+    pub spp: u32,
+    pub size: u32,
+    pub want: Vec<f64>,
+    pub scenes: Vec<Value>,
+    pub title: String,
+}
+
+/// Whether an oracle value is strictly inside (0, 1): the pixels the coverage tests use.
+pub fn partly_covered(w: f64) -> bool {
+    w > 1e-9 && w < 1.0 - 1e-9
+}
+
+/// Render every replicate of `pose` (typically a sub-seed apart) and collect the pixels the
+/// oracle image has partly covered.
+pub fn replicates(pose: &Posed) -> Replicates {
+    let size = pose.size;
+    assert!(!pose.scenes.is_empty() && pose.want.len() == (size * size) as usize);
     let (mut estimate, mut oracle, mut first) = (Vec::new(), Vec::new(), None);
-    for r in 0..reps {
-        let img: Vec<f64> = render_all(&build(scene(r)))
+    for v in &pose.scenes {
+        let img: Vec<f64> = render_all(&build(v.clone()))
             .mean
             .iter()
             .map(|p| p.x)
             .collect();
-        for (k, &w) in want.iter().enumerate() {
-            if w > 1e-9 && w < 1.0 - 1e-9 {
+        for (k, &w) in pose.want.iter().enumerate() {
+            if partly_covered(w) {
                 estimate.push(img[k]);
                 oracle.push(w);
             }
@@ -152,11 +164,11 @@ pub fn replicates(
         first.get_or_insert(img);
     }
     let panel = Panel {
-        title,
+        title: pose.title.clone(),
         width: size,
         height: size,
-        render: first.expect("reps > 0"),
-        oracle: want.to_vec(),
+        render: first.expect("at least one replicate"),
+        oracle: pose.want.clone(),
     };
     Replicates {
         estimate,

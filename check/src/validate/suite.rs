@@ -174,7 +174,7 @@ pub fn run(opts: &Options, progress: &dyn Fn(usize, &str)) -> Report {
 pub fn run_one(d: &CaseDef, opts: &Options, alpha: f64) -> Case {
     let ctx = Ctx {
         profile: opts.profile,
-        seed: mix(opts.seed ^ fnv1a(d.id)),
+        seed: case_seed(opts.seed, d.id),
         alpha: if d.kind == Kind::Deterministic {
             0.0
         } else {
@@ -195,6 +195,12 @@ pub fn run_one(d: &CaseDef, opts: &Options, alpha: f64) -> Case {
     c.area = d.area().to_string();
     c.alpha = ctx.alpha;
     c
+}
+
+/// The seed a case gets in a suite run with seed `suite_seed` (so `snell conformance export`
+/// poses the very scenes `snell validate` renders).
+pub fn case_seed(suite_seed: u64, id: &str) -> u64 {
+    mix(suite_seed ^ fnv1a(id))
 }
 
 /// FNV-1a of a string (stable across Rust versions, unlike `DefaultHasher`).

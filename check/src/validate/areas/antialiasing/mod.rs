@@ -10,7 +10,7 @@
 mod regular;
 
 use crate::validate::case::{Case, test};
-use crate::validate::scenes::{Pixels, build, light, replicates};
+use crate::validate::scenes::{Pixels, Posed, build, light, replicates};
 use crate::validate::stat;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use rayon::prelude::*;
@@ -130,6 +130,18 @@ const DISK_RADIUS_PX: f64 = 37.3;
 
 /// Disk: jittered or random coverage of a sphere's silhouette over every pixel it touches.
 pub fn disk(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
+    let pose = disk_pose(ctx, sampler);
+    let spp = pose.spp;
+    let rep = replicates(&pose);
+    let n = rep.estimate.len();
+    pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
+        .samples(n as u64 * spp as u64)
+        .note(format!("{n} silhouette pixels × {spp} spp"))
+        .panel(rep.panel)
+}
+
+/// The disk case's scenes (one per replicate) and exact image.
+pub fn disk_pose(ctx: &Ctx, sampler: &str) -> Posed {
     let spp = ctx.pick(64, 256);
     let reps = ctx.pick(4u64, 16);
     let px_world = VIEW / DISK_IMAGE as f64;
@@ -144,9 +156,9 @@ pub fn disk(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
             1.0 - rect_disk_area(pixel, centre_px, DISK_RADIUS_PX)
         })
         .collect();
-    let title = format!("disk silhouette, {sampler} {spp} spp");
-    let rep = replicates(reps, DISK_IMAGE, &want, title, |r| {
-        json!({
+    let scenes = (0..reps)
+        .map(|r| {
+            json!({
             "render": {"width": DISK_IMAGE, "height": DISK_IMAGE, "spp": spp, "sampler": sampler,
                        "seed": ctx.sub_seed(r), "max_depth": 1},
             "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
@@ -155,11 +167,14 @@ pub fn disk(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
             "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
             "objects": [{"type": "sphere", "center": [centre[0], centre[1], 0.0],
                          "radius": DISK_RADIUS_PX * px_world, "material": "black"}]
+            })
         })
-    });
-    let n = rep.estimate.len();
-    pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
-        .samples(n as u64 * spp as u64)
-        .note(format!("{n} silhouette pixels × {spp} spp"))
-        .panel(rep.panel)
+        .collect();
+    Posed {
+        spp,
+        size: DISK_IMAGE,
+        want,
+        scenes,
+        title: format!("disk silhouette, {sampler} {spp} spp"),
+    }
 }

@@ -6,7 +6,7 @@
 
 use super::antialiasing::pooled;
 use crate::validate::case::Case;
-use crate::validate::scenes::{build, replicates};
+use crate::validate::scenes::{Posed, build, replicates};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use glam::Vec3A;
 use serde_json::json;
@@ -36,6 +36,18 @@ pub fn cases() -> Vec<CaseDef> {
 
 /// Pooled z over the silhouette's partly covered pixels. `perturb` scales the oracle.
 pub fn silhouette(ctx: &Ctx, perturb: f64) -> Case {
+    let pose = silhouette_pose(ctx);
+    let spp = pose.spp;
+    let rep = replicates(&pose);
+    let n = rep.estimate.len();
+    pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
+        .samples(n as u64 * spp as u64)
+        .note(format!("{n} silhouette pixels × {spp} spp"))
+        .panel(rep.panel)
+}
+
+/// The silhouette case's scenes (one per replicate) and exact image.
+pub fn silhouette_pose(ctx: &Ctx) -> Posed {
     let spp = ctx.pick(64, 256);
     let reps = ctx.pick(3u64, 12);
     let px = VIEW / SIZE as f64;
@@ -58,9 +70,9 @@ pub fn silhouette(ctx: &Ctx, perturb: f64) -> Case {
             1.0 - rect_disk_area(r, [0.0, 0.0], 1.0) * ax * ay
         })
         .collect();
-    let title = "instanced ellipsoid silhouette".to_string();
-    let rep = replicates(reps, SIZE, &want, title, |rep| {
-        json!({
+    let scenes = (0..reps)
+        .map(|rep| {
+            json!({
             "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
                        "seed": ctx.sub_seed(rep), "max_depth": 1},
             "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
@@ -71,13 +83,16 @@ pub fn silhouette(ctx: &Ctx, perturb: f64) -> Case {
                                 "material": "black"}},
             "objects": [{"type": "instance", "of": "unit", "transform": [
                 {"scale": [ax * px, ay * px, 0.5]}, {"translate": world}]}]
+            })
         })
-    });
-    let n = rep.estimate.len();
-    pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
-        .samples(n as u64 * spp as u64)
-        .note(format!("{n} silhouette pixels × {spp} spp"))
-        .panel(rep.panel)
+        .collect();
+    Posed {
+        spp,
+        size: SIZE,
+        want,
+        scenes,
+        title: "instanced ellipsoid silhouette".to_string(),
+    }
 }
 
 /// Random rays (random direction lengths) at a scaled, rotated, translated instance: the

@@ -6,7 +6,7 @@
 mod shutter;
 
 use crate::validate::case::Case;
-use crate::validate::scenes::replicates;
+use crate::validate::scenes::{Posed, replicates};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use rayon::prelude::*;
 use serde_json::json;
@@ -28,6 +28,18 @@ pub fn cases() -> Vec<CaseDef> {
 
 /// Pooled z over every pixel the moving silhouette touches. `perturb` scales the oracle.
 pub fn coverage(ctx: &Ctx, perturb: f64) -> Case {
+    let pose = coverage_pose(ctx);
+    let spp = pose.spp;
+    let rep = replicates(&pose);
+    let n = rep.estimate.len();
+    super::antialiasing::pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
+        .samples(n as u64 * spp as u64)
+        .note(format!("{n} partly covered pixels × {spp} spp"))
+        .panel(rep.panel)
+}
+
+/// The moving sphere's scenes (one per replicate) and exact image.
+pub fn coverage_pose(ctx: &Ctx) -> Posed {
     let spp = ctx.pick(64, 256);
     let reps = ctx.pick(2u64, 8);
     let px = VIEW / SIZE as f64;
@@ -51,9 +63,9 @@ pub fn coverage(ctx: &Ctx, perturb: f64) -> Case {
             1.0 - shutter_average(Rect::pixel(i, j), c0, c1, r)
         })
         .collect();
-    let title = format!("moving sphere, jittered {spp} spp");
-    let rep = replicates(reps, SIZE, &want, title, |rep| {
-        json!({
+    let scenes = (0..reps)
+        .map(|rep| {
+            json!({
             "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
                        "seed": ctx.sub_seed(rep), "max_depth": 1},
             "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
@@ -62,13 +74,16 @@ pub fn coverage(ctx: &Ctx, perturb: f64) -> Case {
             "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
             "objects": [{"type": "moving_sphere", "center0": world(c0), "center1": world(c1),
                          "radius": r * px, "material": "black"}]
+            })
         })
-    });
-    let n = rep.estimate.len();
-    super::antialiasing::pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
-        .samples(n as u64 * spp as u64)
-        .note(format!("{n} partly covered pixels × {spp} spp"))
-        .panel(rep.panel)
+        .collect();
+    Posed {
+        spp,
+        size: SIZE,
+        want,
+        scenes,
+        title: format!("moving sphere, jittered {spp} spp"),
+    }
 }
 
 /// Shutter panels for [`shutter_average`].

@@ -1,0 +1,147 @@
+//! The manifest of an exported suite (`manifest.json`): what to render, where to put the
+//! images, and how they are judged.
+
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The manifest's own format version: `check` refuses any other.
+pub const VERSION: u32 = 1;
+/// Largest image side a manifest may name (bounds every allocation `check` makes).
+pub const MAX_SIDE: u32 = 8192;
+/// Largest number of replicates a case may name.
+pub const MAX_REPLICATES: usize = 1024;
+
+/// The scene format of an export.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Format {
+    /// snell's scene JSON (DESIGN.md's scene format).
+    Snell,
+    /// Mitsuba 3 scene XML (`<scene version="3.0.0">`).
+    Mitsuba,
+}
+
+impl Format {
+    pub fn parse(s: &str) -> Option<Format> {
+        match s {
+            "snell" => Some(Format::Snell),
+            "mitsuba" => Some(Format::Mitsuba),
+            _ => None,
+        }
+    }
+
+    pub fn extension(self) -> &'static str {
+        match self {
+            Format::Snell => "json",
+            Format::Mitsuba => "xml",
+        }
+    }
+}
+
+/// One replicate render: the scene to render and the EXR the renderer must write (both
+/// relative: the scene to the export directory, the render to the renders directory).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Replicate {
+    pub scene: String,
+    pub render: String,
+    pub seed: u64,
+}
+
+/// An exported case.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct CaseEntry {
+    pub id: String,
+    pub area: String,
+    /// The report's test name (`pooled_z`).
+    pub test: String,
+    pub spp: u32,
+    pub width: u32,
+    pub height: u32,
+    /// The channel of the render the test reads.
+    pub channel: String,
+    /// The exact expected image: an EXR with channels `expected` and `mask` (1 = tested).
+    pub expected: String,
+    pub alpha: f64,
+    pub replicates: Vec<Replicate>,
+    /// The conventions the scene relies on, each one sentence.
+    pub conventions: Vec<String>,
+}
+
+/// A case of the suite that this export does not pose, and why.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Unsupported {
+    pub id: String,
+    pub reason: String,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Manifest {
+    pub version: u32,
+    pub snell_version: String,
+    pub format: Format,
+    pub profile: String,
+    pub seed: u64,
+    pub family_alpha: f64,
+    pub cases: Vec<CaseEntry>,
+    pub unsupported: Vec<Unsupported>,
+}
+
+impl Manifest {
+    /// Read and validate `DIR/manifest.json`; every error names the file and the place.
+    pub fn read(dir: &Path) -> Result<Manifest, String> {
+        let path = dir.join("manifest.json");
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+        let m: Manifest = serde_json::from_str(&text)
+            .map_err(|e| format!("{}: not a conformance manifest: {e}", path.display()))?;
+        if m.version != VERSION {
+            return Err(format!(
+                "{}: manifest version {} (this snell reads version {VERSION})",
+                path.display(),
+                m.version
+            ));
+        }
+        for c in &m.cases {
+            let at = format!("{}: case {}", path.display(), c.id);
+            if c.width == 0 || c.height == 0 || c.width > MAX_SIDE || c.height > MAX_SIDE {
+                return Err(format!("{at}: image {}x{} out of range", c.width, c.height));
+            }
+            if c.replicates.is_empty() || c.replicates.len() > MAX_REPLICATES {
+                return Err(format!("{at}: {} replicates", c.replicates.len()));
+            }
+            if !(c.alpha > 0.0 && c.alpha < 1.0) {
+                return Err(format!("{at}: alpha {} not in (0, 1)", c.alpha));
+            }
+            for name in std::iter::once(&c.expected)
+                .chain(c.replicates.iter().flat_map(|r| [&r.scene, &r.render]))
+            {
+                if !relative_inside(name) {
+                    return Err(format!("{at}: path {name:?} leaves its directory"));
+                }
+            }
+        }
+        Ok(m)
+    }
+}
+
+/// A relative path with no `..`, root or prefix component.
+pub fn relative_inside(p: &str) -> bool {
+    use std::path::Component;
+    !p.is_empty()
+        && Path::new(p)
+            .components()
+            .all(|c| matches!(c, Component::Normal(_)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paths_must_stay_inside_their_directory() {
+        assert!(relative_inside("scenes/a/r0.json"));
+        assert!(!relative_inside("../x.exr"));
+        assert!(!relative_inside("/etc/passwd"));
+        assert!(!relative_inside(""));
+    }
+}

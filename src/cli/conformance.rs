@@ -1,0 +1,191 @@
+//! `snell conformance export|check|run`: the oracle suite judging any renderer
+//! (docs/conformance.md).
+
+use super::{CliError, progress_bar};
+use clap::{Args, Subcommand};
+use snell_check::conformance::check::check;
+use snell_check::conformance::export::{ExportOptions, export};
+use snell_check::conformance::run::{Renderer, parse_renderer, render_all};
+use snell_check::conformance::translate_mitsuba::Mistranslation;
+use snell_check::conformance::{Format, Manifest};
+use snell_check::validate::Profile;
+use snell_check::validate::html::write_html;
+use snell_core::mutant::Mutant;
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Args)]
+pub struct ConformanceArgs {
+    #[command(subcommand)]
+    pub command: Sub,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Sub {
+    /// Write the cases posed as images: scenes per replicate, expected images, manifest.json.
+    Export {
+        /// Output directory (created; must be empty or a previous export).
+        dir: PathBuf,
+        /// Scene format: snell (JSON) or mitsuba (Mitsuba 3 XML).
+        #[arg(long, default_value = "snell", value_parser = parse_format)]
+        format: Format,
+        /// quick (CI) or full (more samples and replicates).
+        #[arg(long, default_value = "quick", value_parser = parse_profile)]
+        profile: Profile,
+        /// Suite seed: the same seed poses the scenes `snell validate --seed` renders.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Power checks only (mitsuba): deliberately mistranslate (gaussian, dimmer).
+        #[arg(long, value_parser = parse_wrong)]
+        mistranslate: Option<Mistranslation>,
+        #[arg(short, long)]
+        quiet: bool,
+    },
+    /// Judge a renderer's EXRs (named in the manifest) against the exact expected images.
+    Check {
+        dir: PathBuf,
+        /// Directory holding the renders.
+        #[arg(long)]
+        renders: PathBuf,
+        #[command(flatten)]
+        out: ReportArgs,
+    },
+    /// Render every scene of an export, then check (exit 0 pass, 1 fail, 2 bad input).
+    Run {
+        dir: PathBuf,
+        /// snell, mitsuba[:VARIANT] (default scalar_rgb), or a shell command template with
+        /// {scene} {out} {spp} {seed}.
+        #[arg(long)]
+        renderer: String,
+        /// Where the renders go (default DIR/renders).
+        #[arg(long)]
+        renders: Option<PathBuf>,
+        /// Renderer snell only: inject a bug of the mutant catalogue (`snell validate --mutant list`).
+        #[arg(long)]
+        mutant: Option<String>,
+        /// Python with Mitsuba 3 installed (renderer mitsuba).
+        #[arg(long, default_value = "python3")]
+        python: String,
+        /// The Mitsuba renderer script.
+        #[arg(long, default_value = "tools/mitsuba_conformance.py")]
+        mitsuba_script: String,
+        #[arg(short, long)]
+        quiet: bool,
+        #[command(flatten)]
+        out: ReportArgs,
+    },
+}
+
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// Write the JSON report (`snell validate`'s schema).
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Write the HTML page.
+    #[arg(long)]
+    pub html: Option<PathBuf>,
+}
+
+fn parse_format(s: &str) -> Result<Format, String> {
+    Format::parse(s).ok_or_else(|| format!("unknown format {s:?} (expected snell or mitsuba)"))
+}
+
+fn parse_profile(s: &str) -> Result<Profile, String> {
+    Profile::parse(s).ok_or_else(|| format!("unknown profile {s:?} (expected quick or full)"))
+}
+
+fn parse_wrong(s: &str) -> Result<Mistranslation, String> {
+    Mistranslation::parse(s)
+        .ok_or_else(|| format!("unknown mistranslation {s:?} (expected gaussian or dimmer)"))
+}
+
+pub fn run(a: ConformanceArgs) -> Result<(), CliError> {
+    match a.command {
+        Sub::Export {
+            dir,
+            format,
+            profile,
+            seed,
+            mistranslate,
+            quiet,
+        } => {
+            let opts = ExportOptions {
+                format,
+                profile,
+                seed,
+                mistranslate,
+            };
+            let pb = progress_bar(0, quiet, "export");
+            let m = export(&dir, &opts, &|i, n, id| {
+                pb.set_length(n as u64);
+                pb.set_position(i as u64);
+                pb.set_message(id.to_string());
+            })?;
+            pb.finish_and_clear();
+            summary(&dir, &m);
+            Ok(())
+        }
+        Sub::Check { dir, renders, out } => judge(&dir, &renders, &out),
+        Sub::Run {
+            dir,
+            renderer,
+            renders,
+            mutant,
+            python,
+            mitsuba_script,
+            quiet,
+            out,
+        } => {
+            let mut r =
+                parse_renderer(&renderer, &python, &mitsuba_script).map_err(CliError::Input)?;
+            if let Some(name) = mutant {
+                let m = Mutant::parse(&name)
+                    .ok_or_else(|| CliError::Input(format!("unknown mutant {name:?}")))?;
+                match &mut r {
+                    Renderer::Snell { mutant } => *mutant = Some(m),
+                    _ => return Err(CliError::Input("--mutant needs --renderer snell".into())),
+                }
+            }
+            let renders = renders.unwrap_or_else(|| dir.join("renders"));
+            render_all(&dir, &renders, &r, quiet)?;
+            judge(&dir, &renders, &out)
+        }
+    }
+}
+
+fn summary(dir: &Path, m: &Manifest) {
+    let reps: usize = m.cases.iter().map(|c| c.replicates.len()).sum();
+    println!(
+        "exported {} cases ({reps} scenes, {:?}, profile {}, seed {}) to {}; {} cases not exported:",
+        m.cases.len(),
+        m.format,
+        m.profile,
+        m.seed,
+        dir.display(),
+        m.unsupported.len()
+    );
+    for u in &m.unsupported {
+        println!("  {:<44} {}", u.id, u.reason);
+    }
+}
+
+fn judge(dir: &Path, renders: &Path, out: &ReportArgs) -> Result<(), CliError> {
+    let report = check(dir, renders)?;
+    print!("{}", report.table());
+    let io = |what: &str, p: &PathBuf, e: std::io::Error| {
+        CliError::Input(format!("cannot write {what} {}: {e}", p.display()))
+    };
+    if let Some(p) = &out.json {
+        report.write_json(p).map_err(|e| io("JSON report", p, e))?;
+    }
+    if let Some(p) = &out.html {
+        write_html(&report, p).map_err(|e| io("HTML page", p, e))?;
+    }
+    if report.all_passed() {
+        Ok(())
+    } else {
+        Err(CliError::Failed(format!(
+            "conformance failed: {} of {} cases",
+            report.summary.failed, report.summary.total
+        )))
+    }
+}
