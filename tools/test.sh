@@ -45,6 +45,27 @@ target/release/snell validate --quiet
 step "snell validate --mutants (every injected bug caught; ~1 min)"
 target/release/snell validate --quiet --mutants
 
+step "snell conformance: Mitsuba 3 scalar_rgb passes; a 1 % dimmer light fails (target/venv-peers, ~1 min)"
+peers=target/venv-peers
+if [ ! -x "$peers/bin/python" ]; then
+    python3 -m venv "$peers"
+fi
+"$peers/bin/python" -m pip install --quiet --disable-pip-version-check \
+    -r tools/requirements.txt -r tools/requirements-peers.txt
+rm -rf target/conformance-mitsuba target/conformance-dimmer
+target/release/snell conformance export target/conformance-mitsuba --format mitsuba --quiet >/dev/null
+target/release/snell conformance run target/conformance-mitsuba --renderer mitsuba:scalar_rgb \
+    --python "$peers/bin/python" --quiet
+target/release/snell conformance export target/conformance-dimmer --format mitsuba \
+    --mistranslate dimmer --quiet >/dev/null
+status=0
+target/release/snell conformance run target/conformance-dimmer --renderer mitsuba:scalar_rgb \
+    --python "$peers/bin/python" --quiet >/dev/null || status=$?
+if [ "$status" -ne 1 ]; then
+    echo "conformance: the 1 % dimmer Mitsuba light was not caught (exit $status, want 1)"
+    exit 1
+fi
+
 step "snell fixtures check (references in fixtures/ref)"
 target/release/snell fixtures check --quiet
 

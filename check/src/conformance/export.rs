@@ -93,7 +93,10 @@ pub fn export(
             width: size,
             height: size,
             channels: vec![
-                (EXPECTED.into(), pose.want.iter().map(|&w| w as f32).collect()),
+                (
+                    EXPECTED.into(),
+                    pose.want.iter().map(|&w| w as f32).collect(),
+                ),
                 (
                     MASK.into(),
                     pose.want

@@ -40,7 +40,11 @@ pub fn parse_renderer(s: &str, python: &str, script: &str) -> Result<Renderer, S
         let variant = match rest.strip_prefix(':') {
             Some(v) if !v.is_empty() => v,
             None if rest.is_empty() => "scalar_rgb",
-            _ => return Err(format!("renderer {s:?}: expected mitsuba or mitsuba:VARIANT")),
+            _ => {
+                return Err(format!(
+                    "renderer {s:?}: expected mitsuba or mitsuba:VARIANT"
+                ));
+            }
         };
         return Ok(Renderer::Mitsuba {
             variant: variant.to_string(),
@@ -150,8 +154,7 @@ pub fn render_all(dir: &Path, renders: &Path, r: &Renderer, quiet: bool) -> Resu
                 }
             }
             pb.set_message(c.id.clone());
-            if let Err(e) = render_one(r, m.format, &dir.join(&rep.scene), &out, c.spp, rep.seed)
-            {
+            if let Err(e) = render_one(r, m.format, &dir.join(&rep.scene), &out, c.spp, rep.seed) {
                 result = Err(e);
                 break 'all;
             }

@@ -72,7 +72,9 @@ fn black_bsdf(desc: &Value, material: &Value) -> Result<&'static str, String> {
     let black = m["type"] == "mirror"
         && vec3(&m["reflectance"], "reflectance").is_ok_and(|r| r == [0.0; 3]);
     if !black {
-        return Err(format!("material {name}: only a mirror of reflectance 0 is translated"));
+        return Err(format!(
+            "material {name}: only a mirror of reflectance 0 is translated"
+        ));
     }
     Ok(r#"<bsdf type="diffuse"><rgb name="reflectance" value="0, 0, 0"/></bsdf>"#)
 }
@@ -148,7 +150,10 @@ pub fn to_mitsuba(desc: &Value, wrong: Option<Mistranslation>) -> Result<String,
             b[0], b[1], b[2]
         );
     }
-    if desc.get("lights").is_some_and(|l| l != &Value::Array(vec![])) {
+    if desc
+        .get("lights")
+        .is_some_and(|l| l != &Value::Array(vec![]))
+    {
         return Err("lights: not translated for these cases".into());
     }
     let shapes = desc.get("shapes").and_then(Value::as_object);
@@ -240,7 +245,10 @@ mod tests {
         assert!(x.contains(r#"name="max_depth" value="2""#));
         assert!(x.contains(r#"<rfilter type="box"/>"#));
         assert!(x.contains(r#"type="stratified""#));
-        assert!(x.contains(&format!(r#"name="seed" value="{}""#, 5_000_000_000u64 % (1 << 31))));
+        assert!(x.contains(&format!(
+            r#"name="seed" value="{}""#,
+            5_000_000_000u64 % (1 << 31)
+        )));
         assert!(x.contains(r#"value="1, 1, 1""#));
     }
 
