@@ -51,13 +51,14 @@ pub fn export(
             "--mistranslate applies to --format mitsuba only".into(),
         ));
     }
-    if let Ok(mut entries) = std::fs::read_dir(dir) {
-        if entries.next().is_some() && !dir.join("manifest.json").is_file() {
-            return Err(Error::Input(format!(
-                "{}: exists and is neither empty nor a conformance export; refusing to write into it",
-                dir.display()
-            )));
-        }
+    if let Ok(mut entries) = std::fs::read_dir(dir)
+        && entries.next().is_some()
+        && !dir.join("manifest.json").is_file()
+    {
+        return Err(Error::Input(format!(
+            "{}: exists and is neither empty nor a conformance export; refusing to write into it",
+            dir.display()
+        )));
     }
     let (cases, not) = plan(opts.profile, opts.format);
     let alpha = sidak(FAMILY_ALPHA, cases.len());

@@ -147,11 +147,11 @@ pub fn render_all(dir: &Path, renders: &Path, r: &Renderer, quiet: bool) -> Resu
     'all: for c in &m.cases {
         for rep in &c.replicates {
             let out = renders.join(&rep.render);
-            if let Some(parent) = out.parent() {
-                if let Err(e) = std::fs::create_dir_all(parent) {
-                    result = Err(Error::Input(format!("{}: {e}", parent.display())));
-                    break 'all;
-                }
+            if let Some(parent) = out.parent()
+                && let Err(e) = std::fs::create_dir_all(parent)
+            {
+                result = Err(Error::Input(format!("{}: {e}", parent.display())));
+                break 'all;
             }
             pb.set_message(c.id.clone());
             if let Err(e) = render_one(r, m.format, &dir.join(&rep.scene), &out, c.spp, rep.seed) {
