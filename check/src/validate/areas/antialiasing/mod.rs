@@ -130,13 +130,17 @@ const DISK_RADIUS_PX: f64 = 37.3;
 
 /// Disk: jittered or random coverage of a sphere's silhouette over every pixel it touches.
 pub fn disk(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
-    let pose = disk_pose(ctx, sampler);
-    let spp = pose.spp;
-    let rep = replicates(&pose);
-    let n = rep.estimate.len();
-    pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
+    pooled_replicates(&disk_pose(ctx, sampler), perturb, ctx.alpha, "silhouette")
+}
+
+/// [`pooled`] over the partly covered pixels of every replicate of `pose` (`what` names them
+/// in the note). `perturb` scales the oracle.
+pub fn pooled_replicates(pose: &Posed, perturb: f64, alpha: f64, what: &str) -> Case {
+    let rep = replicates(pose);
+    let (n, spp) = (rep.estimate.len(), pose.spp);
+    pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, alpha)
         .samples(n as u64 * spp as u64)
-        .note(format!("{n} silhouette pixels × {spp} spp"))
+        .note(format!("{n} {what} pixels × {spp} spp"))
         .panel(rep.panel)
 }
 

@@ -4,9 +4,9 @@
 //! non-unit directions against a scaled, rotated, translated instance must give the analytic
 //! ellipsoid's t and normal (`snell_oracle::instancing`).
 
-use super::antialiasing::pooled;
+use super::antialiasing::pooled_replicates;
 use crate::validate::case::Case;
-use crate::validate::scenes::{Posed, build, replicates};
+use crate::validate::scenes::{Posed, build};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use glam::Vec3A;
 use serde_json::json;
@@ -36,14 +36,7 @@ pub fn cases() -> Vec<CaseDef> {
 
 /// Pooled z over the silhouette's partly covered pixels. `perturb` scales the oracle.
 pub fn silhouette(ctx: &Ctx, perturb: f64) -> Case {
-    let pose = silhouette_pose(ctx);
-    let spp = pose.spp;
-    let rep = replicates(&pose);
-    let n = rep.estimate.len();
-    pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
-        .samples(n as u64 * spp as u64)
-        .note(format!("{n} silhouette pixels × {spp} spp"))
-        .panel(rep.panel)
+    pooled_replicates(&silhouette_pose(ctx), perturb, ctx.alpha, "silhouette")
 }
 
 /// The silhouette case's scenes (one per replicate) and exact image.

@@ -6,7 +6,7 @@
 mod shutter;
 
 use crate::validate::case::Case;
-use crate::validate::scenes::{Posed, replicates};
+use crate::validate::scenes::Posed;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use rayon::prelude::*;
 use serde_json::json;
@@ -28,14 +28,12 @@ pub fn cases() -> Vec<CaseDef> {
 
 /// Pooled z over every pixel the moving silhouette touches. `perturb` scales the oracle.
 pub fn coverage(ctx: &Ctx, perturb: f64) -> Case {
-    let pose = coverage_pose(ctx);
-    let spp = pose.spp;
-    let rep = replicates(&pose);
-    let n = rep.estimate.len();
-    super::antialiasing::pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
-        .samples(n as u64 * spp as u64)
-        .note(format!("{n} partly covered pixels × {spp} spp"))
-        .panel(rep.panel)
+    super::antialiasing::pooled_replicates(
+        &coverage_pose(ctx),
+        perturb,
+        ctx.alpha,
+        "partly covered",
+    )
 }
 
 /// The moving sphere's scenes (one per replicate) and exact image.
