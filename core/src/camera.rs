@@ -1,8 +1,8 @@
-//! Cameras per DESIGN.md's raster convention (FCG 4.3, 13.4.3): perspective or orthographic,
+//! Cameras per docs/conventions.md's raster convention (FCG 4.3, 13.4.3): perspective or orthographic,
 //! optionally a thin lens, and a shutter interval.
 
 use crate::math::Ray;
-use crate::scene::desc::{CameraDesc, LensShape, Projection};
+use crate::scene::format::{CameraDesc, LensShape, Projection};
 use glam::{DVec3, Vec2, Vec3A};
 
 /// A thin lens: aperture shape and size (side or diameter), and the focus distance along

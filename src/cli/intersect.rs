@@ -27,25 +27,44 @@ pub struct IntersectArgs {
     #[arg(long)]
     pub occluded: bool,
     /// Worker threads (default 1). The output is identical for any count.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = super::threads_parser())]
     pub threads: usize,
     /// Print the query time (excluding file I/O and BVH build) to stderr.
     #[arg(long)]
     pub timing: bool,
 }
 
+/// Largest rays file read: 2^22 rays of 32 bytes (128 MiB) and its header. Read through a
+/// bounded reader, so a device (`/dev/zero`) or a huge file is refused, not swallowed.
+const MAX_RAYS_BYTES: u64 = (1 << 27) + 65_536;
+
 fn read_rays(path: &Path) -> Result<Vec<Query>, CliError> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| CliError::Input(format!("cannot read {}: {e}", path.display())))?;
+    use std::io::Read;
+    let cannot =
+        |e: std::io::Error| CliError::Input(format!("cannot read {}: {e}", path.display()));
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(cannot)?
+        .take(MAX_RAYS_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() as u64 > MAX_RAYS_BYTES {
+        return Err(CliError::Input(format!(
+            "{}: more than {MAX_RAYS_BYTES} bytes (2^22 rays); split the queries",
+            path.display()
+        )));
+    }
     let arr = npy::read_f32_2d(&bytes, RAY_COLS)
         .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))?;
     parse_rays(&arr).map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
 }
 
 pub fn run(a: IntersectArgs) -> Result<(), CliError> {
-    if a.threads == 0 {
-        return Err(CliError::Input("--threads must be at least 1".into()));
-    }
+    snell_core::output::refuse_overwrite(
+        &[("--mesh", &a.mesh), ("--rays", &a.rays)],
+        &[("--out", &a.out)],
+    )
+    .map_err(CliError::Input)?;
     let data = mesh::load_obj(&a.mesh, "--mesh")?;
     if data.indices.len() > MAX_TRIANGLES {
         return Err(CliError::Input(format!(
@@ -79,8 +98,8 @@ pub fn run(a: IntersectArgs) -> Result<(), CliError> {
         report_timing(a.timing, queries.len(), build, secs);
         npy::encode_f32_2d(queries.len(), HIT_COLS, &out)
     };
-    write_atomically(&a.out, |tmp| std::fs::write(tmp, &bytes))
-        .map_err(|e| CliError::Input(format!("cannot write {}: {e}", a.out.display())))
+    write_atomically(&a.out, |w| std::io::Write::write_all(w, &bytes))
+        .map_err(|e| CliError::Input(e.to_string()))
 }
 
 fn report_timing(on: bool, n: usize, build: f64, query: f64) {

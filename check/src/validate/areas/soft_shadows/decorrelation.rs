@@ -5,7 +5,7 @@ use crate::validate::case::{Case, test};
 use crate::validate::stat;
 use crate::validate::suite::Ctx;
 use snell_core::sampling::{PixelSampler, dim};
-use snell_core::scene::desc::SamplerKind;
+use snell_core::scene::format::SamplerKind;
 
 /// Decorrelation: for `P` pixels (jittered, 16 spp), the correlation `r` between coordinate
 /// `a` of the pixel set and of dimension `d`'s set, for the lens, time and first two

@@ -1,0 +1,310 @@
+//! The scene file's data model: plain serde structs that mirror docs/scene-format.md one to one.
+//!
+//! Field names are the JSON keys. Unknown fields are rejected everywhere. Vectors are `[f64; 3]`
+//! here; `scene::build` checks values (ranges, references) as it converts them to the tracer's
+//! types, and names the JSON path of anything wrong. The small enums (sampler, projection, lens
+//! shape, Fresnel and split modes) are shared with the tracer as they are.
+
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+/// A 3-vector as written in the file.
+pub type V3 = [f64; 3];
+
+/// The whole scene file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneDesc {
+    #[serde(default)]
+    pub render: Settings,
+    pub camera: CameraDesc,
+    /// Radiance of rays that escape the scene.
+    #[serde(default)]
+    pub background: V3,
+    #[serde(default)]
+    pub materials: BTreeMap<String, MaterialDesc>,
+    #[serde(default)]
+    pub lights: Vec<LightDesc>,
+    /// Named definitions drawn only through instances.
+    #[serde(default)]
+    pub shapes: BTreeMap<String, ObjectDesc>,
+    #[serde(default)]
+    pub objects: Vec<ObjectDesc>,
+}
+
+/// Render settings (the file's `render` object, after command-line overrides the settings a
+/// [`Scene`](crate::scene::Scene) renders with); every field has a default.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Settings {
+    pub width: u32,
+    pub height: u32,
+    /// Samples per pixel; a square for `regular` and `jittered`.
+    pub spp: u32,
+    pub sampler: SamplerKind,
+    pub seed: u64,
+    pub max_depth: u32,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            width: 256,
+            height: 256,
+            spp: 16,
+            sampler: SamplerKind::Jittered,
+            seed: 0,
+            max_depth: 8,
+        }
+    }
+}
+
+/// Pixel sampling pattern (FCG 13.4.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SamplerKind {
+    Regular,
+    Random,
+    Jittered,
+}
+
+impl SamplerKind {
+    /// Whether the sampler needs a square sample count.
+    pub fn is_stratified(self) -> bool {
+        matches!(self, SamplerKind::Regular | SamplerKind::Jittered)
+    }
+
+    /// The name used in scene files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            SamplerKind::Regular => "regular",
+            SamplerKind::Random => "random",
+            SamplerKind::Jittered => "jittered",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Projection {
+    #[default]
+    Perspective,
+    Orthographic,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraDesc {
+    #[serde(default)]
+    pub projection: Projection,
+    pub eye: V3,
+    pub look_at: V3,
+    #[serde(default = "default_up")]
+    pub up: V3,
+    /// Vertical field of view in degrees (perspective).
+    #[serde(default = "default_vfov")]
+    pub vfov: f64,
+    /// Height of the view in world units (orthographic).
+    #[serde(default = "default_height")]
+    pub height: f64,
+    #[serde(default)]
+    pub lens: Option<LensDesc>,
+    /// Shutter interval `[t0, t1]`.
+    #[serde(default)]
+    pub shutter: Option<[f64; 2]>,
+}
+
+fn default_up() -> V3 {
+    [0.0, 1.0, 0.0]
+}
+fn default_vfov() -> f64 {
+    40.0
+}
+fn default_height() -> f64 {
+    2.0
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum LensShape {
+    #[default]
+    Square,
+    Disk,
+}
+
+/// Thin lens (FCG 13.4.3).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LensDesc {
+    #[serde(default)]
+    pub shape: LensShape,
+    /// Side of the square, or diameter of the disk.
+    pub size: f64,
+    pub focus_distance: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum FresnelKind {
+    #[default]
+    Schlick,
+    Exact,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum SplitKind {
+    /// Trace both branches, weight by R and 1 − R.
+    #[default]
+    Deterministic,
+    /// Follow one branch, chosen with probability R.
+    Stochastic,
+}
+
+/// A material; in the file, an object whose `type` names the variant.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(remote = "Self", rename_all = "lowercase", deny_unknown_fields)]
+pub enum MaterialDesc {
+    Diffuse {
+        albedo: V3,
+    },
+    Mirror {
+        reflectance: V3,
+    },
+    Dielectric {
+        ior: f64,
+        #[serde(default = "ones")]
+        attenuation: V3,
+        #[serde(default)]
+        fresnel: FresnelKind,
+        #[serde(default)]
+        split: SplitKind,
+    },
+    Glossy {
+        reflectance: V3,
+        blur: f64,
+    },
+}
+
+fn ones() -> V3 {
+    [1.0, 1.0, 1.0]
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum ShadowKind {
+    /// One shadow ray per pixel sample toward a random point on the light.
+    #[default]
+    Distribution,
+    /// `grid_n × grid_n` point lights at the cell centres (biased; for comparison).
+    Grid,
+}
+
+/// A light; in the file, an object whose `type` names the variant.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(remote = "Self", rename_all = "lowercase", deny_unknown_fields)]
+pub enum LightDesc {
+    Point {
+        position: V3,
+        intensity: V3,
+    },
+    Parallelogram {
+        corner: V3,
+        edge_a: V3,
+        edge_b: V3,
+        radiance: V3,
+        #[serde(default)]
+        two_sided: bool,
+        #[serde(default)]
+        shadow: ShadowKind,
+        #[serde(default)]
+        grid_n: Option<u32>,
+    },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CsgOp {
+    Union,
+    Intersection,
+    Difference,
+}
+
+/// A drawable object or named shape; in the file, an object whose `type` names the variant.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(remote = "Self", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ObjectDesc {
+    Sphere {
+        center: V3,
+        radius: f64,
+        material: String,
+    },
+    Box {
+        min: V3,
+        max: V3,
+        material: String,
+    },
+    /// Infinite plane; as a CSG operand, the half-space behind its normal.
+    Plane {
+        point: V3,
+        normal: V3,
+        material: String,
+    },
+    Parallelogram {
+        corner: V3,
+        edge_a: V3,
+        edge_b: V3,
+        material: String,
+    },
+    /// Triangle mesh from an OBJ file (relative to the scene file) or inline data.
+    Mesh {
+        #[serde(default)]
+        obj: Option<String>,
+        #[serde(default)]
+        positions: Option<Vec<V3>>,
+        #[serde(default)]
+        indices: Option<Vec<[u32; 3]>>,
+        material: String,
+    },
+    MovingSphere {
+        center0: V3,
+        center1: V3,
+        radius: f64,
+        material: String,
+    },
+    Instance {
+        of: String,
+        #[serde(default)]
+        transform: Vec<TransformStep>,
+    },
+    Csg {
+        op: CsgOp,
+        left: Box<ObjectDesc>,
+        right: Box<ObjectDesc>,
+    },
+}
+
+/// One step of an instance transform; steps apply first to last.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(rename_all = "lowercase", deny_unknown_fields)]
+pub enum TransformStep {
+    Scale(Scale),
+    Rotate(Rotation),
+    Translate(V3),
+    /// 4×4, row-major.
+    Matrix([[f64; 4]; 4]),
+}
+
+/// A uniform or per-axis scale (a number or an array of 3 numbers; see `tagged.rs`).
+#[derive(Debug, Clone, Copy)]
+pub enum Scale {
+    Uniform(f64),
+    PerAxis(V3),
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rotation {
+    pub axis: V3,
+    pub degrees: f64,
+}
