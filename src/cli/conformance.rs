@@ -171,14 +171,14 @@ fn summary(dir: &Path, m: &Manifest) {
 fn judge(dir: &Path, renders: &Path, out: &ReportArgs) -> Result<(), CliError> {
     let report = check(dir, renders)?;
     print!("{}", report.table());
-    let io = |what: &str, p: &PathBuf, e: std::io::Error| {
+    let io = |what: &str, p: &PathBuf, e: &dyn std::fmt::Display| {
         CliError::Input(format!("cannot write {what} {}: {e}", p.display()))
     };
     if let Some(p) = &out.json {
-        report.write_json(p).map_err(|e| io("JSON report", p, e))?;
+        report.write_json(p).map_err(|e| io("JSON report", p, &e))?;
     }
     if let Some(p) = &out.html {
-        write_html(&report, p).map_err(|e| io("HTML page", p, e))?;
+        write_html(&report, p).map_err(|e| io("HTML page", p, &e))?;
     }
     if report.all_passed() {
         Ok(())

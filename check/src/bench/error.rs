@@ -7,10 +7,10 @@ use crate::Error as CliError;
 use crate::progress::progress_bar;
 use snell_core::output::{Staged, WriteError};
 use snell_core::render::{Film, render};
+use snell_core::scene::build::MAX_PIXELS;
 use snell_core::scene::format::{
     LightDesc, MaterialDesc, SamplerKind, SceneDesc, ShadowKind, SplitKind,
 };
-use snell_core::scene::build::MAX_PIXELS;
 use snell_core::scene::{Scene, load_and_validate};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

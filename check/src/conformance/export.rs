@@ -32,7 +32,8 @@ fn io_err(path: &Path, e: impl std::fmt::Display) -> Error {
 }
 
 fn write_text(path: &Path, text: &str) -> Result<(), Error> {
-    write_atomically(path, |tmp| std::fs::write(tmp, text.as_bytes())).map_err(|e| io_err(path, e))
+    write_atomically(path, |w| std::io::Write::write_all(w, text.as_bytes()))
+        .map_err(|e| io_err(path, e))
 }
 
 fn mkdir(path: &Path) -> Result<(), Error> {
