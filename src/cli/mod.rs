@@ -2,6 +2,7 @@
 //! 1 a check failed, 2 bad input or usage.
 
 mod bench;
+mod conformance;
 mod diff;
 mod fixtures;
 mod intersect;
@@ -47,6 +48,8 @@ pub enum Command {
     Merge(merge::MergeArgs),
     /// Batch ray queries against a mesh (.npy in and out), for cross-checks against Embree.
     Intersect(intersect::IntersectArgs),
+    /// The oracle suite for any renderer: export scenes and exact images, check renders, run.
+    Conformance(conformance::ConformanceArgs),
 }
 
 pub use snell_check::Error as CliError;
@@ -121,5 +124,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Fixtures(args) => fixtures::run(args),
         Command::Intersect(args) => intersect::run(args),
         Command::Merge(args) => merge::run(args),
+        Command::Conformance(args) => conformance::run(args),
     }
 }
