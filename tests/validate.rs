@@ -88,6 +88,7 @@ fn every_design_area_has_a_case_and_alpha_is_the_sidak_share() {
         "antialiasing",
         "soft_shadows",
         "depth_of_field",
+        "mirror",
         "glossy",
         "motion_blur",
         "bvh",

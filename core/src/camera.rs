@@ -116,7 +116,11 @@ pub fn lens_offset(lens: &Lens, xi: Vec2) -> (f32, f32) {
     match lens.shape {
         LensShape::Square => ((xi.x - 0.5) * lens.size, (xi.y - 0.5) * lens.size),
         LensShape::Disk => {
-            let r = 0.5 * lens.size * xi.x.sqrt();
+            let r = if crate::mutant::active(crate::mutant::Mutant::LensDiskLinear) {
+                0.5 * lens.size * xi.x
+            } else {
+                0.5 * lens.size * xi.x.sqrt()
+            };
             let phi = std::f32::consts::TAU * xi.y;
             (r * phi.cos(), r * phi.sin())
         }

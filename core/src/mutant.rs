@@ -56,10 +56,29 @@ pub enum Mutant {
     FresnelSameCosine,
     /// The camera's time sample used as the time itself, ignoring the shutter `[t0, t1]`.
     ShutterUnscaled,
+    /// Area-light samples taken on the rectangle `c + ξ1 a + ξ2 (b − (b·â)â)`, as if the edges
+    /// were perpendicular (a sheared parallelogram is sampled in the wrong place).
+    /// `integrator::whitted` direct lighting.
+    LightEdgesPerpendicular,
+    /// The area light's area taken as `|a||b|` instead of `|a × b|` (right only for rectangles).
+    LightAreaRectangle,
+    /// The disk lens mapped with `r = (size/2)·ξ1` instead of `(size/2)·√ξ1` (not uniform in
+    /// area: samples crowd the centre). `camera::lens_offset`.
+    LensDiskLinear,
+    /// A mirror's reflectance applied twice (`ρ²`). `integrator::whitted` mirror.
+    MirrorReflectanceTwice,
+    /// A mirror's reflectance not applied at all (a perfect mirror).
+    MirrorReflectanceIgnored,
+    /// Recursion stops one level early: a spawned ray is black from depth `max_depth − 1` on.
+    /// `integrator::whitted` spawn.
+    DepthOneShort,
+    /// Shadow rays cast at time 0 instead of the camera ray's time (a moving occluder's shadow
+    /// stays where the occluder was when the shutter opened). `integrator::whitted` blocked.
+    ShadowTimeZero,
 }
 
 /// Every mutant, in catalogue order.
-pub const ALL: [Mutant; 19] = [
+pub const ALL: [Mutant; 26] = [
     Mutant::SchlickInsideCosine,
     Mutant::NoTir,
     Mutant::BeerEntering,
@@ -79,6 +98,13 @@ pub const ALL: [Mutant; 19] = [
     Mutant::SphereNaive,
     Mutant::FresnelSameCosine,
     Mutant::ShutterUnscaled,
+    Mutant::LightEdgesPerpendicular,
+    Mutant::LightAreaRectangle,
+    Mutant::LensDiskLinear,
+    Mutant::MirrorReflectanceTwice,
+    Mutant::MirrorReflectanceIgnored,
+    Mutant::DepthOneShort,
+    Mutant::ShadowTimeZero,
 ];
 
 impl Mutant {
@@ -104,6 +130,13 @@ impl Mutant {
             Mutant::SphereNaive => "sphere-naive",
             Mutant::FresnelSameCosine => "fresnel-same-cosine",
             Mutant::ShutterUnscaled => "shutter-unscaled",
+            Mutant::LightEdgesPerpendicular => "light-edges-perpendicular",
+            Mutant::LightAreaRectangle => "light-area-rectangle",
+            Mutant::LensDiskLinear => "lens-disk-linear",
+            Mutant::MirrorReflectanceTwice => "mirror-reflectance-twice",
+            Mutant::MirrorReflectanceIgnored => "mirror-reflectance-ignored",
+            Mutant::DepthOneShort => "depth-one-short",
+            Mutant::ShadowTimeZero => "shadow-time-zero",
         }
     }
 

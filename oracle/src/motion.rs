@@ -94,13 +94,23 @@ pub fn stratified_count_variance(a: f64, b: f64, n: u32, m: u32) -> f64 {
 /// in front of the origin for the whole shutter (`e(s)·b̂ > r` at `s = 0` and `s = 1`, hence
 /// everywhere), the only case in which "line within `r`" and "ray hits" coincide.
 pub fn ray_coverage_fraction(a: V3, b: V3, c0: V3, c1: V3, r: f64) -> Option<f64> {
+    ray_covered_interval(a, b, c0, c1, r).map(|i| i.map_or(0.0, |(lo, hi)| hi - lo))
+}
+
+/// The normalised-time interval `[s_in, s_out]` during which the ray `a + t b` hits the moving
+/// sphere (`Some(None)`: never), by the same reduction as `ray_coverage_fraction`: the
+/// perpendicular offset of the centre from the ray's line moves linearly, so this is
+/// `covered_interval` of the origin by it. `None` under the same condition (the sphere not
+/// entirely in front of `a` for the whole shutter). For a shadow ray towards a light at
+/// `a + b`, the caller also needs the sphere entirely before the light (`e·b̂ + r < |b|`).
+pub fn ray_covered_interval(a: V3, b: V3, c0: V3, c1: V3, r: f64) -> Option<Option<(f64, f64)>> {
     let bh = b.normalized()?;
     let (e0, e1) = (c0 - a, c1 - a);
     if e0.dot(bh) <= r || e1.dot(bh) <= r {
         return None;
     }
     let perp = |e: V3| e - bh * e.dot(bh);
-    Some(coverage_fraction(
+    Some(covered_interval(
         [0.0; 3],
         perp(e0).to_array(),
         perp(e1).to_array(),
@@ -133,6 +143,23 @@ pub fn pixel_average_coverage(pixel: Rect, c0: [f64; 2], c1: [f64; 2], r: f64) -
 mod tests {
     use super::*;
     use crate::quadrature::{integrate_2d_breaks, splitmix};
+
+    #[test]
+    fn ray_covered_interval_of_a_sphere_crossing_a_vertical_ray_by_hand() {
+        // Ray up the y axis from the origin; centre moves from x = −1.5 to 1.5 at height 2,
+        // radius 0.5: covered while |x(s)| ≤ 0.5, x(s) = −1.5 + 3s, i.e. s ∈ [1/3, 2/3].
+        let (a, b) = (V3::new(0.0, 0.0, 0.0), V3::new(0.0, 4.0, 0.0));
+        let (c0, c1) = (V3::new(-1.5, 2.0, 0.0), V3::new(1.5, 2.0, 0.0));
+        let (lo, hi) = ray_covered_interval(a, b, c0, c1, 0.5).unwrap().unwrap();
+        assert!((lo - 1.0 / 3.0).abs() < 1e-15 && (hi - 2.0 / 3.0).abs() < 1e-15);
+        // offset sideways by 0.3 in z: |x(s)| ≤ √(0.25 − 0.09) = 0.4
+        let (c0z, c1z) = (V3::new(-1.5, 2.0, 0.3), V3::new(1.5, 2.0, 0.3));
+        let (lo, hi) = ray_covered_interval(a, b, c0z, c1z, 0.5).unwrap().unwrap();
+        assert!((lo - 1.1 / 3.0).abs() < 1e-15 && (hi - 1.9 / 3.0).abs() < 1e-15);
+        // beyond the radius: never covered; behind the origin: refused
+        assert_eq!(ray_covered_interval(a, b, c0z, c1z, 0.25), Some(None));
+        assert_eq!(ray_covered_interval(a, -b, c0, c1, 0.5), None);
+    }
 
     #[test]
     fn stratified_count_variance_hand_values_and_simulation() {

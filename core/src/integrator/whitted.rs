@@ -89,6 +89,13 @@ impl<'a> Integrator<'a> {
             }
             Material::Mirror { reflectance } => {
                 let r = reflect(ray.dir, facing);
+                let reflectance = if mutant::active(Mutant::MirrorReflectanceTwice) {
+                    reflectance * reflectance
+                } else if mutant::active(Mutant::MirrorReflectanceIgnored) {
+                    Vec3::ONE
+                } else {
+                    reflectance
+                };
                 reflectance * self.spawn(ray, sp, r, depth, ctx)
             }
             Material::Glossy { reflectance, blur } => {
@@ -175,7 +182,8 @@ impl<'a> Integrator<'a> {
         depth: u32,
         ctx: &mut SampleCtx,
     ) -> Vec3 {
-        if depth + 1 > self.scene.settings.max_depth {
+        let short = u32::from(mutant::active(Mutant::DepthOneShort));
+        if depth + 1 + short > self.scene.settings.max_depth {
             return Vec3::ZERO;
         }
         let o = offset_ray_origin(sp.p, sp.err, sp.n, dir);
@@ -206,9 +214,18 @@ impl<'a> Integrator<'a> {
                     match a.grid {
                         None => {
                             let xi = ctx.get(ctx.light_dim(depth, area_index));
-                            let q = a.shape.point_at(xi.x as f64, xi.y as f64).as_vec3a();
+                            let q = if mutant::active(Mutant::LightEdgesPerpendicular) {
+                                let (ea, eb) = (a.shape.edge_a, a.shape.edge_b);
+                                let ah = ea.normalize();
+                                let bp = eb - eb.dot(ah) * ah;
+                                (a.shape.corner + xi.x as f64 * ea + xi.y as f64 * bp).as_vec3a()
+                            } else {
+                                a.shape.point_at(xi.x as f64, xi.y as f64).as_vec3a()
+                            };
                             let area = if mutant::active(Mutant::NoLightArea) {
                                 1.0
+                            } else if mutant::active(Mutant::LightAreaRectangle) {
+                                (a.shape.edge_a.length() * a.shape.edge_b.length()) as f32
                             } else {
                                 a.shape.area() as f32
                             };
@@ -276,7 +293,12 @@ impl<'a> Integrator<'a> {
     /// time; non-unit direction `target − origin`, so the light sits at t = 1).
     fn blocked(&self, ray: &Ray, sp: &SurfacePoint, target: Vec3A) -> bool {
         let o = offset_ray_origin(sp.p, sp.err, sp.n, target - sp.p);
-        let shadow = Ray::new(o, target - o).with_time(ray.time);
+        let time = if mutant::active(Mutant::ShadowTimeZero) {
+            0.0
+        } else {
+            ray.time
+        };
+        let shadow = Ray::new(o, target - o).with_time(time);
         self.scene
             .accel
             .occluded(&shadow, Interval::new(0.0, 1.0 - SHADOW_EPSILON))

@@ -12,6 +12,7 @@ pub mod depth_of_field;
 pub mod fresnel;
 pub mod glossy;
 pub mod instancing;
+pub mod mirror;
 pub mod motion_blur;
 pub mod refraction;
 pub mod soft_shadows;
@@ -23,7 +24,7 @@ use super::suite::CaseDef;
 pub type Area = (&'static str, fn() -> Vec<CaseDef>);
 
 /// Every area with its cases, in report order.
-pub const AREAS: [Area; 13] = [
+pub const AREAS: [Area; 14] = [
     ("fresnel", fresnel::cases),
     ("beer", beer::cases),
     ("refraction", refraction::cases),
@@ -32,6 +33,7 @@ pub const AREAS: [Area; 13] = [
     ("antialiasing", antialiasing::cases),
     ("soft_shadows", soft_shadows::cases),
     ("depth_of_field", depth_of_field::cases),
+    ("mirror", mirror::cases),
     ("glossy", glossy::cases),
     ("motion_blur", motion_blur::cases),
     ("bvh", bvh::cases),

@@ -29,11 +29,12 @@ pub fn cases() -> Vec<CaseDef> {
         CaseDef::new("depth_of_field.edge.square", Kind::Null, |c| {
             edge(c, "square", 0.0)
         }),
-        CaseDef::new(
-            "depth_of_field.edge.per_column",
-            Kind::Null,
-            columns::dof_columns,
-        ),
+        CaseDef::new("depth_of_field.edge.per_column", Kind::Null, |c| {
+            columns::dof_columns(c, "square")
+        }),
+        CaseDef::new("depth_of_field.edge.disk_per_column", Kind::Null, |c| {
+            columns::dof_columns(c, "disk")
+        }),
     ]
 }
 

@@ -3,6 +3,7 @@
 //! `1 −` the exact pixel-and-shutter average coverage by the moving disk
 //! (`snell_oracle::motion::pixel_average_coverage`).
 
+mod shadow;
 mod shutter;
 
 use crate::validate::case::Case;
@@ -23,6 +24,9 @@ pub fn cases() -> Vec<CaseDef> {
             coverage(c, 0.0)
         }),
         CaseDef::new("motion_blur.shutter.offset", Kind::Null, shutter::shutter),
+        CaseDef::new("motion_blur.shadow.per_time", Kind::Deterministic, |_| {
+            shadow::shadow_per_time()
+        }),
     ]
 }
 

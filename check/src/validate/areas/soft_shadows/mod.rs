@@ -6,6 +6,12 @@
 //! Cases: pooled over many receiver points (one estimate each), per point over replicate seeds
 //! (every point unbiased, Šidák over the points), and the grid ("N point lights")
 //! approximation, which must show its bias where the distribution estimator shows none.
+//!
+//! The `sheared` cases use a light whose edges are *not* perpendicular (`b` leans 31° towards
+//! `a`): its area `|a × b|` differs from `|a||b|` by 17 %, and sampling it as the rectangle on
+//! `a` and `b`'s perpendicular part moves the light by 0.3 in x, which changes the irradiance
+//! of points on either side of it by tens of per cent in opposite directions (the per-point
+//! case sees that even where a pooled mean might partly cancel).
 
 mod decorrelation;
 
@@ -26,6 +32,9 @@ const RADIANCE: f64 = 3.0;
 const LIGHT_CORNER: [f64; 3] = [-0.5, 2.0, -0.5];
 const LIGHT_A: [f64; 3] = [1.0, 0.0, 0.0];
 const LIGHT_B: [f64; 3] = [0.0, 0.0, 1.0];
+/// The sheared light's second edge: same `a`, same height, `a × b` still straight down, so the
+/// occluder stays parallel to it.
+const LIGHT_B_SHEARED: [f64; 3] = [0.6, 0.0, 1.0];
 const OCC_CORNER: [f64; 3] = [-0.2, 1.0, -3.0];
 const OCC_A: [f64; 3] = [0.4, 0.0, 0.0];
 const OCC_B: [f64; 3] = [0.0, 0.0, 6.0];
@@ -47,6 +56,12 @@ pub fn cases() -> Vec<CaseDef> {
         CaseDef::new("soft_shadows.penumbra.per_point", Kind::Null, |c| {
             per_point(c, true, 0.0)
         }),
+        CaseDef::new("soft_shadows.sheared.pooled", Kind::Null, |c| {
+            pooled_edges(c, Edges::Sheared, true, 0.0)
+        }),
+        CaseDef::new("soft_shadows.sheared.per_point", Kind::Null, |c| {
+            per_point_edges(c, Edges::Sheared, true, 0.0)
+        }),
         CaseDef::new("soft_shadows.grid.biased", Kind::Deterministic, |_| {
             grid_biased(2)
         }),
@@ -62,8 +77,36 @@ fn v3(a: [f64; 3]) -> V3 {
     V3::from_array(a)
 }
 
-/// The scene; `shadow` is `distribution` or `grid` (with `grid_n`).
+/// The light's edges: the unit square, or the parallelogram sheared along `a`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Edges {
+    Rectangle,
+    Sheared,
+}
+
+impl Edges {
+    fn b(self) -> [f64; 3] {
+        match self {
+            Edges::Rectangle => LIGHT_B,
+            Edges::Sheared => LIGHT_B_SHEARED,
+        }
+    }
+}
+
+/// The scene with the square light; `shadow` is `distribution` or `grid` (with `grid_n`).
 pub fn scene(occluded: bool, shadow: &str, grid_n: u32, spp: u32, seed: u64) -> Scene {
+    scene_edges(Edges::Rectangle, occluded, shadow, grid_n, spp, seed)
+}
+
+/// The scene with the light of `edges`.
+fn scene_edges(
+    edges: Edges,
+    occluded: bool,
+    shadow: &str,
+    grid_n: u32,
+    spp: u32,
+    seed: u64,
+) -> Scene {
     let mut objects = vec![
         json!({"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0],
                                   "material": "floor"}),
@@ -75,7 +118,7 @@ pub fn scene(occluded: bool, shadow: &str, grid_n: u32, spp: u32, seed: u64) -> 
         );
     }
     let mut l = json!({"type": "parallelogram", "corner": LIGHT_CORNER, "edge_a": LIGHT_A,
-                       "edge_b": LIGHT_B, "radiance": [RADIANCE, RADIANCE, RADIANCE],
+                       "edge_b": edges.b(), "radiance": [RADIANCE, RADIANCE, RADIANCE],
                        "shadow": shadow});
     if shadow == "grid" {
         l["grid_n"] = json!(grid_n);
@@ -91,12 +134,17 @@ pub fn scene(occluded: bool, shadow: &str, grid_n: u32, spp: u32, seed: u64) -> 
     }))
 }
 
-/// Exact radiance leaving the floor at `p` toward any direction.
+/// Exact radiance leaving the floor at `p` toward any direction, under the square light.
 pub fn oracle(p: V3, occluded: bool) -> f64 {
+    oracle_edges(Edges::Rectangle, p, occluded)
+}
+
+/// Exact radiance leaving the floor at `p` under the light of `edges`.
+fn oracle_edges(edges: Edges, p: V3, occluded: bool) -> f64 {
     let light = ParallelogramLight {
         corner: v3(LIGHT_CORNER),
         edge_a: v3(LIGHT_A),
-        edge_b: v3(LIGHT_B),
+        edge_b: v3(edges.b()),
         radiance: RADIANCE,
         two_sided: false,
     };
@@ -141,20 +189,35 @@ fn estimate(scene: &Scene, pts: &[V3]) -> Vec<f64> {
         .collect()
 }
 
-/// Pooled z over `n²` points, one estimate each. `perturb` scales the oracle.
+/// Pooled z over `n²` points, one estimate each, under the square light. `perturb` scales the
+/// oracle.
 pub fn pooled(ctx: &Ctx, occluded: bool, perturb: f64) -> Case {
+    pooled_edges(ctx, Edges::Rectangle, occluded, perturb)
+}
+
+/// [`pooled`] under the light of `edges`.
+fn pooled_edges(ctx: &Ctx, edges: Edges, occluded: bool, perturb: f64) -> Case {
     let n = ctx.pick(32, 64);
     let spp = ctx.pick(64, 256);
     let pts = points(n);
-    let est = estimate(&scene(occluded, "distribution", 0, spp, ctx.seed), &pts);
-    let orc: Vec<f64> = pts.iter().map(|p| oracle(*p, occluded)).collect();
+    let sc = scene_edges(edges, occluded, "distribution", 0, spp, ctx.seed);
+    let est = estimate(&sc, &pts);
+    let orc: Vec<f64> = pts
+        .iter()
+        .map(|p| oracle_edges(edges, *p, occluded))
+        .collect();
     super::antialiasing::pooled(&est, &orc, 1.0 + perturb, ctx.alpha)
         .samples((pts.len() * spp as usize) as u64)
         .note(format!("{} points × {spp} spp", pts.len()))
         .panel(Panel {
             title: format!(
-                "floor radiance at {n}×{n} points, {}",
-                if occluded { "penumbra" } else { "unoccluded" }
+                "floor radiance at {n}×{n} points, {}{}",
+                if occluded { "penumbra" } else { "unoccluded" },
+                if edges == Edges::Sheared {
+                    ", sheared light"
+                } else {
+                    ""
+                }
             ),
             width: n as u32,
             height: n as u32,
@@ -164,25 +227,28 @@ pub fn pooled(ctx: &Ctx, occluded: bool, perturb: f64) -> Case {
 }
 
 /// Per point: `R` replicate estimates with independent seeds; a one-sample t-test per point
-/// (R − 1 df) against its oracle, combined by Šidák: `p = 1 − (1 − p_min)^P`.
+/// (R − 1 df) against its oracle, combined by Šidák: `p = 1 − (1 − p_min)^P`. Square light.
 pub fn per_point(ctx: &Ctx, occluded: bool, perturb: f64) -> Case {
+    per_point_edges(ctx, Edges::Rectangle, occluded, perturb)
+}
+
+/// [`per_point`] under the light of `edges`.
+fn per_point_edges(ctx: &Ctx, edges: Edges, occluded: bool, perturb: f64) -> Case {
     let n = 8;
     let reps = ctx.pick(24u64, 64);
     let spp = 64;
     let pts = points(n);
     let runs: Vec<Vec<f64>> = (0..reps)
         .map(|r| {
-            estimate(
-                &scene(occluded, "distribution", 0, spp, ctx.sub_seed(r)),
-                &pts,
-            )
+            let sc = scene_edges(edges, occluded, "distribution", 0, spp, ctx.sub_seed(r));
+            estimate(&sc, &pts)
         })
         .collect();
     let mut worst = (0.0f64, 1.0f64, 0.0, 0.0, 0.0);
     for (k, p) in pts.iter().enumerate() {
         let xs: Vec<f64> = runs.iter().map(|r| r[k]).collect();
         let (m, se) = stat::mean_se(&xs);
-        let o = oracle(*p, occluded) * (1.0 + perturb);
+        let o = oracle_edges(edges, *p, occluded) * (1.0 + perturb);
         let t = if se > 0.0 { (m - o) / se } else { 0.0 };
         let pv = stat::t_two_sided_p(t, reps as f64 - 1.0);
         if pv < worst.1 {
