@@ -17,13 +17,15 @@ fn validate(args: &[&str]) -> (i32, String) {
 }
 
 /// (mutant, a case that must catch it).
-const SAMPLE: [(&str, &str); 6] = [
+const SAMPLE: [(&str, &str); 8] = [
     ("schlick-inside-cosine", "fresnel.schlick.leaving"),
     ("no-tir", "stability.tir.critical"),
     ("unshuffled", "soft_shadows.sample_sets.decorrelated"),
     ("no-csg-tolerance", "stability.csg.coincident"),
     ("regular-corner", "antialiasing.regular.exact"),
     ("shutter-unscaled", "motion_blur.shutter.offset"),
+    ("light-edges-perpendicular", "soft_shadows.sheared.per_point"),
+    ("mirror-reflectance-twice", "mirror.reflectance.exact"),
 ];
 
 #[test]

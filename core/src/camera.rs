@@ -118,6 +118,8 @@ pub fn lens_offset(lens: &Lens, xi: Vec2) -> (f32, f32) {
         LensShape::Disk => {
             let r = if crate::mutant::active(crate::mutant::Mutant::LensDiskLinear) {
                 0.5 * lens.size * xi.x
+            } else if crate::mutant::active(crate::mutant::Mutant::LensDiskSizeAsRadius) {
+                lens.size * xi.x.sqrt()
             } else {
                 0.5 * lens.size * xi.x.sqrt()
             };

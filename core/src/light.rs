@@ -26,8 +26,12 @@ impl AreaLight {
     /// Whether the light emits toward direction `w` leaving its surface.
     #[inline]
     pub fn emits_toward(&self, w: Vec3A) -> bool {
+        use crate::mutant::{Mutant, active};
+        if active(Mutant::LightAlwaysTwoSided) {
+            return true;
+        }
         let n = self.shape.normal().as_vec3a();
-        self.two_sided || w.dot(n) > 0.0
+        (self.two_sided && !active(Mutant::LightNeverTwoSided)) || w.dot(n) > 0.0
     }
 }
 

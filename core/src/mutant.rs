@@ -75,10 +75,27 @@ pub enum Mutant {
     /// Shadow rays cast at time 0 instead of the camera ray's time (a moving occluder's shadow
     /// stays where the occluder was when the shutter opened). `integrator::whitted` blocked.
     ShadowTimeZero,
+    /// Every area light emits from both sides (the `two_sided` flag read as always true).
+    /// `light::AreaLight::emits_toward`.
+    LightAlwaysTwoSided,
+    /// The `two_sided` flag ignored: every area light emits from the side of `a × b` only.
+    LightNeverTwoSided,
+    /// The diffuse BRDF without its `1/π` (`albedo` instead of `albedo/π`).
+    /// `integrator::whitted` diffuse.
+    DiffuseNoInvPi,
+    /// A point light's receiver cosine `cos θ` forgotten (`I / d²`).
+    PointLightNoCosine,
+    /// A point light falling off as `1/d` instead of `1/d²`.
+    PointLightInverseDistance,
+    /// The glossy perturbation square's side halved along the frame's second tangent `v` only
+    /// (a rectangle `blur × blur/2`). `integrator::whitted::glossy_direction`.
+    GlossyHalfV,
+    /// The disk lens's `size` (a diameter) used as its radius. `camera::lens_offset`.
+    LensDiskSizeAsRadius,
 }
 
 /// Every mutant, in catalogue order.
-pub const ALL: [Mutant; 26] = [
+pub const ALL: [Mutant; 33] = [
     Mutant::SchlickInsideCosine,
     Mutant::NoTir,
     Mutant::BeerEntering,
@@ -105,6 +122,13 @@ pub const ALL: [Mutant; 26] = [
     Mutant::MirrorReflectanceIgnored,
     Mutant::DepthOneShort,
     Mutant::ShadowTimeZero,
+    Mutant::LightAlwaysTwoSided,
+    Mutant::LightNeverTwoSided,
+    Mutant::DiffuseNoInvPi,
+    Mutant::PointLightNoCosine,
+    Mutant::PointLightInverseDistance,
+    Mutant::GlossyHalfV,
+    Mutant::LensDiskSizeAsRadius,
 ];
 
 impl Mutant {
@@ -137,6 +161,13 @@ impl Mutant {
             Mutant::MirrorReflectanceIgnored => "mirror-reflectance-ignored",
             Mutant::DepthOneShort => "depth-one-short",
             Mutant::ShadowTimeZero => "shadow-time-zero",
+            Mutant::LightAlwaysTwoSided => "light-always-two-sided",
+            Mutant::LightNeverTwoSided => "light-never-two-sided",
+            Mutant::DiffuseNoInvPi => "diffuse-no-inv-pi",
+            Mutant::PointLightNoCosine => "point-light-no-cosine",
+            Mutant::PointLightInverseDistance => "point-light-inverse-distance",
+            Mutant::GlossyHalfV => "glossy-half-v",
+            Mutant::LensDiskSizeAsRadius => "lens-disk-size-as-radius",
         }
     }
 

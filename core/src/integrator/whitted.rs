@@ -22,7 +22,12 @@ const SHADOW_EPSILON: f32 = 1e-4;
 /// then black).
 pub fn glossy_direction(r: Vec3A, n: Vec3A, blur: f32, xi: glam::Vec2) -> Option<Vec3A> {
     let f = Frame::from_w(r);
-    let rp = r + (xi.x - 0.5) * blur * f.u + (xi.y - 0.5) * blur * f.v;
+    let blur_v = if mutant::active(Mutant::GlossyHalfV) {
+        0.5 * blur
+    } else {
+        blur
+    };
+    let rp = r + (xi.x - 0.5) * blur * f.u + (xi.y - 0.5) * blur_v * f.v;
     (rp.dot(n) > 0.0 || mutant::active(Mutant::GlossyBelowKept)).then_some(rp)
 }
 
@@ -85,7 +90,12 @@ impl<'a> Integrator<'a> {
         let facing = if entering { sp.n } else { -sp.n };
         match material {
             Material::Diffuse { albedo } => {
-                albedo * FRAC_1_PI * self.direct(ray, sp, facing, depth, ctx)
+                let inv_pi = if mutant::active(Mutant::DiffuseNoInvPi) {
+                    1.0
+                } else {
+                    FRAC_1_PI
+                };
+                albedo * inv_pi * self.direct(ray, sp, facing, depth, ctx)
             }
             Material::Mirror { reflectance } => {
                 let r = reflect(ray.dir, facing);
@@ -262,6 +272,12 @@ impl<'a> Integrator<'a> {
         }
         if self.blocked(ray, sp, lp) {
             return 0.0;
+        }
+        if mutant::active(Mutant::PointLightNoCosine) {
+            return 1.0 / r2;
+        }
+        if mutant::active(Mutant::PointLightInverseDistance) {
+            return cos / r2.sqrt();
         }
         cos / r2
     }

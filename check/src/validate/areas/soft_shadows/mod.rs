@@ -14,6 +14,7 @@
 //! case sees that even where a pooled mean might partly cancel).
 
 mod decorrelation;
+mod sides;
 
 use crate::validate::case::{Case, Panel, test};
 use crate::validate::scenes::{Pixels, build};
@@ -62,6 +63,16 @@ pub fn cases() -> Vec<CaseDef> {
         CaseDef::new("soft_shadows.sheared.per_point", Kind::Null, |c| {
             per_point_edges(c, Edges::Sheared, true, 0.0)
         }),
+        CaseDef::new(
+            "soft_shadows.one_sided.behind",
+            Kind::Deterministic,
+            sides::behind_one_sided,
+        ),
+        CaseDef::new(
+            "soft_shadows.two_sided.pooled",
+            Kind::Null,
+            sides::two_sided_pooled,
+        ),
         CaseDef::new("soft_shadows.grid.biased", Kind::Deterministic, |_| {
             grid_biased(2)
         }),
