@@ -69,7 +69,7 @@ fn one_bounce() -> Case {
     let objects = json!([
         {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"}
     ]);
-    let ray = Ray::new(Vec3A::new(0.0, 1.0, 0.0), Vec3A::new(0.3, -1.0, 0.2));
+    let ray = Ray::new(Vec3A::new(0.0, 1.0, 0.0), Vec3A::new(0.2, -1.0, 0.1));
     let want = FLOOR.map(|r| r * RADIANCE);
     compare(
         &scene(objects, 1),
