@@ -24,7 +24,10 @@ const SAMPLE: [(&str, &str); 8] = [
     ("no-csg-tolerance", "stability.csg.coincident"),
     ("regular-corner", "antialiasing.regular.exact"),
     ("shutter-unscaled", "motion_blur.shutter.offset"),
-    ("light-edges-perpendicular", "soft_shadows.sheared.per_point"),
+    (
+        "light-edges-perpendicular",
+        "soft_shadows.sheared.per_point",
+    ),
     ("mirror-reflectance-twice", "mirror.reflectance.exact"),
 ];
 

@@ -184,16 +184,22 @@ fn points(n: usize) -> Vec<V3> {
     v
 }
 
-/// Estimates at each point (stream `pixel = index`).
+/// Estimates at each point of the floor, each seen by a ray going down into it.
 fn estimate(scene: &Scene, pts: &[V3]) -> Vec<f64> {
+    estimate_from(scene, pts, 1.0)
+}
+
+/// Estimates at each point (stream `pixel = index`), each seen by a vertical ray arriving from
+/// above (`side = 1`) or from below (`side = −1`).
+fn estimate_from(scene: &Scene, pts: &[V3], side: f32) -> Vec<f64> {
     let px = Pixels::new(scene);
     pts.par_iter()
         .enumerate()
         .map(|(k, p)| {
             let target = Vec3A::new(p.x as f32, p.y as f32, p.z as f32);
             let ray = Ray::new(
-                target + Vec3A::new(0.0, 0.5, 0.0),
-                Vec3A::new(0.0, -0.5, 0.0),
+                target + Vec3A::new(0.0, 0.5 * side, 0.0),
+                Vec3A::new(0.0, -0.5 * side, 0.0),
             );
             px.along(&ray, k as u64).x
         })

@@ -4,14 +4,11 @@
 //! what the floor sees, exact by Lambert's formula with `two_sided` (pooled z over the ceiling's
 //! points, as `pooled`). Catch `light-always-two-sided` and `light-never-two-sided`.
 
-use super::{ALBEDO, LIGHT_A, LIGHT_B, LIGHT_CORNER, RADIANCE, points, v3};
+use super::{ALBEDO, LIGHT_A, LIGHT_B, LIGHT_CORNER, RADIANCE, estimate_from, points, v3};
 use crate::validate::case::Case;
-use crate::validate::scenes::{Pixels, build};
+use crate::validate::scenes::build;
 use crate::validate::suite::Ctx;
-use glam::Vec3A;
-use rayon::prelude::*;
 use serde_json::json;
-use snell_core::math::Ray;
 use snell_core::scene::Scene;
 use snell_oracle::penumbra::{ParallelogramLight, diffuse_radiance};
 use snell_oracle::quadrature::V3;
@@ -44,18 +41,7 @@ fn ceiling_points(n: usize) -> Vec<V3> {
 
 /// Estimates at the ceiling points, each seen by a ray going up into it (stream = index).
 fn estimate(scene: &Scene, pts: &[V3]) -> Vec<f64> {
-    let px = Pixels::new(scene);
-    pts.par_iter()
-        .enumerate()
-        .map(|(k, p)| {
-            let target = Vec3A::new(p.x as f32, p.y as f32, p.z as f32);
-            let ray = Ray::new(
-                target - Vec3A::new(0.0, 0.5, 0.0),
-                Vec3A::new(0.0, 0.5, 0.0),
-            );
-            px.along(&ray, k as u64).x
-        })
-        .collect()
+    estimate_from(scene, pts, -1.0)
 }
 
 /// One-sided light seen from behind: every estimate must be exactly 0.
