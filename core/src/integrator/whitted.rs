@@ -22,7 +22,12 @@ const SHADOW_EPSILON: f32 = 1e-4;
 /// then black).
 pub fn glossy_direction(r: Vec3A, n: Vec3A, blur: f32, xi: glam::Vec2) -> Option<Vec3A> {
     let f = Frame::from_w(r);
-    let rp = r + (xi.x - 0.5) * blur * f.u + (xi.y - 0.5) * blur * f.v;
+    let blur_v = if mutant::active(Mutant::GlossyHalfV) {
+        0.5 * blur
+    } else {
+        blur
+    };
+    let rp = r + (xi.x - 0.5) * blur * f.u + (xi.y - 0.5) * blur_v * f.v;
     (rp.dot(n) > 0.0 || mutant::active(Mutant::GlossyBelowKept)).then_some(rp)
 }
 
@@ -85,10 +90,22 @@ impl<'a> Integrator<'a> {
         let facing = if entering { sp.n } else { -sp.n };
         match material {
             Material::Diffuse { albedo } => {
-                albedo * FRAC_1_PI * self.direct(ray, sp, facing, depth, ctx)
+                let inv_pi = if mutant::active(Mutant::DiffuseNoInvPi) {
+                    1.0
+                } else {
+                    FRAC_1_PI
+                };
+                albedo * inv_pi * self.direct(ray, sp, facing, depth, ctx)
             }
             Material::Mirror { reflectance } => {
                 let r = reflect(ray.dir, facing);
+                let reflectance = if mutant::active(Mutant::MirrorReflectanceTwice) {
+                    reflectance * reflectance
+                } else if mutant::active(Mutant::MirrorReflectanceIgnored) {
+                    Vec3::ONE
+                } else {
+                    reflectance
+                };
                 reflectance * self.spawn(ray, sp, r, depth, ctx)
             }
             Material::Glossy { reflectance, blur } => {
@@ -175,7 +192,8 @@ impl<'a> Integrator<'a> {
         depth: u32,
         ctx: &mut SampleCtx,
     ) -> Vec3 {
-        if depth + 1 > self.scene.settings.max_depth {
+        let short = u32::from(mutant::active(Mutant::DepthOneShort));
+        if depth + 1 + short > self.scene.settings.max_depth {
             return Vec3::ZERO;
         }
         let o = offset_ray_origin(sp.p, sp.err, sp.n, dir);
@@ -206,9 +224,18 @@ impl<'a> Integrator<'a> {
                     match a.grid {
                         None => {
                             let xi = ctx.get(ctx.light_dim(depth, area_index));
-                            let q = a.shape.point_at(xi.x as f64, xi.y as f64).as_vec3a();
+                            let q = if mutant::active(Mutant::LightEdgesPerpendicular) {
+                                let (ea, eb) = (a.shape.edge_a, a.shape.edge_b);
+                                let ah = ea.normalize();
+                                let bp = eb - eb.dot(ah) * ah;
+                                (a.shape.corner + xi.x as f64 * ea + xi.y as f64 * bp).as_vec3a()
+                            } else {
+                                a.shape.point_at(xi.x as f64, xi.y as f64).as_vec3a()
+                            };
                             let area = if mutant::active(Mutant::NoLightArea) {
                                 1.0
+                            } else if mutant::active(Mutant::LightAreaRectangle) {
+                                (a.shape.edge_a.length() * a.shape.edge_b.length()) as f32
                             } else {
                                 a.shape.area() as f32
                             };
@@ -246,6 +273,12 @@ impl<'a> Integrator<'a> {
         if self.blocked(ray, sp, lp) {
             return 0.0;
         }
+        if mutant::active(Mutant::PointLightNoCosine) {
+            return 1.0 / r2;
+        }
+        if mutant::active(Mutant::PointLightInverseDistance) {
+            return cos / r2.sqrt();
+        }
         cos / r2
     }
 
@@ -276,7 +309,12 @@ impl<'a> Integrator<'a> {
     /// time; non-unit direction `target − origin`, so the light sits at t = 1).
     fn blocked(&self, ray: &Ray, sp: &SurfacePoint, target: Vec3A) -> bool {
         let o = offset_ray_origin(sp.p, sp.err, sp.n, target - sp.p);
-        let shadow = Ray::new(o, target - o).with_time(ray.time);
+        let time = if mutant::active(Mutant::ShadowTimeZero) {
+            0.0
+        } else {
+            ray.time
+        };
+        let shadow = Ray::new(o, target - o).with_time(time);
         self.scene
             .accel
             .occluded(&shadow, Interval::new(0.0, 1.0 - SHADOW_EPSILON))

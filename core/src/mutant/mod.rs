@@ -59,10 +59,46 @@ pub enum Mutant {
     FresnelSameCosine,
     /// The camera's time sample used as the time itself, ignoring the shutter `[t0, t1]`.
     ShutterUnscaled,
+    /// Area-light samples taken on the rectangle `c + ξ1 a + ξ2 (b − (b·â)â)`, as if the edges
+    /// were perpendicular (a sheared parallelogram is sampled in the wrong place).
+    /// `integrator::whitted` direct lighting.
+    LightEdgesPerpendicular,
+    /// The area light's area taken as `|a||b|` instead of `|a × b|` (right only for rectangles).
+    LightAreaRectangle,
+    /// The disk lens mapped with `r = (size/2)·ξ1` instead of `(size/2)·√ξ1` (not uniform in
+    /// area: samples crowd the centre). `camera::lens_offset`.
+    LensDiskLinear,
+    /// A mirror's reflectance applied twice (`ρ²`). `integrator::whitted` mirror.
+    MirrorReflectanceTwice,
+    /// A mirror's reflectance not applied at all (a perfect mirror).
+    MirrorReflectanceIgnored,
+    /// Recursion stops one level early: a spawned ray is black from depth `max_depth − 1` on.
+    /// `integrator::whitted` spawn.
+    DepthOneShort,
+    /// Shadow rays cast at time 0 instead of the camera ray's time (a moving occluder's shadow
+    /// stays where the occluder was when the shutter opened). `integrator::whitted` blocked.
+    ShadowTimeZero,
+    /// Every area light emits from both sides (the `two_sided` flag read as always true).
+    /// `light::AreaLight::emits_toward`.
+    LightAlwaysTwoSided,
+    /// The `two_sided` flag ignored: every area light emits from the side of `a × b` only.
+    LightNeverTwoSided,
+    /// The diffuse BRDF without its `1/π` (`albedo` instead of `albedo/π`).
+    /// `integrator::whitted` diffuse.
+    DiffuseNoInvPi,
+    /// A point light's receiver cosine `cos θ` forgotten (`I / d²`).
+    PointLightNoCosine,
+    /// A point light falling off as `1/d` instead of `1/d²`.
+    PointLightInverseDistance,
+    /// The glossy perturbation square's side halved along the frame's second tangent `v` only
+    /// (a rectangle `blur × blur/2`). `integrator::whitted::glossy_direction`.
+    GlossyHalfV,
+    /// The disk lens's `size` (a diameter) used as its radius. `camera::lens_offset`.
+    LensDiskSizeAsRadius,
 }
 
 /// Every mutant, in catalogue order.
-pub const ALL: [Mutant; 19] = [
+pub const ALL: [Mutant; 33] = [
     Mutant::SchlickInsideCosine,
     Mutant::NoTir,
     Mutant::BeerEntering,
@@ -82,6 +118,20 @@ pub const ALL: [Mutant; 19] = [
     Mutant::SphereNaive,
     Mutant::FresnelSameCosine,
     Mutant::ShutterUnscaled,
+    Mutant::LightEdgesPerpendicular,
+    Mutant::LightAreaRectangle,
+    Mutant::LensDiskLinear,
+    Mutant::MirrorReflectanceTwice,
+    Mutant::MirrorReflectanceIgnored,
+    Mutant::DepthOneShort,
+    Mutant::ShadowTimeZero,
+    Mutant::LightAlwaysTwoSided,
+    Mutant::LightNeverTwoSided,
+    Mutant::DiffuseNoInvPi,
+    Mutant::PointLightNoCosine,
+    Mutant::PointLightInverseDistance,
+    Mutant::GlossyHalfV,
+    Mutant::LensDiskSizeAsRadius,
 ];
 
 impl Mutant {
@@ -107,6 +157,20 @@ impl Mutant {
             Mutant::SphereNaive => "sphere-naive",
             Mutant::FresnelSameCosine => "fresnel-same-cosine",
             Mutant::ShutterUnscaled => "shutter-unscaled",
+            Mutant::LightEdgesPerpendicular => "light-edges-perpendicular",
+            Mutant::LightAreaRectangle => "light-area-rectangle",
+            Mutant::LensDiskLinear => "lens-disk-linear",
+            Mutant::MirrorReflectanceTwice => "mirror-reflectance-twice",
+            Mutant::MirrorReflectanceIgnored => "mirror-reflectance-ignored",
+            Mutant::DepthOneShort => "depth-one-short",
+            Mutant::ShadowTimeZero => "shadow-time-zero",
+            Mutant::LightAlwaysTwoSided => "light-always-two-sided",
+            Mutant::LightNeverTwoSided => "light-never-two-sided",
+            Mutant::DiffuseNoInvPi => "diffuse-no-inv-pi",
+            Mutant::PointLightNoCosine => "point-light-no-cosine",
+            Mutant::PointLightInverseDistance => "point-light-inverse-distance",
+            Mutant::GlossyHalfV => "glossy-half-v",
+            Mutant::LensDiskSizeAsRadius => "lens-disk-size-as-radius",
         }
     }
 
