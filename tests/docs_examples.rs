@@ -2,7 +2,7 @@
 //! real loader and builds, the examples between them show every kind of object, material,
 //! light and choice, and docs/cli.md names every flag that `--help` shows for each command.
 
-use snell_core::scene::{Scene, parse_and_validate};
+use snell_core::scene::parse_and_build;
 use std::collections::BTreeSet;
 use std::path::Path;
 use std::process::Command;
@@ -59,10 +59,9 @@ fn every_scene_format_example_loads_validates_and_builds() {
     // OBJ paths in the examples are relative to a scene in fixtures/scenes/.
     let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/scenes");
     for (line, text) in &blocks {
-        let desc = parse_and_validate(text)
+        // Loading checks by building (scene::build), with the OBJ paths resolved from `base`.
+        parse_and_build(text, &base)
             .unwrap_or_else(|e| panic!("docs/scene-format.md:{line}: example does not load: {e}"));
-        Scene::build(&desc, &base)
-            .unwrap_or_else(|e| panic!("docs/scene-format.md:{line}: example does not build: {e}"));
     }
 }
 
