@@ -113,13 +113,7 @@ fn scene_at(
     seed: u64,
 ) -> Result<Scene, CliError> {
     let mut d = desc.clone();
-    let aspect = d.render.height as f64 / d.render.width as f64;
-    let height = (width as f64 * aspect).round().max(1.0);
-    if width as f64 * height > MAX_PIXELS as f64 {
-        return Err(CliError::Input(format!(
-            "--width {width}: {width} × {height} pixels exceeds the limit of {MAX_PIXELS} (2^26)"
-        )));
-    }
+    let height = height_at(desc, width)?;
     d.render.width = width;
     d.render.height = height as u32;
     d.render.spp = spp;
@@ -140,6 +134,18 @@ fn rmse(test: &Film, reference: &Film) -> (f64, f64) {
         var += v.x + v.y + v.z;
     }
     (((se - var) / n).max(0.0).sqrt(), (se / n).sqrt())
+}
+
+/// The height of `desc` rendered `width` wide (its aspect ratio kept), within the pixel limit.
+fn height_at(desc: &SceneDesc, width: u32) -> Result<f64, CliError> {
+    let aspect = desc.render.height as f64 / desc.render.width as f64;
+    let height = (width as f64 * aspect).round().max(1.0);
+    if width as f64 * height > MAX_PIXELS as f64 {
+        return Err(CliError::Input(format!(
+            "--width {width}: {width} × {height} pixels exceeds the limit of {MAX_PIXELS} (2^26)"
+        )));
+    }
+    Ok(height)
 }
 
 pub fn run(a: ErrorOptions) -> Result<(), CliError> {
@@ -169,10 +175,16 @@ pub fn run(a: ErrorOptions) -> Result<(), CliError> {
         .iter()
         .map(|s| (variants(s).len() * spps.len() + 1) as u64)
         .sum();
-    let pb = progress_bar(total, a.quiet, "bench error");
+    // Every input is loaded and sized before any work (or progress) starts.
+    let mut descs = Vec::new();
     for &name in &SCENES {
         let path = PathBuf::from(format!("fixtures/scenes/{name}.json"));
         let desc = load_and_validate(&path)?;
+        height_at(&desc, a.width)?;
+        descs.push((name, path, desc));
+    }
+    let pb = progress_bar(total, a.quiet, "bench error");
+    for (name, path, desc) in descs {
         let base = path.parent().unwrap_or(Path::new("."));
         let reference = render(
             &scene_at(
