@@ -42,7 +42,7 @@ step "OpenImageIO cross-check: read-back, idiff, FLIP (oiiotool, flip-evaluator)
 step "snell validate (JUnit report checked by junitparser)"
 mkdir -p target/junit
 target/release/snell validate --quiet --junit target/junit/validate.xml
-ncases=$(target/release/snell validate --list | grep -c ' α ')
+ncases=$(target/release/snell validate --list | grep -cE ' α [-0-9]')
 "$venv/bin/python" tools/junit_check.py target/junit/validate.xml --tests "$ncases" --property profile=quick
 # A report of a mutant says so, and its failures carry statistic, p and α.
 if target/release/snell validate --quiet --only 'stability.tir.*' --mutant no-tir --junit target/junit/mutant.xml >/dev/null; then
