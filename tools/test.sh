@@ -49,7 +49,7 @@ if target/release/snell validate --quiet --only 'stability.tir.*' --mutant no-ti
     echo "mutant no-tir not caught"; exit 1
 fi
 "$venv/bin/python" tools/junit_check.py target/junit/mutant.xml --some-failures \
-    --tests "$(target/release/snell validate --list --only 'stability.tir.*' | grep -c ' α ')" --property mutant=no-tir
+    --tests "$(target/release/snell validate --list --only 'stability.tir.*' | grep -cE ' α [-0-9]')" --property mutant=no-tir
 
 step "sharded calibration joined by snell merge equals one run"
 cal=target/junit/cal
