@@ -202,3 +202,55 @@ fn validate_list_and_bad_shards_and_merges_are_errors_naming_them() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("not-a-part.json"));
     assert!(!tmp("merged.json").exists());
 }
+
+#[test]
+fn bench_error_runs_from_any_directory_and_writes_under_target() {
+    let cwd = tmp("bench-cwd");
+    std::fs::create_dir_all(&cwd).unwrap();
+    let out = snell()
+        .args([
+            "bench",
+            "error",
+            "--width",
+            "4",
+            "--max-spp",
+            "1",
+            "--ref-spp",
+            "1",
+            "-q",
+        ])
+        .current_dir(&cwd)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let csv = std::fs::read_to_string(cwd.join("target/bench/error.csv")).unwrap();
+    assert!(csv.starts_with("scene,variant,spp,seconds,rmse,rmse_raw\n"));
+    assert_eq!(csv.lines().filter(|l| l.starts_with("glass,")).count(), 4);
+    let svg = std::fs::read_to_string(cwd.join("target/bench/error.svg")).unwrap();
+    assert!(svg.contains("soft_shadow: RMSE vs seconds"));
+    assert!(!cwd.join("benchmarks").exists());
+}
+
+#[test]
+fn diff_json_carries_the_provenance_block() {
+    let reference = "tests/hostile/exr/ok.exr";
+    let json = tmp("diff-provenance.json");
+    let st = snell()
+        .args(["diff", reference, reference, "--json"])
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let p = &v["provenance"];
+    assert_eq!(p["snell_version"], env!("CARGO_PKG_VERSION"));
+    assert!(p["git_commit"].is_string() && p["host"].is_string());
+    assert_eq!(p["command_line"][1], "diff");
+    assert!(p["threads"].as_u64().is_some_and(|t| t >= 1));
+}

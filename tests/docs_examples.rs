@@ -2,6 +2,9 @@
 //! real loader and builds, the examples between them show every kind of object, material,
 //! light and choice, and docs/cli.md names every flag that `--help` shows for each command.
 
+mod common;
+
+use common::json_blocks;
 use snell_core::scene::parse_and_build;
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -12,27 +15,6 @@ fn read_doc(name: &str) -> String {
         .join("docs")
         .join(name);
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-}
-
-/// The ```json fenced blocks of a Markdown text, with the line each starts on.
-fn json_blocks(text: &str) -> Vec<(usize, String)> {
-    let mut out = Vec::new();
-    let mut current: Option<(usize, String)> = None;
-    for (i, line) in text.lines().enumerate() {
-        let fence = line.trim_start().starts_with("```");
-        match current.take() {
-            None if fence && line.trim() == "```json" => current = Some((i + 1, String::new())),
-            None => {}
-            Some(block) if fence => out.push(block),
-            Some((start, mut body)) => {
-                body.push_str(line);
-                body.push('\n');
-                current = Some((start, body));
-            }
-        }
-    }
-    assert!(current.is_none(), "an unclosed ```json block");
-    out
 }
 
 /// Every `"key": "string"` pair anywhere in a JSON value, as `key=value`.

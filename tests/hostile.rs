@@ -244,3 +244,63 @@ fn hostile_corpus_every_input_succeeds_or_is_refused_within_memory_and_time() {
     let _ = std::fs::remove_dir_all(&scratch_root);
     assert!(failures.is_empty(), "snapshots differ: {failures:?}");
 }
+
+/// 65 536 identical spheres (issue 15: "did not finish in 20 s"), generated here rather than
+/// committed (4 MB of JSON): loaded and built by `snell plan` under the corpus's memory cap and
+/// time limit. (2^22 identical triangles exceed both: `identical_triangles_2_22` below.)
+#[test]
+fn identical_spheres_65536_are_planned_within_memory_and_time() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let base = std::env::temp_dir().join(format!("snell-hostile-gen-{}", std::process::id()));
+    let (dir, scratch) = (base.join("case"), base.join("scratch"));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::create_dir_all(&scratch).unwrap();
+    let sphere = r#"{"type":"sphere","center":[0,0,0],"radius":1,"material":"m"}"#;
+    let objects = vec![sphere; 1 << 16].join(",");
+    let scene = format!(
+        r#"{{"render":{{"width":32,"height":32,"spp":1,"sampler":"random"}},
+        "camera":{{"eye":[0,0,5],"look_at":[0,0,0]}},
+        "materials":{{"m":{{"type":"diffuse","albedo":[0.5,0.5,0.5]}}}},"objects":[{objects}]}}"#
+    );
+    std::fs::write(dir.join("spheres.json"), scene).unwrap();
+    let case = dir.join("identical_spheres_65536.case");
+    std::fs::write(&case, "plan\n{dir}/spheres.json\n@stdout\n").unwrap();
+    let out = run(&case, &root, &scratch);
+    let _ = std::fs::remove_dir_all(&base);
+    insta::assert_snapshot!(out);
+}
+
+/// 2^22 copies of one triangle in an OBJ (32 MiB): `snell plan` took 82 s and peaked at 1.46 GB
+/// RSS on the 2-core machine (under load), past the corpus's 1 GiB cap and 30 s limit, so it is
+/// not in the corpus; under the cap it still aborts (a 576 MiB infallible `Vec<Prim>` growth in
+/// `accel::Accel::with_parts`), an open defect of issue 15. Run by hand (no cap):
+/// `cargo test --release --test hostile identical_triangles_2_22 -- --ignored`.
+#[test]
+#[ignore = "minutes and about 1.5 GB; see the doc comment"]
+fn identical_triangles_2_22() {
+    let dir = std::env::temp_dir().join(format!("snell-hostile-tri-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut obj = String::from("v -1 -1 0\nv 1 -1 0\nv 0 1 0\n");
+    obj.push_str(&"f 1 2 3\n".repeat(1 << 22));
+    std::fs::write(dir.join("tri.obj"), obj).unwrap();
+    let scene = r#"{"camera":{"eye":[0,0,5],"look_at":[0,0,0]},
+        "materials":{"m":{"type":"diffuse","albedo":[0.5,0.5,0.5]}},
+        "objects":[{"type":"mesh","obj":"tri.obj","material":"m"}]}"#;
+    std::fs::write(dir.join("tri.json"), scene).unwrap();
+    let start = Instant::now();
+    let out = Command::new(env!("CARGO_BIN_EXE_snell"))
+        .arg("plan")
+        .arg(dir.join("tri.json"))
+        .output()
+        .unwrap();
+    let seconds = start.elapsed().as_secs_f64();
+    let _ = std::fs::remove_dir_all(&dir);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("4194304"), "{stdout}");
+    eprintln!("2^22 identical triangles: plan in {seconds:.1} s");
+}

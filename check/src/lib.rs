@@ -13,6 +13,7 @@ pub mod fixtures;
 pub mod json;
 pub mod junit;
 pub mod merge;
+pub mod plot;
 pub mod progress;
 pub mod provenance;
 pub mod shard;

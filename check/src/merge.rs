@@ -127,7 +127,7 @@ fn join(parts: &[(&Path, CalibrationReport)]) -> Result<Runs, Error> {
 
 /// A self-contained HTML page of a (merged) calibration: provenance and the table.
 pub fn calibration_html(r: &CalibrationReport) -> String {
-    use crate::validate::html::esc;
+    use crate::junit::esc;
     let mut s = String::from(
         "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>snell calibration</title></head><body><h1>snell validate --calibrate</h1><table>",
     );

@@ -44,8 +44,8 @@ pub fn run(a: BenchArgs) -> Result<(), CliError> {
 
 #[derive(Debug, Args)]
 pub struct ErrorArgs {
-    /// Directory for error.csv and error.svg.
-    #[arg(long, default_value = "benchmarks")]
+    /// Directory for error.csv and error.svg (benchmarks/ holds the committed figures).
+    #[arg(long, default_value = error::DEFAULT_OUT)]
     pub out: PathBuf,
     /// Image width (height follows the scene's aspect ratio).
     #[arg(long, default_value_t = 64, value_parser = super::positive_u32())]

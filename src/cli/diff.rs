@@ -164,6 +164,8 @@ struct JsonOut<'a> {
     test: String,
     #[serde(flatten)]
     report: &'a DiffReport,
+    /// The same block the validate report has: which snell, command line, threads, host.
+    provenance: snell_check::provenance::Provenance,
 }
 
 pub fn run(a: DiffArgs) -> Result<(), CliError> {
@@ -214,6 +216,7 @@ pub fn run(a: DiffArgs) -> Result<(), CliError> {
             reference: a.reference.display().to_string(),
             test: a.test.display().to_string(),
             report,
+            provenance: super::provenance(),
         };
         stage_json(&mut staged, path, &out)?;
     }
@@ -223,8 +226,7 @@ pub fn run(a: DiffArgs) -> Result<(), CliError> {
         if report.verdict == Verdict::Fail {
             t.failure = Some(report.summary_line());
         }
-        let mut prov = super::provenance();
-        prov.only = None;
+        let prov = super::provenance();
         let xml = snell_check::junit::to_xml("snell diff", &prov, &[t]);
         staged
             .stage_bytes(path, xml.as_bytes())

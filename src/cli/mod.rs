@@ -9,6 +9,7 @@ mod intersect;
 mod merge;
 mod plan;
 mod render;
+mod schema;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -50,6 +51,8 @@ pub enum Command {
     Intersect(intersect::IntersectArgs),
     /// The oracle suite for any renderer: export scenes and exact images, check renders, run.
     Conformance(conformance::ConformanceArgs),
+    /// Print the JSON Schema of the scene file (for editors: docs/scene-format.md#editors).
+    Schema,
 }
 
 pub use snell_check::Error as CliError;
@@ -125,5 +128,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Intersect(args) => intersect::run(args),
         Command::Merge(args) => merge::run(args),
         Command::Conformance(args) => conformance::run(args),
+        Command::Schema => schema::run(),
     }
 }

@@ -37,6 +37,11 @@ raw = b''.join(b'\0' + bytes([40, 80, 120]) * 4 for _ in range(4))
 good = sig + chunk(b'IHDR', struct.pack('>IIBBBBB', 4, 4, 8, 2, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b'')
 w('png/ok4.png', good)
 w('png/truncated.png', good[:40])
+# A 16-bit RGB PNG at the pixel limit (8192 x 8192, all black): decoding it for a diff needs
+# 1152 MiB (384 MiB of samples, 768 MiB of f32 RGB), more than the corpus's 1 GiB cap allows.
+row16 = b'\0' + bytes(8192 * 6)
+w('png/limit_16bit.png', sig + chunk(b'IHDR', struct.pack('>IIBBBBB', 8192, 8192, 16, 2, 0, 0, 0))
+  + chunk(b'IDAT', zlib.compress(row16 * 8192, 9)) + chunk(b'IEND', b''))
 
 # .npy: version 1 headers.
 def npy(header, payload=b''):

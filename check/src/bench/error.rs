@@ -4,6 +4,7 @@
 //! unbiased estimator. Writes a CSV and a log–log SVG plot of RMSE against time.
 
 use crate::Error as CliError;
+use crate::plot::{Plot, Series, svg_row};
 use crate::progress::progress_bar;
 use snell_core::output::{Staged, WriteError};
 use snell_core::render::{Film, render};
@@ -11,7 +12,7 @@ use snell_core::scene::build::MAX_PIXELS;
 use snell_core::scene::format::{
     LightDesc, MaterialDesc, SamplerKind, SceneDesc, ShadowKind, SplitKind,
 };
-use snell_core::scene::{Scene, load_and_validate};
+use snell_core::scene::{Scene, parse_and_validate};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -93,7 +94,28 @@ fn variants(scene: &str) -> Vec<Variant> {
     v
 }
 
-const SCENES: [&str; 5] = ["soft_shadow", "dof", "glossy", "motion", "glass"];
+/// The benchmark scenes: copies of fixtures/scenes/NAME.json built into the binary, so the
+/// benchmark runs from any working directory (none of them names a mesh file).
+const SCENES: [(&str, &str); 5] = [
+    (
+        "soft_shadow",
+        include_str!("../../../fixtures/scenes/soft_shadow.json"),
+    ),
+    ("dof", include_str!("../../../fixtures/scenes/dof.json")),
+    (
+        "glossy",
+        include_str!("../../../fixtures/scenes/glossy.json"),
+    ),
+    (
+        "motion",
+        include_str!("../../../fixtures/scenes/motion.json"),
+    ),
+    ("glass", include_str!("../../../fixtures/scenes/glass.json")),
+];
+
+/// Where `bench error` writes by default: under `target/` of the working directory, as cargo's
+/// own outputs, never over the tracked figures in benchmarks/.
+pub const DEFAULT_OUT: &str = "target/bench";
 
 struct Row {
     scene: &'static str,
@@ -173,19 +195,19 @@ pub fn run(a: ErrorOptions) -> Result<(), CliError> {
     let mut rows = Vec::new();
     let total: u64 = SCENES
         .iter()
-        .map(|s| (variants(s).len() * spps.len() + 1) as u64)
+        .map(|(s, _)| (variants(s).len() * spps.len() + 1) as u64)
         .sum();
     // Every input is loaded and sized before any work (or progress) starts.
     let mut descs = Vec::new();
-    for &name in &SCENES {
-        let path = PathBuf::from(format!("fixtures/scenes/{name}.json"));
-        let desc = load_and_validate(&path)?;
+    for &(name, text) in &SCENES {
+        let file = format!("fixtures/scenes/{name}.json (built in)");
+        let desc = parse_and_validate(text).map_err(|e| e.in_file(&file))?;
         height_at(&desc, a.width)?;
-        descs.push((name, path, desc));
+        descs.push((name, desc));
     }
     let pb = progress_bar(total, a.quiet, "bench error");
-    for (name, path, desc) in descs {
-        let base = path.parent().unwrap_or(Path::new("."));
+    for (name, desc) in descs {
+        let base = Path::new(".");
         let reference = render(
             &scene_at(
                 &desc,
@@ -252,18 +274,10 @@ pub fn run(a: ErrorOptions) -> Result<(), CliError> {
     Ok(())
 }
 
-/// One log–log panel per scene: RMSE against seconds, one polyline per variant.
+/// One log–log panel per scene: RMSE against seconds, one joined curve per variant.
 fn plot(rows: &[Row]) -> String {
-    const W: f64 = 300.0;
-    const H: f64 = 220.0;
-    const PAD: f64 = 40.0;
-    let colors = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"];
-    let mut svg = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"sans-serif\" font-size=\"10\">\n",
-        W * SCENES.len() as f64,
-        H + 60.0
-    );
-    for (p, &scene) in SCENES.iter().enumerate() {
+    let mut plots = Vec::new();
+    for &(scene, _) in &SCENES {
         let pts: Vec<&Row> = rows
             .iter()
             .filter(|r| r.scene == scene && r.rmse > 0.0)
@@ -271,77 +285,27 @@ fn plot(rows: &[Row]) -> String {
         if pts.is_empty() {
             continue;
         }
-        let lx = |r: &Row| r.seconds.max(1e-6).log10();
-        let ly = |r: &Row| r.rmse.log10();
-        let (x0, x1) = pts.iter().fold((f64::MAX, f64::MIN), |(a, b), r| {
-            (a.min(lx(r)), b.max(lx(r)))
-        });
-        let (y0, y1) = pts.iter().fold((f64::MAX, f64::MIN), |(a, b), r| {
-            (a.min(ly(r)), b.max(ly(r)))
-        });
-        let sx = |x: f64| p as f64 * W + PAD + (x - x0) / (x1 - x0).max(1e-9) * (W - 1.5 * PAD);
-        let sy = |y: f64| 20.0 + (y1 - y) / (y1 - y0).max(1e-9) * (H - PAD);
-        let _ = writeln!(
-            svg,
-            "<text x=\"{}\" y=\"12\">{scene}: RMSE vs seconds (log–log)</text>",
-            p as f64 * W + PAD
-        );
-        let _ = writeln!(
-            svg,
-            "<rect x=\"{}\" y=\"20\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#888\"/>",
-            p as f64 * W + PAD,
-            W - 1.5 * PAD,
-            H - PAD
-        );
-        let _ = writeln!(
-            svg,
-            "<text x=\"{}\" y=\"{}\">{:.1e} s</text>",
-            p as f64 * W + PAD,
-            H - 5.0,
-            10f64.powf(x0)
-        );
-        let _ = writeln!(
-            svg,
-            "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.1e} s</text>",
-            (p + 1) as f64 * W - 0.5 * PAD,
-            H - 5.0,
-            10f64.powf(x1)
-        );
-        let _ = writeln!(
-            svg,
-            "<text x=\"{}\" y=\"28\" text-anchor=\"end\">{:.1e}</text>",
-            p as f64 * W + PAD - 2.0,
-            10f64.powf(y1)
-        );
-        let _ = writeln!(
-            svg,
-            "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.1e}</text>",
-            p as f64 * W + PAD - 2.0,
-            H - PAD + 20.0,
-            10f64.powf(y0)
-        );
         let mut names: Vec<&str> = pts.iter().map(|r| r.variant).collect();
         names.dedup();
-        for (k, name) in names.iter().enumerate() {
-            let c = colors[k % colors.len()];
-            let line: Vec<String> = pts
-                .iter()
-                .filter(|r| r.variant == *name)
-                .map(|r| format!("{:.1},{:.1}", sx(lx(r)), sy(ly(r))))
-                .collect();
-            let _ = writeln!(
-                svg,
-                "<polyline fill=\"none\" stroke=\"{c}\" stroke-width=\"1.5\" points=\"{}\"/>",
-                line.join(" ")
-            );
-            let _ = writeln!(
-                svg,
-                "<text x=\"{}\" y=\"{}\" fill=\"{c}\">{name}</text>",
-                p as f64 * W + PAD,
-                H + 10.0 + 12.0 * k as f64
-            );
-        }
+        let series = names
+            .into_iter()
+            .map(|name| Series {
+                name: name.to_string(),
+                points: pts
+                    .iter()
+                    .filter(|r| r.variant == name)
+                    .map(|r| (r.seconds.max(1e-6), r.rmse))
+                    .collect(),
+                fit: None,
+                joined: true,
+            })
+            .collect();
+        plots.push(Plot {
+            title: format!("{scene}: RMSE vs seconds"),
+            x_label: "seconds".into(),
+            y_label: "RMSE".into(),
+            series,
+        });
     }
-    svg.push_str("</svg>\n");
-    svg
+    svg_row(&plots)
 }

@@ -146,54 +146,101 @@ impl DiffImage {
     }
 
     fn load_png(path: &Path) -> Result<DiffImage, DiffError> {
-        let open = || {
-            ::image::ImageReader::open(path)
-                .map_err(|e| DiffError::new(format!("cannot open: {e}")))?
-                .with_guessed_format()
-                .map_err(|e| DiffError::new(format!("cannot read: {e}")))
-        };
+        use ::image::ImageDecoder;
+        let decode = |e: ::image::ImageError| DiffError::new(format!("cannot decode PNG: {e}"));
+        let decoder = ::image::ImageReader::open(path)
+            .map_err(|e| DiffError::new(format!("cannot open: {e}")))?
+            .with_guessed_format()
+            .map_err(|e| DiffError::new(format!("cannot read: {e}")))?
+            .into_decoder()
+            .map_err(decode)?;
         // The header's size is checked before any pixel is allocated.
-        let (w, h) = open()?
-            .into_dimensions()
-            .map_err(|e| DiffError::new(format!("cannot decode PNG: {e}")))?;
+        let (w, h) = decoder.dimensions();
         if w as u64 * h as u64 > MAX_IMAGE_PIXELS {
             return Err(DiffError::new(format!(
                 "header claims {w} × {h} pixels; the limit is {MAX_IMAGE_PIXELS} (2^26)"
             )));
         }
-        let img = open()?
-            .decode()
-            .map_err(|e| DiffError::new(format!("cannot decode PNG: {e}")))?;
-        let (width, height) = (img.width() as usize, img.height() as usize);
-        if width * height == 0 {
+        let (width, height) = (w as usize, h as usize);
+        let n = width * height;
+        if n == 0 {
             return Err(DiffError::new("image has no pixels"));
         }
-        let color = img.color();
-        let grey = !color.has_color();
+        let color = decoder.color_type();
+        let channels = color.channel_count() as usize;
+        let depth = color.bytes_per_pixel() as usize / channels;
+        if depth > 2 || color.has_color() && channels < 3 {
+            return Err(DiffError::new(format!(
+                "unsupported PNG colour type {color:?}"
+            )));
+        }
+        let (grey, has_alpha, sixteen) = (!color.has_color(), color.has_alpha(), depth == 2);
+        // Everything the decode keeps, reserved up front (fallibly): the decoded samples, the
+        // f32 RGB, the alpha and, for 8-bit, the bytes FLIP reads.
+        let raw_len = usize::try_from(decoder.total_bytes()).unwrap_or(usize::MAX);
+        let needed = raw_len as u64
+            + 12 * n as u64
+            + if has_alpha { 4 * n as u64 } else { 0 }
+            + if sixteen { 0 } else { 3 * n as u64 };
+        let reserve = |what: &str| {
+            DiffError::new(format!(
+                "cannot allocate the {what} of this {w} × {h} PNG: decoding it needs {} MiB",
+                needed.div_ceil(1 << 20)
+            ))
+        };
+        let mut raw = Vec::new();
+        raw.try_reserve_exact(raw_len)
+            .map_err(|_| reserve("samples"))?;
+        let mut rgb = Vec::new();
+        rgb.try_reserve_exact(n)
+            .map_err(|_| reserve("RGB values"))?;
+        let mut a = Vec::new();
+        if has_alpha {
+            a.try_reserve_exact(n).map_err(|_| reserve("alpha"))?;
+        }
+        let mut bytes = Vec::new();
+        if !sixteen {
+            bytes
+                .try_reserve_exact(3 * n)
+                .map_err(|_| reserve("8-bit copy"))?;
+        }
+        raw.resize(raw_len, 0u8);
+        decoder.read_image(&mut raw).map_err(decode)?;
+        // Sample `c` of pixel `i`, and the largest sample value.
+        let sample = |i: usize, c: usize| -> u16 {
+            let k = i * channels + c;
+            if sixteen {
+                u16::from_ne_bytes([raw[2 * k], raw[2 * k + 1]])
+            } else {
+                raw[k] as u16
+            }
+        };
+        let max = if sixteen { 65535.0 } else { 255.0 };
+        let rgb_of = |i: usize| -> [u16; 3] {
+            if grey {
+                [sample(i, 0); 3]
+            } else {
+                [sample(i, 0), sample(i, 1), sample(i, 2)]
+            }
+        };
         let mut layout: Vec<String> = if grey {
             vec!["Y".into()]
         } else {
             vec!["R".into(), "G".into(), "B".into()]
         };
-        let alpha = color.has_alpha().then(|| {
+        let alpha = if has_alpha {
             layout.push("A".into());
-            img.to_rgba32f().pixels().map(|p| p.0[3]).collect()
-        });
-        let sixteen = color.bytes_per_pixel() / color.channel_count() > 1;
-        let (kind, srgb8, rgb) = if sixteen {
-            let px = img.to_rgb16();
-            let rgb = px
-                .pixels()
-                .map(|p| p.0.map(|c| srgb_decode(c as f64 / 65535.0) as f32))
-                .collect();
-            (SourceKind::Png16, None, rgb)
+            a.extend((0..n).map(|i| (sample(i, channels - 1) as f32 / max as f32).clamp(0.0, 1.0)));
+            Some(a)
         } else {
-            let px = img.to_rgb8();
-            let rgb = px
-                .pixels()
-                .map(|p| p.0.map(|c| srgb_decode(c as f64 / 255.0) as f32))
-                .collect();
-            (SourceKind::Png8, Some(px.into_raw()), rgb)
+            None
+        };
+        rgb.extend((0..n).map(|i| rgb_of(i).map(|c| srgb_decode(c as f64 / max) as f32)));
+        let (kind, srgb8) = if sixteen {
+            (SourceKind::Png16, None)
+        } else {
+            bytes.extend((0..n).flat_map(|i| rgb_of(i).map(|c| c as u8)));
+            (SourceKind::Png8, Some(bytes))
         };
         Ok(DiffImage {
             width,

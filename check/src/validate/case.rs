@@ -50,23 +50,7 @@ pub struct Case {
     pub panels: Vec<Panel>,
 }
 
-/// A log–log plot: measured points and fitted lines.
-#[derive(Debug, Clone, Default)]
-pub struct Plot {
-    pub title: String,
-    pub x_label: String,
-    pub y_label: String,
-    pub series: Vec<Series>,
-}
-
-#[derive(Debug, Clone)]
-pub struct Series {
-    pub name: String,
-    /// `(x, y)`, both positive.
-    pub points: Vec<(f64, f64)>,
-    /// `log y = intercept + slope · log x` (natural logs).
-    pub fit: Option<(f64, f64)>,
-}
+pub use crate::plot::{Plot, Series};
 
 /// Three grey images of one size: the render, the oracle, and (drawn from them) the difference.
 #[derive(Debug, Clone)]

@@ -2,8 +2,10 @@
 //! log–log convergence plots, and image panels (render, oracle, signed difference) embedded as
 //! base64 PNGs.
 
-use super::case::{Panel, Plot};
+use super::case::Panel;
 use super::report::{Report, num};
+use crate::junit::esc;
+use crate::plot::svg_plot;
 use snell_core::output::{WriteError, write_atomically};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -86,7 +88,7 @@ pub fn page(r: &Report) -> String {
     if !plots.is_empty() {
         s.push_str("<h2>Convergence</h2>");
         for p in plots {
-            s.push_str(&svg_plot(p));
+            let _ = write!(s, "<figure>{}</figure>", svg_plot(p));
         }
     }
     let panels: Vec<_> = r
@@ -102,107 +104,6 @@ pub fn page(r: &Report) -> String {
         }
     }
     s.push_str("</body></html>\n");
-    s
-}
-
-pub(crate) fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-/// A log–log SVG plot with decade grid lines, points and fitted lines.
-pub fn svg_plot(p: &Plot) -> String {
-    let (w, h, m) = (420.0, 300.0, 50.0);
-    let pts = p.series.iter().flat_map(|s| s.points.iter());
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    for &(x, y) in pts {
-        x0 = x0.min(x.log10());
-        x1 = x1.max(x.log10());
-        y0 = y0.min(y.log10());
-        y1 = y1.max(y.log10());
-    }
-    let (x0, x1) = (x0.floor(), x1.ceil().max(x0.floor() + 1.0));
-    let (y0, y1) = (y0.floor(), y1.ceil().max(y0.floor() + 1.0));
-    let sx = |lx: f64| m + (lx - x0) / (x1 - x0) * (w - 1.5 * m);
-    let sy = |ly: f64| h - m - (ly - y0) / (y1 - y0) * (h - 1.6 * m);
-    let mut s = String::new();
-    let _ = write!(
-        s,
-        "<figure><svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" \
-         font-size=\"11\"><rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>\
-         <text x=\"{}\" y=\"16\" text-anchor=\"middle\">{}</text>",
-        w / 2.0,
-        esc(&p.title)
-    );
-    for d in (x0 as i32)..=(x1 as i32) {
-        let x = sx(d as f64);
-        let _ = write!(
-            s,
-            "<line x1=\"{x}\" y1=\"{}\" x2=\"{x}\" y2=\"{}\" stroke=\"#ddd\"/>\
-             <text x=\"{x}\" y=\"{}\" text-anchor=\"middle\">1e{d}</text>",
-            sy(y0),
-            sy(y1),
-            sy(y0) + 14.0
-        );
-    }
-    for d in (y0 as i32)..=(y1 as i32) {
-        let y = sy(d as f64);
-        let _ = write!(
-            s,
-            "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"#ddd\"/>\
-             <text x=\"{}\" y=\"{}\" text-anchor=\"end\">1e{d}</text>",
-            sx(x0),
-            sx(x1),
-            sx(x0) - 4.0,
-            y + 4.0
-        );
-    }
-    let _ = write!(
-        s,
-        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\
-         <text x=\"12\" y=\"{}\" transform=\"rotate(-90 12 {})\" text-anchor=\"middle\">{}</text>",
-        w / 2.0,
-        h - 8.0,
-        esc(&p.x_label),
-        h / 2.0,
-        h / 2.0,
-        esc(&p.y_label)
-    );
-    const COLOURS: [&str; 4] = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd"];
-    for (k, se) in p.series.iter().enumerate() {
-        let col = COLOURS[k % COLOURS.len()];
-        for &(x, y) in &se.points {
-            let _ = write!(
-                s,
-                "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"3\" fill=\"{col}\"/>",
-                sx(x.log10()),
-                sy(y.log10())
-            );
-        }
-        if let Some((a, b)) = se.fit {
-            let xa = se.points.first().map_or(1.0, |p| p.0);
-            let xb = se.points.last().map_or(10.0, |p| p.0);
-            let ly = |x: f64| (a + b * x.ln()) / std::f64::consts::LN_10;
-            let _ = write!(
-                s,
-                "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{col}\"/>",
-                sx(xa.log10()),
-                sy(ly(xa)),
-                sx(xb.log10()),
-                sy(ly(xb))
-            );
-        }
-        let _ = write!(
-            s,
-            "<text x=\"{}\" y=\"{}\" fill=\"{col}\">{}</text>",
-            m + 10.0,
-            m + 14.0 * k as f64,
-            esc(&se.name)
-        );
-    }
-    s.push_str("</svg></figure>");
     s
 }
 

@@ -5,6 +5,7 @@ use super::budget::{FAMILY_ALPHA, sidak};
 use super::case::Case;
 use super::report::{Report, Summary};
 use crate::provenance::Provenance;
+use snell_core::sampling::splitmix64 as mix;
 use std::time::Instant;
 
 /// How much work each case does. `quick` is the default and CI's profile (under 60 s on two
@@ -292,14 +293,6 @@ fn fnv1a(s: &str) -> u64 {
     s.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
         (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
     })
-}
-
-/// SplitMix64 finaliser.
-fn mix(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
 }
 
 #[cfg(test)]

@@ -1,25 +1,17 @@
 //! A render written straight to its output format: each band of f64 statistics from
-//! [`render_banded`] is reduced at once to what the file stores (f32 EXR channels, or 8-bit
-//! sRGB for a PNG), so an 8192 × 8192 PNG needs 192 MiB, not the 3 GiB of an f64 film. The
+//! [`render_banded`] is reduced at once to what the file stores: f32 EXR channels, compressed
+//! and written to the file band by band (`exr_stream.rs`), or 8-bit sRGB for a PNG, so an
+//! 8192 × 8192 PNG needs 192 MiB and an EXR one band, not the 3 GiB of an f64 film. The
 //! values are the ones [`super::write_film`] would write: the same bits.
 
-use super::exr_io::ExrImage;
-use super::exr_io::stage_exr_owned;
+use super::exr_stream::{Band, stage_exr_streamed};
 use super::png::{to_u8, write_rgb8_png};
-use super::{Format, Staged, WriteError, write_atomically};
-use crate::render::{PixelStats, render_banded};
+use super::{Format, Staged, write_atomically};
+use crate::render::{BAND_ROWS, PixelStats, render_banded};
 use crate::scene::Scene;
 use std::path::Path;
 
-/// What the output file keeps of each pixel.
-#[derive(Debug)]
-enum Store {
-    /// `R`, `G`, `B` and, with variance, `variance.R/G/B`, each row-major.
-    Exr(Vec<Vec<f32>>),
-    /// sRGB bytes after exposure (`2^stops`).
-    Png { rgb: Vec<u8>, scale: f64 },
-}
-
+/// A zeroed vector of `n` values, or an error saying how much the `what` needed.
 fn zeroed<T: Clone + Default>(n: usize, what: &str) -> Result<Vec<T>, String> {
     let mut v = Vec::new();
     v.try_reserve_exact(n).map_err(|_| {
@@ -42,62 +34,86 @@ pub fn render_to_file(
     exposure: f32,
     on_row: &(dyn Fn() + Sync),
 ) -> Result<u64, String> {
+    match format {
+        Format::Exr => exr_banded(scene, path, variance, on_row),
+        Format::Png => png_banded(scene, path, exposure, on_row),
+    }
+}
+
+/// The EXR, streamed: each band's f32 channels are compressed and written as soon as the band
+/// is rendered, so memory is one band (plus the BVH), whatever the image size.
+fn exr_banded(
+    scene: &Scene,
+    path: &Path,
+    variance: bool,
+    on_row: &(dyn Fn() + Sync),
+) -> Result<u64, String> {
+    // Bands must hold whole ZIP blocks of 16 scan lines.
+    const _: () = assert!(BAND_ROWS % 16 == 0);
+    let s = scene.settings;
+    let (width, height) = (s.width as usize, s.height as usize);
+    let all = ["R", "G", "B", "variance.R", "variance.G", "variance.B"];
+    let names = &all[..if variance { 6 } else { 3 }];
+    let band_len = BAND_ROWS as usize * width;
+    let mut planes = Vec::with_capacity(names.len());
+    for _ in names {
+        let mut v = zeroed::<f32>(band_len, "EXR band")?;
+        v.clear();
+        planes.push(v);
+    }
+    let mut non_finite = 0u64;
+    let mut staged = Staged::new();
+    stage_exr_streamed(&mut staged, path, width, height, names, |sink| {
+        render_banded(scene, on_row, |first_row, band: &[PixelStats]| {
+            planes.iter_mut().for_each(Vec::clear);
+            for p in band {
+                non_finite += p.non_finite as u64;
+                // Channels R, G, B, then variance.R, .G, .B when present.
+                for (c, plane) in planes.iter_mut().enumerate() {
+                    plane.push(if c < 3 {
+                        p.mean[c] as f32
+                    } else {
+                        p.var_of_mean[c - 3] as f32
+                    });
+                }
+            }
+            sink(Band {
+                first_row: first_row as usize,
+                rows: band.len() / width,
+                planes: &planes,
+            });
+        });
+    })
+    .and_then(|()| staged.commit())
+    .map(|()| non_finite)
+    .map_err(|e| e.to_string())
+}
+
+/// The PNG: 8-bit sRGB after exposure (`2^stops`), kept whole (3 bytes a pixel) until the
+/// encoder writes it.
+fn png_banded(
+    scene: &Scene,
+    path: &Path,
+    exposure: f32,
+    on_row: &(dyn Fn() + Sync),
+) -> Result<u64, String> {
     let s = scene.settings;
     let n = s.width as usize * s.height as usize;
-    let mut store = match format {
-        Format::Exr => {
-            let k = if variance { 6 } else { 3 };
-            let mut ch = Vec::with_capacity(k);
-            for _ in 0..k {
-                ch.push(zeroed::<f32>(n, "EXR channels")?);
-            }
-            Store::Exr(ch)
-        }
-        Format::Png => Store::Png {
-            rgb: zeroed::<u8>(3 * n, "PNG image")?,
-            scale: 2f64.powf(exposure as f64),
-        },
-    };
+    let mut rgb = zeroed::<u8>(3 * n, "PNG image")?;
+    let scale = 2f64.powf(exposure as f64);
     let mut non_finite = 0u64;
     render_banded(scene, on_row, |first_row, band: &[PixelStats]| {
         let at = first_row as usize * s.width as usize;
         for (k, p) in band.iter().enumerate() {
             non_finite += p.non_finite as u64;
-            match &mut store {
-                Store::Exr(ch) => {
-                    // Channels R, G, B, then variance.R, .G, .B when present.
-                    for (c, channel) in ch.iter_mut().enumerate() {
-                        channel[at + k] = if c < 3 {
-                            p.mean[c] as f32
-                        } else {
-                            p.var_of_mean[c - 3] as f32
-                        };
-                    }
-                }
-                Store::Png { rgb, scale } => {
-                    for c in 0..3 {
-                        rgb[3 * (at + k) + c] = to_u8(p.mean[c] * *scale);
-                    }
-                }
+            for c in 0..3 {
+                rgb[3 * (at + k) + c] = to_u8(p.mean[c] * scale);
             }
         }
     });
-    let done = |r: Result<(), WriteError>| r.map(|()| non_finite).map_err(|e| e.to_string());
-    match store {
-        Store::Exr(ch) => {
-            let names = ["R", "G", "B", "variance.R", "variance.G", "variance.B"];
-            let img = ExrImage {
-                width: s.width as usize,
-                height: s.height as usize,
-                channels: names.iter().map(|n| n.to_string()).zip(ch).collect(),
-            };
-            let mut staged = Staged::new();
-            done(stage_exr_owned(&mut staged, path, img).and_then(|()| staged.commit()))
-        }
-        Store::Png { rgb, .. } => done(write_atomically(path, |w| {
-            write_rgb8_png(w, s.width, s.height, &rgb)
-        })),
-    }
+    write_atomically(path, |w| write_rgb8_png(w, s.width, s.height, &rgb))
+        .map(|()| non_finite)
+        .map_err(|e| e.to_string())
 }
 
 #[cfg(test)]

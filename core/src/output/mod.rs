@@ -8,6 +8,7 @@ mod atomic;
 mod banded;
 mod clobber;
 mod exr_io;
+mod exr_stream;
 pub mod npy;
 mod png;
 

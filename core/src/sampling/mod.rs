@@ -9,7 +9,7 @@ mod patterns;
 mod rng;
 
 pub use patterns::{pattern, shuffle};
-pub use rng::{SampleRng, uniform_f32};
+pub use rng::{SampleRng, SplitMix64, splitmix64, uniform_f32};
 
 use crate::scene::format::SamplerKind;
 use glam::Vec2;

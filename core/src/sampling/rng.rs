@@ -4,13 +4,46 @@
 use rand::Rng;
 use rand_pcg::Pcg32;
 
-/// SplitMix64 finaliser (Steele et al. 2014): a bijective 64-bit mix.
+/// SplitMix64's increment, 2^64 / φ (Steele et al. 2014).
+const GOLDEN_GAMMA: u64 = 0x9e37_79b9_7f4a_7c15;
+
+/// SplitMix64 (Steele, Lea and Flood 2014, "Fast splittable pseudorandom number generators"):
+/// the output for state `z`, i.e. `z + γ` through the bijective 64-bit finaliser. The one copy
+/// in snell: the sample seeding here, the validation suite's case seeds and the stability
+/// area's ray generator all use it.
 #[inline]
-fn splitmix64(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
+pub fn splitmix64(mut z: u64) -> u64 {
+    z = z.wrapping_add(GOLDEN_GAMMA);
     z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
     z ^ (z >> 31)
+}
+
+/// The SplitMix64 sequence from a seed: the state advances by γ and each output is
+/// [`splitmix64`] of the state before (for test inputs; the renderer samples with [`SampleRng`]).
+#[derive(Debug, Clone)]
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    pub fn new(seed: u64) -> Self {
+        SplitMix64(seed)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        let z = splitmix64(self.0);
+        self.0 = self.0.wrapping_add(GOLDEN_GAMMA);
+        z
+    }
+
+    /// Uniform in `[0, 1)` from the top 53 bits.
+    pub fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Uniform in `[a, b)`.
+    pub fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.next_f64()
+    }
 }
 
 /// The generator of one (seed, pixel, dimension): both the state and the stream come from
@@ -70,6 +103,16 @@ mod tests {
             let s: Vec<f32> = (0..8).map(|_| r.next_f32()).collect();
             assert_ne!(s, s1);
         }
+    }
+
+    #[test]
+    fn splitmix64_matches_the_reference_sequence_from_seed_zero() {
+        // The first outputs of Vigna's splitmix64.c seeded with 0.
+        let mut g = SplitMix64::new(0);
+        assert_eq!(g.next_u64(), 0xe220_a839_7b1d_cdaf);
+        assert_eq!(g.next_u64(), 0x6e78_9e6a_a1b9_65f4);
+        assert_eq!(g.next_u64(), 0x06c4_5d18_8009_454f);
+        assert_eq!(splitmix64(0), 0xe220_a839_7b1d_cdaf);
     }
 
     #[test]

@@ -13,13 +13,21 @@ pub type V3 = [f64; 3];
 
 /// The whole scene file.
 #[derive(Debug, Clone, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct SceneDesc {
+    /// The JSON Schema the file is written against (for editors; the loader ignores it).
+    #[serde(default, rename = "$schema")]
+    pub schema: Option<String>,
     #[serde(default)]
     pub render: Settings,
     pub camera: CameraDesc,
     /// Radiance of rays that escape the scene.
     #[serde(default)]
+    #[cfg_attr(
+        feature = "schema",
+        schemars(schema_with = "super::schema::nonnegative_v3")
+    )]
     pub background: V3,
     #[serde(default)]
     pub materials: BTreeMap<String, MaterialDesc>,
@@ -35,14 +43,19 @@ pub struct SceneDesc {
 /// Render settings (the file's `render` object, after command-line overrides the settings a
 /// [`Scene`](crate::scene::Scene) renders with); every field has a default.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields, default)]
 pub struct Settings {
+    #[cfg_attr(feature = "schema", schemars(range(min = 1, max = super::limits::MAX_SIDE)))]
     pub width: u32,
+    #[cfg_attr(feature = "schema", schemars(range(min = 1, max = super::limits::MAX_SIDE)))]
     pub height: u32,
     /// Samples per pixel; a square for `regular` and `jittered`.
+    #[cfg_attr(feature = "schema", schemars(range(min = 1, max = super::limits::MAX_SPP)))]
     pub spp: u32,
     pub sampler: SamplerKind,
     pub seed: u64,
+    #[cfg_attr(feature = "schema", schemars(range(max = super::limits::MAX_DEPTH)))]
     pub max_depth: u32,
 }
 
@@ -61,6 +74,7 @@ impl Default for Settings {
 
 /// Pixel sampling pattern (FCG 13.4.1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, serde::Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum SamplerKind {
     Regular,
@@ -85,6 +99,7 @@ impl SamplerKind {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum Projection {
     #[default]
@@ -93,6 +108,7 @@ pub enum Projection {
 }
 
 #[derive(Debug, Clone, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct CameraDesc {
     #[serde(default)]
@@ -125,6 +141,7 @@ fn default_height() -> f64 {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum LensShape {
     #[default]
@@ -134,16 +151,20 @@ pub enum LensShape {
 
 /// Thin lens (FCG 13.4.3).
 #[derive(Debug, Clone, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct LensDesc {
     #[serde(default)]
     pub shape: LensShape,
     /// Side of the square, or diameter of the disk.
+    #[cfg_attr(feature = "schema", schemars(range(min = 0.0)))]
     pub size: f64,
+    #[cfg_attr(feature = "schema", schemars(extend("exclusiveMinimum" = 0)))]
     pub focus_distance: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum FresnelKind {
     #[default]
@@ -152,6 +173,7 @@ pub enum FresnelKind {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum SplitKind {
     /// Trace both branches, weight by R and 1 − R.
@@ -163,17 +185,26 @@ pub enum SplitKind {
 
 /// A material; in the file, an object whose `type` names the variant.
 #[derive(Debug, Clone, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(remote = "Self", rename_all = "lowercase", deny_unknown_fields)]
+#[cfg_attr(feature = "schema", schemars(tag = "type"))]
 pub enum MaterialDesc {
     Diffuse {
+        #[cfg_attr(feature = "schema", schemars(schema_with = "super::schema::unit_v3"))]
         albedo: V3,
     },
     Mirror {
+        #[cfg_attr(feature = "schema", schemars(schema_with = "super::schema::unit_v3"))]
         reflectance: V3,
     },
     Dielectric {
+        #[cfg_attr(feature = "schema", schemars(extend("exclusiveMinimum" = 0)))]
         ior: f64,
         #[serde(default = "ones")]
+        #[cfg_attr(
+            feature = "schema",
+            schemars(schema_with = "super::schema::open_unit_v3")
+        )]
         attenuation: V3,
         #[serde(default)]
         fresnel: FresnelKind,
@@ -181,7 +212,9 @@ pub enum MaterialDesc {
         split: SplitKind,
     },
     Glossy {
+        #[cfg_attr(feature = "schema", schemars(schema_with = "super::schema::unit_v3"))]
         reflectance: V3,
+        #[cfg_attr(feature = "schema", schemars(range(min = 0.0)))]
         blur: f64,
     },
 }
@@ -191,6 +224,7 @@ fn ones() -> V3 {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum ShadowKind {
     /// One shadow ray per pixel sample toward a random point on the light.
@@ -202,27 +236,39 @@ pub enum ShadowKind {
 
 /// A light; in the file, an object whose `type` names the variant.
 #[derive(Debug, Clone, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(remote = "Self", rename_all = "lowercase", deny_unknown_fields)]
+#[cfg_attr(feature = "schema", schemars(tag = "type"))]
 pub enum LightDesc {
     Point {
         position: V3,
+        #[cfg_attr(
+            feature = "schema",
+            schemars(schema_with = "super::schema::nonnegative_v3")
+        )]
         intensity: V3,
     },
     Parallelogram {
         corner: V3,
         edge_a: V3,
         edge_b: V3,
+        #[cfg_attr(
+            feature = "schema",
+            schemars(schema_with = "super::schema::nonnegative_v3")
+        )]
         radiance: V3,
         #[serde(default)]
         two_sided: bool,
         #[serde(default)]
         shadow: ShadowKind,
         #[serde(default)]
+        #[cfg_attr(feature = "schema", schemars(range(min = 1, max = super::limits::MAX_GRID_N)))]
         grid_n: Option<u32>,
     },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum CsgOp {
     Union,
@@ -232,10 +278,13 @@ pub enum CsgOp {
 
 /// A drawable object or named shape; in the file, an object whose `type` names the variant.
 #[derive(Debug, Clone, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(remote = "Self", rename_all = "snake_case", deny_unknown_fields)]
+#[cfg_attr(feature = "schema", schemars(tag = "type"))]
 pub enum ObjectDesc {
     Sphere {
         center: V3,
+        #[cfg_attr(feature = "schema", schemars(extend("exclusiveMinimum" = 0)))]
         radius: f64,
         material: String,
     },
@@ -269,6 +318,7 @@ pub enum ObjectDesc {
     MovingSphere {
         center0: V3,
         center1: V3,
+        #[cfg_attr(feature = "schema", schemars(extend("exclusiveMinimum" = 0)))]
         radius: f64,
         material: String,
     },
@@ -286,6 +336,7 @@ pub enum ObjectDesc {
 
 /// One step of an instance transform; steps apply first to last.
 #[derive(Debug, Clone, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase", deny_unknown_fields)]
 pub enum TransformStep {
     Scale(Scale),
@@ -303,6 +354,7 @@ pub enum Scale {
 }
 
 #[derive(Debug, Clone, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Rotation {
     pub axis: V3,

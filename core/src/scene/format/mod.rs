@@ -1,6 +1,7 @@
 //! The scene file as written: the serde description ([`SceneDesc`] and its parts), reading and
 //! parsing it with errors that name the place ([`SceneError`], [`locate`]), and reading OBJ
-//! meshes ([`mesh`]).
+//! meshes ([`mesh`]), the numeric [`limits`] of the format, and (feature `schema`) its JSON
+//! Schema (`scene_schema`).
 //!
 //! This layer knows nothing of the tracer's runtime types: it depends on no module outside
 //! `scene::format` (only serde, serde_json, tobj and glam). `scene::build` turns a description
@@ -8,8 +9,11 @@
 
 mod desc;
 mod error;
+pub mod limits;
 mod load;
 pub mod mesh;
+#[cfg(feature = "schema")]
+mod schema;
 mod spans;
 mod tagged;
 
@@ -20,4 +24,6 @@ pub use desc::{
 };
 pub use error::SceneError;
 pub use load::{MAX_SCENE_FILE_BYTES, load_scene, parse_scene, read_scene_text};
+#[cfg(feature = "schema")]
+pub use schema::{SCHEMA_ID, scene_schema};
 pub use spans::{find, find_or_parent, locate};

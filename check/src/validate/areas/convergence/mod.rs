@@ -90,6 +90,7 @@ pub fn slope(ctx: &Ctx, sampler: &str, theory: f64, rival: f64) -> Case {
                 name: format!("{sampler} (slope {:.3}, theory {theory})", fit.slope),
                 points,
                 fit: Some((fit.intercept, fit.slope)),
+                joined: false,
             }],
         })
 }

@@ -176,24 +176,8 @@ fn grazing_fresnel() -> Case {
         .note(format!("error/tolerance; worst at cos θ={cos:.0e}"))
 }
 
-/// Tiny deterministic generator for ray sets (SplitMix64 → [0, 1)).
-pub struct Gen(u64);
-
-impl Gen {
-    pub fn new(seed: u64) -> Self {
-        Gen(seed)
-    }
-    pub fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    pub fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next_f64()
-    }
-}
+/// The stability cases' random inputs: the SplitMix64 sequence of the case seed.
+pub use snell_core::sampling::SplitMix64 as Gen;
 
 /// The nearest hit's t through the scene's accelerator.
 fn hit_t(sc: &Scene, ray: &Ray) -> Option<(f32, Hit)> {
