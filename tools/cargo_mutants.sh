@@ -8,6 +8,6 @@ cd "$(dirname "$0")/.."
 out=${1:-target/cargo-mutants-out}
 shift || true
 CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-target}/cargo-mutants cargo mutants --profile mutants \
-    -p snell-core -f core/src/math/fp.rs -f core/src/accel/intervals.rs -f core/src/sampling/patterns.rs \
+    -p snell-core -f core/src/math/fp.rs -f core/src/primitive/intervals.rs -f core/src/sampling/patterns.rs \
     -f core/src/geometry/sphere.rs -f core/src/integrator/optics.rs \
     --timeout 120 -j 1 -o "$out" "$@" -- --lib
