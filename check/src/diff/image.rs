@@ -169,7 +169,7 @@ impl DiffImage {
         let color = decoder.color_type();
         let channels = color.channel_count() as usize;
         let depth = color.bytes_per_pixel() as usize / channels;
-        if depth > 2 || color.has_color() && channels < 3 {
+        if depth > 2 || (color.has_color() && channels < 3) {
             return Err(DiffError::new(format!(
                 "unsupported PNG colour type {color:?}"
             )));

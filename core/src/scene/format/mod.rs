@@ -25,5 +25,5 @@ pub use desc::{
 pub use error::SceneError;
 pub use load::{MAX_SCENE_FILE_BYTES, load_scene, parse_scene, read_scene_text};
 #[cfg(feature = "schema")]
-pub use schema::{SCHEMA_ID, scene_schema};
+pub use schema::scene_schema;
 pub use spans::{find, find_or_parent, locate};

@@ -18,9 +18,6 @@ use schemars::transform::{Transform, transform_subschemas};
 use schemars::{JsonSchema, Schema, SchemaGenerator, json_schema};
 use std::borrow::Cow;
 
-/// The `$id` of the schema: where it lives in the repository.
-pub const SCHEMA_ID: &str = "docs/scene.schema.json";
-
 /// The JSON Schema (draft 2020-12) of a scene file.
 pub fn scene_schema() -> serde_json::Value {
     let generator = SchemaSettings::draft2020_12()
