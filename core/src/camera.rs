@@ -35,10 +35,20 @@ impl Camera {
     pub fn new(desc: &CameraDesc, width: u32, height: u32) -> Self {
         let eye = DVec3::from(desc.eye);
         let forward = (DVec3::from(desc.look_at) - eye).normalize();
-        let right = forward.cross(DVec3::from(desc.up)).normalize();
-        let up = right.cross(forward);
+        use crate::mutant::{Mutant, active};
+        let (right, up) = if active(Mutant::CameraRightFlipped) {
+            let right = DVec3::from(desc.up).cross(forward).normalize();
+            (right, forward.cross(right))
+        } else {
+            let right = forward.cross(DVec3::from(desc.up)).normalize();
+            (right, right.cross(forward))
+        };
         let s = match desc.projection {
+            Projection::Perspective if active(Mutant::VfovFullAngle) => {
+                desc.vfov.to_radians().tan()
+            }
             Projection::Perspective => (desc.vfov.to_radians() / 2.0).tan(),
+            Projection::Orthographic if active(Mutant::OrthoHeightFull) => desc.height,
             Projection::Orthographic => desc.height / 2.0,
         };
         Camera {
@@ -94,10 +104,18 @@ impl Camera {
     pub fn ray(&self, x: f32, y: f32, lens: Vec2, time: f32) -> Ray {
         let mut ray = self.pinhole_ray(x, y);
         if let Some(l) = &self.lens {
-            let focus = ray.at(l.focus_distance / ray.dir.dot(self.forward));
             let (a, b) = lens_offset(l, lens);
-            ray.origin += a * self.right + b * self.up;
-            ray.dir = focus - ray.origin;
+            if crate::mutant::active(crate::mutant::Mutant::LensFocusAfterOffset) {
+                // The focus point taken from the moved origin: every lens ray stays parallel
+                // to the pinhole ray.
+                ray.origin += a * self.right + b * self.up;
+                let focus = ray.at(l.focus_distance / ray.dir.dot(self.forward));
+                ray.dir = focus - ray.origin;
+            } else {
+                let focus = ray.at(l.focus_distance / ray.dir.dot(self.forward));
+                ray.origin += a * self.right + b * self.up;
+                ray.dir = focus - ray.origin;
+            }
         }
         if let Some([t0, t1]) = self.shutter {
             ray.time = if crate::mutant::active(crate::mutant::Mutant::ShutterUnscaled) {

@@ -7,11 +7,18 @@
 //! `(ξ1, ξ2)`, the surviving samples are a half-plane of the unit square, so the fraction that
 //! survives — and with it the expected glossy reflection of a uniform background — is exact.
 //!
-//! The fraction depends on the basis `(u, v)` the tracer builds around `r` (only `r = n` makes
-//! it basis-free: then `u·n = v·n = 0` and the fraction is 1). Feed it the tracer's basis, or
-//! compute the tracer's basis the same way in the validation code.
+//! The fraction depends on the basis `(u, v)` around `r` (only `r = n` makes it basis-free:
+//! then `u·n = v·n = 0` and the fraction is 1). docs/conventions.md fixes that basis as Duff et
+//! al.'s branchless orthonormal basis; [`frame`] computes it here in f64, from the formula, so
+//! a check never borrows the tracer's frame.
+//!
+//! Under an area light the perturbation square is partly filled by the light: a ray from `p`
+//! along `r + s u + t v` meets the plane `(x − p)·r = D` at `p + D(r + s u + t v)`, so a light
+//! placed in that plane as the parallelogram `p + D(r + (s0 u + t0 v) + α(a_s u + a_t v) +
+//! β(b_s u + b_t v))`, `α, β ∈ [0, 1]`, is hit exactly by the `(s, t)` of the parallelogram
+//! `(s0, t0) + α a + β b` of the perturbation plane ([`square_parallelogram_fraction`]).
 
-use crate::antialias::{Rect, rect_halfplane_area};
+use crate::antialias::{P2, Rect, clip_convex, rect_halfplane_area, signed_area};
 use crate::quadrature::V3;
 
 /// The perturbed direction `r' = r + (ξ1 − ½) blur u + (ξ2 − ½) blur v` of FCG §13.4.4
@@ -46,10 +53,107 @@ pub fn glossy_expected(reflectance: f64, background: f64, fraction: f64) -> f64 
     reflectance * background * fraction
 }
 
+/// The orthonormal basis `(u, v)` around unit `w` of docs/conventions.md (Duff, Burgess,
+/// Christensen, Hery, Kensler, Liani, Villemin, "Building an Orthonormal Basis, Revisited",
+/// JCGT 6(1), 2017, Listing 3): with `σ = sign(w_z)` (`+1` for `w_z = +0`), `a = −1/(σ + w_z)`,
+/// `b = w_x w_y a`,
+///
+/// `u = (1 + σ w_x² a, σ b, −σ w_x)`, `v = (b, σ + w_y² a, −w_y)`,
+///
+/// right-handed (`u × v = w`). `w` is normalised first.
+pub fn frame(w: V3) -> (V3, V3) {
+    let w = w * (1.0 / w.length());
+    let sign = 1.0f64.copysign(w.z);
+    let a = -1.0 / (sign + w.z);
+    let b = w.x * w.y * a;
+    (
+        V3::new(1.0 + sign * w.x * w.x * a, sign * b, -sign * w.x),
+        V3::new(b, sign + w.y * w.y * a, -w.y),
+    )
+}
+
+/// Exact fraction of the perturbation square `[−blur/2, blur/2]²` (in the `(s, t)` coordinates
+/// of `r' = r + s u + t v`) inside the parallelogram `p0 + α a + β b`, `α, β ∈ [0, 1]`: the
+/// square clipped by the parallelogram's four edges (Sutherland–Hodgman) and measured by the
+/// shoelace formula, over `blur²`. With the light placed as the module comment says, this is
+/// the probability that a glossy ray hits the light.
+pub fn square_parallelogram_fraction(blur: f64, p0: P2, a: P2, b: P2) -> f64 {
+    let h = 0.5 * blur;
+    let square = Rect::new(-h, -h, h, h).polygon();
+    let add = |p: P2, q: P2| [p[0] + q[0], p[1] + q[1]];
+    let quad = [p0, add(p0, a), add(add(p0, a), b), add(p0, b)];
+    signed_area(&clip_convex(&square, &quad)).abs() / (blur * blur)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::quadrature::splitmix;
+
+    #[test]
+    fn frame_has_the_hand_values_on_the_axes_and_is_orthonormal_and_right_handed() {
+        let close = |a: V3, b: V3| (a - b).length() < 1e-15;
+        let (u, v) = frame(V3::new(0.0, 0.0, 1.0));
+        assert!(close(u, V3::new(1.0, 0.0, 0.0)) && close(v, V3::new(0.0, 1.0, 0.0)));
+        // w = −z: σ = −1, a = 1/2, b = 0: u = (1, 0, 0), v = (0, −1, 0), and u × v = −z.
+        let (u, v) = frame(V3::new(0.0, 0.0, -1.0));
+        assert!(close(u, V3::new(1.0, 0.0, 0.0)) && close(v, V3::new(0.0, -1.0, 0.0)));
+        // w = x: σ = +1 (w_z = +0), a = −1, b = 0: u = (0, 0, −1), v = (0, 1, 0).
+        let (u, v) = frame(V3::new(1.0, 0.0, 0.0));
+        assert!(close(u, V3::new(0.0, 0.0, -1.0)) && close(v, V3::new(0.0, 1.0, 0.0)));
+        let mut s = 3u64;
+        for _ in 0..200 {
+            let w = V3::new(
+                splitmix(&mut s) - 0.5,
+                splitmix(&mut s) - 0.5,
+                splitmix(&mut s) - 0.5,
+            );
+            let w = w * (1.0 / w.length());
+            let (u, v) = frame(w);
+            for (x, y) in [(u, v), (u, w), (v, w)] {
+                assert!(x.dot(y).abs() < 1e-12);
+            }
+            assert!((u.length() - 1.0).abs() < 1e-12 && (v.length() - 1.0).abs() < 1e-12);
+            assert!(close_enough(u.cross(v), w));
+        }
+    }
+
+    fn close_enough(a: V3, b: V3) -> bool {
+        (a - b).length() < 1e-12
+    }
+
+    #[test]
+    fn parallelogram_fraction_has_hand_values_and_matches_a_midpoint_grid() {
+        // Covering everything, a quarter, nothing, and a triangle half of the square.
+        let f = square_parallelogram_fraction;
+        assert!((f(0.4, [-1.0, -1.0], [2.0, 0.0], [0.0, 2.0]) - 1.0).abs() < 1e-15);
+        assert!((f(0.4, [0.0, 0.0], [1.0, 0.0], [0.0, 1.0]) - 0.25).abs() < 1e-15);
+        assert_eq!(f(0.4, [0.3, 0.3], [1.0, 0.0], [0.0, 1.0]), 0.0);
+        // The half-plane s + t ≥ 0 as a huge sheared parallelogram: exactly half.
+        assert!((f(0.4, [-10.0, 10.0], [20.0, -20.0], [10.0, 10.0]) - 0.5).abs() < 1e-12);
+        // A sheared, rotated parallelogram against a midpoint count over the square.
+        let (p0, a, b, blur) = ([-0.05, -0.3], [0.35, 0.1], [-0.1, 0.4], 0.6);
+        let m = 800;
+        let mut k = 0usize;
+        for i in 0..m {
+            for j in 0..m {
+                let s = (i as f64 + 0.5) / m as f64 * blur - 0.5 * blur;
+                let t = (j as f64 + 0.5) / m as f64 * blur - 0.5 * blur;
+                // Solve (s, t) − p0 = α a + β b.
+                let (x, y) = (s - p0[0], t - p0[1]);
+                let det = a[0] * b[1] - a[1] * b[0];
+                let al = (x * b[1] - y * b[0]) / det;
+                let be = (a[0] * y - a[1] * x) / det;
+                if (0.0..=1.0).contains(&al) && (0.0..=1.0).contains(&be) {
+                    k += 1;
+                }
+            }
+        }
+        let grid = k as f64 / (m * m) as f64;
+        let exact = f(blur, p0, a, b);
+        assert!(exact > 0.1 && exact < 0.9);
+        assert!((exact - grid).abs() < 2e-3, "{exact} vs {grid}");
+    }
 
     /// Orthonormal basis (u, v) around unit w built from a random helper vector.
     fn basis(w: V3, s: &mut u64) -> (V3, V3) {

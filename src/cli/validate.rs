@@ -148,7 +148,7 @@ fn run_in_pool(args: ValidateArgs) -> Result<(), CliError> {
     if args.mutants {
         return run_catalogue_cmd(&opts, n, args.quiet);
     }
-    snell_core::mutant::select(mutant);
+    let _selected = snell_core::mutant::scoped(mutant);
     if args.calibrate {
         return calibrate_cmd(&args, &opts);
     }

@@ -139,9 +139,10 @@ pub fn render_all(dir: &Path, renders: &Path, r: &Renderer, quiet: bool) -> Resu
     let pb = progress_bar(total as u64, quiet, "conformance render");
     let lines = !quiet && !std::io::stderr().is_terminal();
     let (start, mut last) = (Instant::now(), Instant::now());
-    if let Renderer::Snell { mutant } = r {
-        mutant::select(*mutant);
-    }
+    let _selected = match r {
+        Renderer::Snell { mutant } => Some(mutant::scoped(*mutant)),
+        _ => None,
+    };
     let mut result = Ok(());
     let mut done = 0usize;
     'all: for c in &m.cases {
@@ -169,9 +170,6 @@ pub fn render_all(dir: &Path, renders: &Path, r: &Renderer, quiet: bool) -> Resu
                 );
             }
         }
-    }
-    if matches!(r, Renderer::Snell { .. }) {
-        mutant::select(None);
     }
     pb.finish_and_clear();
     result

@@ -29,16 +29,17 @@ impl Row {
     }
 }
 
-/// Run the suite with `m` injected (restoring "no mutant" afterwards).
+/// Run the suite with `m` injected (restoring the previous selection afterwards, also when the
+/// run fails or panics).
 pub fn run_with(
     m: Option<Mutant>,
     opts: &Options,
     progress: &dyn Fn(usize, &str),
 ) -> Result<Row, String> {
-    mutant::select(m);
-    let report = run(opts, progress);
-    mutant::select(None);
-    let report = report?;
+    let report = {
+        let _selected = mutant::scoped(m);
+        run(opts, progress)
+    }?;
     let mut failed: Vec<Case> = report.cases.into_iter().filter(|c| !c.pass).collect();
     failed.sort_by(|a, b| a.p_value.total_cmp(&b.p_value));
     Ok(Row {

@@ -30,7 +30,11 @@ pub fn refract(d: Vec3A, n: Vec3A, eta: f32) -> Option<Vec3A> {
 /// the cosine on the air side (FCG 13.1; Schlick 1994).
 #[inline]
 pub fn schlick(cos_air: f32, ior: f32) -> f32 {
-    let r0 = ((ior - 1.0) / (ior + 1.0)).powi(2);
+    let r0 = if mutant::active(Mutant::SchlickR0Unsquared) {
+        (ior - 1.0) / (ior + 1.0)
+    } else {
+        ((ior - 1.0) / (ior + 1.0)).powi(2)
+    };
     let m = (1.0 - cos_air).clamp(0.0, 1.0);
     r0 + (1.0 - r0) * m.powi(5)
 }

@@ -21,13 +21,22 @@ const SHADOW_EPSILON: f32 = 1e-4;
 /// orthonormal, or `None` when `r'` points below the surface of unit normal `n` (the ray is
 /// then black).
 pub fn glossy_direction(r: Vec3A, n: Vec3A, blur: f32, xi: glam::Vec2) -> Option<Vec3A> {
-    let f = Frame::from_w(r);
+    let f = Frame::from_w(if mutant::active(Mutant::GlossyFrameNormal) {
+        n
+    } else {
+        r
+    });
     let blur_v = if mutant::active(Mutant::GlossyHalfV) {
         0.5 * blur
     } else {
         blur
     };
-    let rp = r + (xi.x - 0.5) * blur * f.u + (xi.y - 0.5) * blur_v * f.v;
+    let c = if mutant::active(Mutant::GlossyUncentred) {
+        0.0
+    } else {
+        0.5
+    };
+    let rp = r + (xi.x - c) * blur * f.u + (xi.y - c) * blur_v * f.v;
     (rp.dot(n) > 0.0 || mutant::active(Mutant::GlossyBelowKept)).then_some(rp)
 }
 
@@ -53,6 +62,9 @@ impl<'a> Integrator<'a> {
             return l;
         }
         let Some(hit) = hit else {
+            if depth > 0 && mutant::active(Mutant::BackgroundPrimaryOnly) {
+                return Vec3::ZERO;
+            }
             return scene.background;
         };
         let (sp, material) = scene.accel.surface(ray, &hit);
@@ -239,7 +251,12 @@ impl<'a> Integrator<'a> {
                             } else {
                                 a.shape.area() as f32
                             };
-                            sum += a.radiance * self.area_term(ray, sp, n, a, q) * area;
+                            let radiance = if mutant::active(Mutant::LightRadianceOverPi) {
+                                a.radiance * FRAC_1_PI
+                            } else {
+                                a.radiance
+                            };
+                            sum += radiance * self.area_term(ray, sp, n, a, q) * area;
                         }
                         Some(g) => {
                             let w = a.shape.area() as f32 / (g * g) as f32;

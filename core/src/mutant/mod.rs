@@ -95,10 +95,48 @@ pub enum Mutant {
     GlossyHalfV,
     /// The disk lens's `size` (a diameter) used as its radius. `camera::lens_offset`.
     LensDiskSizeAsRadius,
+    /// The glossy perturbation basis built around the surface normal instead of the mirror
+    /// direction `r` (`Frame::from_w(n)`). `integrator::whitted::glossy_direction`.
+    GlossyFrameNormal,
+    /// The glossy perturbation not centred on `r`: `r + ξ1·blur·u + ξ2·blur·v` (the `−½` of
+    /// FCG's `−a/2 + ξa` forgotten).
+    GlossyUncentred,
+    /// A perspective camera's image-plane half-height `tan(vfov)` instead of `tan(vfov/2)`
+    /// (the field of view read as a half angle). `camera::Camera::new`.
+    VfovFullAngle,
+    /// An orthographic camera's image-plane half-height `height` instead of `height/2`.
+    /// `camera::Camera::new`.
+    OrthoHeightFull,
+    /// The camera basis left-handed: `right = up × forward`, `up = forward × right` (the image
+    /// mirrored left to right).
+    /// `camera::Camera::new`.
+    CameraRightFlipped,
+    /// An area light's `radiance` read as its exitance and divided by π in the direct-lighting
+    /// estimator. `integrator::whitted` direct lighting.
+    LightRadianceOverPi,
+    /// Schlick's `R0 = (n − 1)/(n + 1)`, the square forgotten. `integrator::optics::schlick`.
+    SchlickR0Unsquared,
+    /// The background seen by camera rays only: a secondary ray that escapes is black.
+    /// `integrator::whitted` li.
+    BackgroundPrimaryOnly,
+    /// Every per-dimension set of a pixel shuffled with one permutation (the shuffle's generator
+    /// seeded by pixel, not by dimension): lens, time, light and glossy sample k all come from
+    /// the same cell. `sampling::PixelSampler::dimension_set`.
+    SharedShuffle,
+    /// The random sampler's two coordinates from one draw (`Vec2::splat(ξ)`): every pixel
+    /// sample on the pixel's diagonal. `sampling::pattern`.
+    RandomDiagonal,
+    /// The jittered sampler's cell offset forgotten (`(ξ, ξ')` over the whole pixel): unbiased,
+    /// but no longer stratified, so its error falls as `spp^−1/2`. `sampling::pattern`.
+    JitteredUnstratified,
+    /// The thin lens's focus point computed after the origin is moved onto the lens, along the
+    /// pinhole direction: every lens ray stays parallel to the pinhole ray, nothing defocuses.
+    /// `camera::Camera::ray`.
+    LensFocusAfterOffset,
 }
 
 /// Every mutant, in catalogue order.
-pub const ALL: [Mutant; 33] = [
+pub const ALL: [Mutant; 45] = [
     Mutant::SchlickInsideCosine,
     Mutant::NoTir,
     Mutant::BeerEntering,
@@ -132,6 +170,18 @@ pub const ALL: [Mutant; 33] = [
     Mutant::PointLightInverseDistance,
     Mutant::GlossyHalfV,
     Mutant::LensDiskSizeAsRadius,
+    Mutant::GlossyFrameNormal,
+    Mutant::GlossyUncentred,
+    Mutant::VfovFullAngle,
+    Mutant::OrthoHeightFull,
+    Mutant::CameraRightFlipped,
+    Mutant::LightRadianceOverPi,
+    Mutant::SchlickR0Unsquared,
+    Mutant::BackgroundPrimaryOnly,
+    Mutant::SharedShuffle,
+    Mutant::RandomDiagonal,
+    Mutant::JitteredUnstratified,
+    Mutant::LensFocusAfterOffset,
 ];
 
 impl Mutant {
@@ -171,6 +221,18 @@ impl Mutant {
             Mutant::PointLightInverseDistance => "point-light-inverse-distance",
             Mutant::GlossyHalfV => "glossy-half-v",
             Mutant::LensDiskSizeAsRadius => "lens-disk-size-as-radius",
+            Mutant::GlossyFrameNormal => "glossy-frame-normal",
+            Mutant::GlossyUncentred => "glossy-uncentred",
+            Mutant::VfovFullAngle => "vfov-full-angle",
+            Mutant::OrthoHeightFull => "ortho-height-full",
+            Mutant::CameraRightFlipped => "camera-right-flipped",
+            Mutant::LightRadianceOverPi => "light-radiance-over-pi",
+            Mutant::SchlickR0Unsquared => "schlick-r0-unsquared",
+            Mutant::BackgroundPrimaryOnly => "background-primary-only",
+            Mutant::SharedShuffle => "shared-shuffle",
+            Mutant::RandomDiagonal => "random-diagonal",
+            Mutant::JitteredUnstratified => "jittered-unstratified",
+            Mutant::LensFocusAfterOffset => "lens-focus-after-offset",
         }
     }
 
@@ -195,6 +257,27 @@ pub fn active(m: Mutant) -> bool {
 /// build-time hooks (BVH bounds, CSG tolerance) decided.
 pub fn select(m: Option<Mutant>) {
     ACTIVE.store(m.map_or(0, |m| m as u8), Ordering::Relaxed);
+}
+
+/// A selection that lasts while this guard lives: [`scoped`] selects a mutant, and dropping the
+/// guard (at the end of the scope, on an early return or an unwinding panic) restores what was
+/// selected before. Prefer it to a `select(m)` … `select(None)` pair.
+#[must_use = "the selection ends when the guard is dropped"]
+pub struct Scoped {
+    previous: Option<Mutant>,
+}
+
+/// Select `m` (or none) until the returned guard is dropped.
+pub fn scoped(m: Option<Mutant>) -> Scoped {
+    let previous = selected();
+    select(m);
+    Scoped { previous }
+}
+
+impl Drop for Scoped {
+    fn drop(&mut self) {
+        select(self.previous);
+    }
 }
 
 /// The selected mutant, if any.

@@ -54,7 +54,14 @@ impl PixelSampler {
             SamplerKind::Random
         };
         let mut set = pattern(kind, self.spp, &mut rng);
-        if !crate::mutant::active(crate::mutant::Mutant::Unshuffled) {
+        if crate::mutant::active(crate::mutant::Mutant::SharedShuffle) {
+            // One permutation per pixel for every dimension: each set is still shuffled
+            // against the pixel set, but sample k of two dimensions comes from one cell.
+            shuffle(
+                &mut set,
+                &mut SampleRng::new(self.seed, self.pixel, u32::MAX),
+            );
+        } else if !crate::mutant::active(crate::mutant::Mutant::Unshuffled) {
             shuffle(&mut set, &mut rng);
         }
         set

@@ -14,7 +14,13 @@ use glam::Vec2;
 pub fn pattern(kind: SamplerKind, n: u32, rng: &mut SampleRng) -> Vec<Vec2> {
     match kind {
         SamplerKind::Random => (0..n)
-            .map(|_| Vec2::new(rng.next_f32(), rng.next_f32()))
+            .map(|_| {
+                if crate::mutant::active(crate::mutant::Mutant::RandomDiagonal) {
+                    Vec2::splat(rng.next_f32())
+                } else {
+                    Vec2::new(rng.next_f32(), rng.next_f32())
+                }
+            })
             .collect(),
         SamplerKind::Regular | SamplerKind::Jittered => {
             assert!(is_square(n), "stratified sampler needs a square count");
@@ -32,6 +38,12 @@ pub fn pattern(kind: SamplerKind, n: u32, rng: &mut SampleRng) -> Vec<Vec2> {
                     } else {
                         (rng.next_f32(), rng.next_f32())
                     };
+                    if kind == SamplerKind::Jittered
+                        && crate::mutant::active(crate::mutant::Mutant::JitteredUnstratified)
+                    {
+                        out.push(Vec2::new(jx, jy));
+                        continue;
+                    }
                     // Clamp below 1: (side − 1 + ξ)/side can round up to 1.0 in f32.
                     let x = ((p as f32 + jx) * inv).min(ONE_MINUS_ULP);
                     let y = ((q as f32 + jy) * inv).min(ONE_MINUS_ULP);

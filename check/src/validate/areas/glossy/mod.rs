@@ -1,17 +1,17 @@
 //! Glossy reflection (FCG 13.4.4): an orthographic camera looks at a glossy plane at a fixed
 //! angle under a uniform background, so every camera ray has the same mirror direction `r`;
 //! a perturbed ray either escapes (radiance `ρ·B`) or falls below the surface (0). The oracle
-//! is the exact surviving fraction of the perturbation square for the tracer's basis around `r`
-//! (`snell_oracle::glossy`).
+//! is the exact surviving fraction of the perturbation square for docs/conventions.md's basis
+//! around `r`, computed by the oracle itself from the scene's geometry (`snell_oracle::glossy`).
+//! `light.rs` adds a glossy plane under an area light: the in-plane spread of the perturbation.
+
+mod light;
 
 use crate::validate::case::Case;
 use crate::validate::scenes::{build, render_all};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
-use glam::Vec3A;
 use serde_json::json;
-use snell_core::integrator::reflect;
-use snell_core::math::Frame;
-use snell_oracle::glossy::{glossy_expected, glossy_fraction_vectors};
+use snell_oracle::glossy::{frame, glossy_expected, glossy_fraction_vectors};
 use snell_oracle::quadrature::V3;
 
 const REFLECTANCE: f64 = 0.9;
@@ -24,6 +24,12 @@ pub fn cases() -> Vec<CaseDef> {
         }),
         CaseDef::new("glossy.background.blur1_2", Kind::Null, |c| {
             glossy(c, 1.2, 55.0, 0.0)
+        }),
+        CaseDef::new("glossy.area_light.corner", Kind::Null, |c| {
+            light::under_light(c, light::CORNER)
+        }),
+        CaseDef::new("glossy.area_light.sheared", Kind::Null, |c| {
+            light::under_light(c, light::SHEARED)
         }),
     ]
 }
@@ -44,13 +50,12 @@ pub fn glossy(ctx: &Ctx, blur: f64, theta_deg: f64, perturb: f64) -> Case {
         "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "g"}]
     }));
     let film = render_all(&scene);
-    // The tracer's mirror direction and basis for this camera direction, converted to f64.
-    let d = scene.camera.forward.normalize();
-    let n = Vec3A::Y;
-    let r = reflect(d, n);
-    let f = Frame::from_w(r);
-    let v = |a: Vec3A| V3::new(a.x as f64, a.y as f64, a.z as f64);
-    let frac = glossy_fraction_vectors(v(r), v(f.u), v(f.v), V3::new(0.0, 1.0, 0.0), blur);
+    // The mirror direction of the camera direction `−eye/|eye|` about `n = y`, and its basis.
+    let n = V3::new(0.0, 1.0, 0.0);
+    let d = V3::from_array(eye) * (-1.0 / V3::from_array(eye).length());
+    let r = d - n * (2.0 * d.dot(n));
+    let (u, v) = frame(r);
+    let frac = glossy_fraction_vectors(r, u, v, n, blur);
     let want = glossy_expected(REFLECTANCE, BACKGROUND, frac);
     let est: Vec<f64> = film.mean.iter().map(|p| p.x).collect();
     let orc = vec![want; est.len()];

@@ -3,6 +3,12 @@
 //! a point light must match an independent f64 ray trace of the same path tree, written here
 //! from the oracle's refraction and Fresnel formulas. Pixels whose tree contains a grazing or
 //! near-critical interaction (ill-conditioned in f32) are skipped.
+//!
+//! The same glass inside an instance and inside CSG (FCG 13.2–13.3): an ellipsoid (the unit
+//! sphere scaled, rotated and moved by an instance; the trace here intersects the quadric in its
+//! own frame and takes the gradient as the normal, with no matrix of the tracer's), and a sphere
+//! cut flat by a CSG difference with a plane's half-space (the flat face's normal is the flipped
+//! normal of the right operand). Pixels whose tree meets the cut's rim are skipped too.
 
 use crate::validate::case::{Case, Panel};
 use crate::validate::scenes::{build, render_all};
@@ -27,14 +33,64 @@ pub const TOL_REL: f64 = 2e-5;
 const GRAZING: f64 = 0.08;
 
 pub fn cases() -> Vec<CaseDef> {
-    vec![CaseDef::new(
-        "refraction.sphere.f64_trace",
-        Kind::Deterministic,
-        sphere,
-    )]
+    vec![
+        CaseDef::new("refraction.sphere.f64_trace", Kind::Deterministic, |c| {
+            trace(c, Glass::Sphere)
+        }),
+        CaseDef::new("refraction.instance.f64_trace", Kind::Deterministic, |c| {
+            trace(c, Glass::Ellipsoid)
+        }),
+        CaseDef::new("refraction.csg.f64_trace", Kind::Deterministic, |c| {
+            trace(c, Glass::Cut)
+        }),
+    ]
 }
 
-fn sphere_hit(o: V3, d: V3) -> Option<f64> {
+/// The glass object as scene JSON: `(shapes, object)`.
+fn glass_json(glass: Glass) -> (serde_json::Value, serde_json::Value) {
+    let unit = json!({"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "glass"});
+    match glass {
+        Glass::Sphere => (json!({}), unit),
+        Glass::Ellipsoid => (
+            json!({"ball": unit}),
+            json!({"type": "instance", "of": "ball", "transform": [
+                {"scale": ELLIPSOID_AXES},
+                {"rotate": {"axis": [0, 0, 1], "degrees": ELLIPSOID_DEGREES}},
+                {"translate": ELLIPSOID_CENTRE}]}),
+        ),
+        Glass::Cut => (
+            json!({}),
+            json!({"type": "csg", "op": "difference", "left": unit,
+                   "right": {"type": "plane", "point": [0, 0, CUT_Z], "normal": [0, 0, -1],
+                             "material": "glass"}}),
+        ),
+    }
+}
+
+/// The glass object of a case.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Glass {
+    /// The unit sphere at the origin.
+    Sphere,
+    /// The unit sphere scaled by [`ELLIPSOID_AXES`], rotated by [`ELLIPSOID_DEGREES`] about z,
+    /// moved to [`ELLIPSOID_CENTRE`] (an instance).
+    Ellipsoid,
+    /// The unit sphere minus the half-space `z ≥ CUT_Z` (CSG difference with a plane).
+    Cut,
+}
+
+const ELLIPSOID_AXES: [f64; 3] = [1.1, 0.75, 0.9];
+const ELLIPSOID_DEGREES: f64 = 30.0;
+const ELLIPSOID_CENTRE: [f64; 3] = [0.1, -0.05, 0.0];
+const CUT_Z: f64 = 0.4;
+/// Hits whose two CSG boundaries (sphere and cut plane) lie within this of each other along the
+/// ray are at the rim: ill-conditioned in f32.
+const RIM: f64 = 1e-3;
+/// Smallest t of a new intersection (the f64 trace starts on the surface it left).
+const T_MIN: f64 = 1e-7;
+
+/// Both roots of `|o + t d|² = 1`, if the ray meets the unit sphere.
+fn unit_sphere_roots(o: V3, d: V3) -> Option<(f64, f64)> {
     let a = d.dot(d);
     let b = o.dot(d);
     let c = o.dot(o) - 1.0;
@@ -43,22 +99,106 @@ fn sphere_hit(o: V3, d: V3) -> Option<f64> {
         return None;
     }
     let s = disc.sqrt();
-    [(-b - s) / a, (-b + s) / a].into_iter().find(|&t| t > 1e-7)
+    Some(((-b - s) / a, (-b + s) / a))
+}
+
+/// `v` turned by `deg` degrees about +z (right-hand rule: x toward y).
+fn rot_z(v: V3, deg: f64) -> V3 {
+    let (s, c) = deg.to_radians().sin_cos();
+    V3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z)
+}
+
+/// Nearest intersection `t > T_MIN` with the glass, its outward unit normal, and whether it is
+/// ill-conditioned (at the CSG rim).
+fn glass_hit(glass: Glass, o: V3, d: V3) -> Option<(f64, V3, bool)> {
+    match glass {
+        Glass::Sphere => {
+            let (t0, t1) = unit_sphere_roots(o, d)?;
+            let t = [t0, t1].into_iter().find(|&t| t > T_MIN)?;
+            let p = o + d * t;
+            Some((t, p * (1.0 / p.length()), false))
+        }
+        Glass::Ellipsoid => {
+            // Into the ellipsoid's frame (undo the move, then the turn), then onto the unit
+            // sphere by dividing by the axes; t is unchanged by these maps.
+            let [a, b, c] = ELLIPSOID_AXES;
+            let ql = rot_z(o - V3::from_array(ELLIPSOID_CENTRE), -ELLIPSOID_DEGREES);
+            let el = rot_z(d, -ELLIPSOID_DEGREES);
+            let unit = |v: V3| V3::new(v.x / a, v.y / b, v.z / c);
+            let (t0, t1) = unit_sphere_roots(unit(ql), unit(el))?;
+            let t = [t0, t1].into_iter().find(|&t| t > T_MIN)?;
+            let x = ql + el * t;
+            let g = rot_z(
+                V3::new(x.x / (a * a), x.y / (b * b), x.z / (c * c)),
+                ELLIPSOID_DEGREES,
+            );
+            Some((t, g * (1.0 / g.length()), false))
+        }
+        Glass::Cut => {
+            let (t0, t1) = unit_sphere_roots(o, d)?;
+            let up = V3::new(0.0, 0.0, 1.0);
+            let sphere_n = |t: f64| {
+                let p = o + d * t;
+                p * (1.0 / p.length())
+            };
+            // The sphere's interval [t0, t1] minus the half-space's interval along the ray.
+            let (lo, hi, lo_n, hi_n, tc) = if d.z == 0.0 {
+                if o.z >= CUT_Z {
+                    return None;
+                }
+                (t0, t1, sphere_n(t0), sphere_n(t1), f64::INFINITY)
+            } else {
+                let tc = (CUT_Z - o.z) / d.z;
+                if d.z > 0.0 {
+                    // Half-space is [tc, ∞): keep [t0, min(t1, tc)].
+                    if tc <= t0 {
+                        return None;
+                    }
+                    let (hi, hi_n) = if tc < t1 {
+                        (tc, up)
+                    } else {
+                        (t1, sphere_n(t1))
+                    };
+                    (t0, hi, sphere_n(t0), hi_n, tc)
+                } else {
+                    // Half-space is (−∞, tc]: keep [max(t0, tc), t1].
+                    if tc >= t1 {
+                        return None;
+                    }
+                    let (lo, lo_n) = if tc > t0 {
+                        (tc, up)
+                    } else {
+                        (t0, sphere_n(t0))
+                    };
+                    (lo, t1, lo_n, sphere_n(t1), tc)
+                }
+            };
+            let (t, n) = [(lo, lo_n), (hi, hi_n)]
+                .into_iter()
+                .find(|&(t, _)| t > T_MIN)?;
+            let rim = [t0, t1].iter().any(|ts| (ts - tc).abs() < RIM);
+            Some((t, n, rim))
+        }
+    }
 }
 
 /// Radiance along `o + t d` (unit `d`) at `level`; `ok` is cleared on an ill-conditioned event.
-fn li(o: V3, d: V3, level: u32, ok: &mut bool) -> f64 {
+fn li(glass: Glass, o: V3, d: V3, level: u32, ok: &mut bool) -> f64 {
     if level > MAX_DEPTH {
         return 0.0;
     }
-    let ts = sphere_hit(o, d);
+    let gh = glass_hit(glass, o, d);
+    let ts = gh.map(|h| h.0);
     let tw = (d.z < 0.0)
         .then(|| (WALL_Z - o.z) / d.z)
         .filter(|t| *t > 1e-7);
     match (ts, tw) {
         (Some(t), _) if tw.is_none_or(|w| t < w) => {
             let p = o + d * t;
-            let n = p * (1.0 / p.length());
+            let (_, n, rim) = gh.expect("the glass was hit");
+            if rim {
+                *ok = false;
+            }
             let entering = d.dot(n) < 0.0;
             let f = if entering { n } else { n * -1.0 };
             let cos_i = -d.dot(f);
@@ -76,7 +216,7 @@ fn li(o: V3, d: V3, level: u32, ok: &mut bool) -> f64 {
                 if level + 1 > MAX_DEPTH {
                     0.0
                 } else {
-                    li(p, dir, level + 1, ok)
+                    li(glass, p, dir, level + 1, ok)
                 }
             };
             match refract(d, f, ni, nt) {
@@ -101,9 +241,10 @@ fn li(o: V3, d: V3, level: u32, ok: &mut bool) -> f64 {
     }
 }
 
-fn sphere(ctx: &Ctx) -> Case {
+fn trace(ctx: &Ctx, glass: Glass) -> Case {
     let size = ctx.pick(64u32, 160);
     let view = 2.4;
+    let (shapes, object) = glass_json(glass);
     let scene = build(json!({
         "render": {"width": size, "height": size, "spp": 1, "sampler": "regular",
                    "max_depth": MAX_DEPTH},
@@ -114,8 +255,9 @@ fn sphere(ctx: &Ctx) -> Case {
                       "wall": {"type": "diffuse", "albedo": [ALBEDO, ALBEDO, ALBEDO]}},
         "lights": [{"type": "point", "position": LIGHT,
                     "intensity": [INTENSITY, INTENSITY, INTENSITY]}],
+        "shapes": shapes,
         "objects": [
-            {"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "glass"},
+            object,
             {"type": "plane", "point": [0, 0, WALL_Z], "normal": [0, 0, 1], "material": "wall"}
         ]
     }));
@@ -129,7 +271,13 @@ fn sphere(ctx: &Ctx) -> Case {
             let u = (2.0 * x / size as f64 - 1.0) * s;
             let v = (1.0 - 2.0 * y / size as f64) * s;
             let mut ok = true;
-            want.push(li(V3::new(u, v, 5.0), V3::new(0.0, 0.0, -1.0), 0, &mut ok));
+            want.push(li(
+                glass,
+                V3::new(u, v, 5.0),
+                V3::new(0.0, 0.0, -1.0),
+                0,
+                &mut ok,
+            ));
             okv.push(ok);
         }
     }
@@ -150,7 +298,7 @@ fn sphere(ctx: &Ctx) -> Case {
         .samples(used)
         .note(format!("{used} of {} pixels well-conditioned", got.len()))
         .panel(Panel {
-            title: "glass sphere: render vs f64 trace".into(),
+            title: format!("glass {glass:?}: render vs f64 trace"),
             width: size,
             height: size,
             render: got,
