@@ -30,58 +30,87 @@ fn export(dir: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap()
 }
 
-fn report(path: &Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+/// `snell conformance run DIR --renderer R -q --json DIR/NAME.json [extra…]`: the exit code
+/// and the JSON report (when one was written).
+fn run(dir: &Path, renderer: &str, name: &str, extra: &[&str]) -> (Option<i32>, serde_json::Value) {
+    let json = dir.join(format!("{name}.json"));
+    let d = dir.to_str().unwrap();
+    let mut args = vec![
+        "conformance",
+        "run",
+        d,
+        "--renderer",
+        renderer,
+        "-q",
+        "--json",
+        json.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    let out = snell(&args);
+    let report = std::fs::read_to_string(&json)
+        .ok()
+        .map_or(serde_json::Value::Null, |t| {
+            serde_json::from_str(&t).unwrap()
+        });
+    if out.status.code() == Some(2) {
+        eprintln!("{}", String::from_utf8_lossy(&out.stderr));
+    }
+    (out.status.code(), report)
+}
+
+/// The ids of the failed cases of a report.
+fn failed(report: &serde_json::Value) -> Vec<String> {
+    report["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| !c["pass"].as_bool().unwrap())
+        .map(|c| c["id"].as_str().unwrap().to_string())
+        .collect()
 }
 
 #[test]
 fn snell_passes_through_conformance_with_validates_statistics_and_a_mutant_fails() {
     let dir = tmp("snell");
     let manifest = export(&dir);
-    let ids: Vec<&str> = manifest["cases"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|c| c["id"].as_str().unwrap())
-        .collect();
-    assert!(
-        ids.contains(&"antialiasing.disk.jittered") && ids.len() >= 3,
-        "{ids:?}"
-    );
+    let cases = manifest["cases"].as_array().unwrap();
+    let ids: Vec<&str> = cases.iter().map(|c| c["id"].as_str().unwrap()).collect();
+    for id in [
+        "antialiasing.disk.jittered",
+        "beer.slab.stochastic",
+        "fresnel.exact.stochastic",
+        "instancing.ellipse.silhouette",
+    ] {
+        assert!(ids.contains(&id), "{id} not exported: {ids:?}");
+    }
     // Nothing silently dropped: every quick case is exported or listed with a reason.
     let listed = ids.len() + manifest["unsupported"].as_array().unwrap().len();
     let quick = registry().iter().filter(|d| !d.full_only).count();
     assert_eq!(listed, quick);
 
-    let json = dir.join("report.json");
-    let out = snell(&[
-        "conformance",
-        "run",
-        dir.to_str().unwrap(),
-        "--renderer",
-        "snell",
-        "-q",
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    let got = report(&json);
+    let (code, got) = run(&dir, "snell", "report", &[]);
+    assert_eq!(code, Some(0), "{got}");
 
-    // The same cases through `snell validate`'s own code at the same seed and α.
+    // The same cases through `snell validate`'s own code at the same seed and α; the profile
+    // tests (`ID.profile`) are conformance's own and must pass too.
     let opts = Options {
         profile: Profile::Quick,
         seed: 0,
         only: None,
         budget: Default::default(),
     };
-    let alpha = sidak(FAMILY_ALPHA, ids.len());
+    let profiles = cases.iter().filter(|c| !c["profile"].is_null()).count();
+    let alpha = sidak(FAMILY_ALPHA, ids.len() + profiles);
+    assert_eq!(cases[0]["alpha"].as_f64().unwrap(), alpha);
+    let mut compared = 0;
     for c in got["cases"].as_array().unwrap() {
         let id = c["id"].as_str().unwrap();
-        let def = registry().into_iter().find(|d| d.id == id).unwrap();
+        assert!(c["pass"].as_bool().unwrap(), "{id}: {c}");
+        let Some(def) = registry().into_iter().find(|d| d.id == id) else {
+            assert!(id.ends_with(".profile"), "{id}");
+            assert_eq!(c["test"], "profile_chi2");
+            continue;
+        };
         let v = run_one(&def, &opts, alpha);
         let (est, se) = (
             c["estimate"].as_f64().unwrap(),
@@ -98,47 +127,45 @@ fn snell_passes_through_conformance_with_validates_statistics_and_a_mutant_fails
             "{id}: {se} vs {}",
             v.stderr
         );
+        assert_eq!(c["test"].as_str().unwrap(), v.test, "{id}");
         assert_eq!(c["pass"].as_bool().unwrap(), v.pass, "{id}");
         assert_eq!(c["samples"].as_u64().unwrap(), v.samples, "{id}");
+        compared += 1;
+    }
+    assert_eq!(compared, ids.len());
+
+    // Mutants of the catalogue in exportable areas fail through the same path, by the cases
+    // that pose them.
+    for (mutant, want) in [
+        ("motion-bounds-t0", &["motion_blur.sphere.coverage"][..]),
+        ("beer-entering", &["beer.slab.stochastic"][..]),
+    ] {
+        let renders = dir.join(mutant);
+        let (code, report) = run(
+            &dir,
+            "snell",
+            mutant,
+            &["--mutant", mutant, "--renders", renders.to_str().unwrap()],
+        );
+        assert_eq!(code, Some(1), "{mutant}");
+        let failed = failed(&report);
+        for id in want {
+            assert!(failed.iter().any(|f| f == id), "{mutant}: {failed:?}");
+        }
+        assert!(
+            failed.iter().all(|f| want.iter().any(|w| f.starts_with(w))),
+            "{mutant}: {failed:?}"
+        );
     }
 
-    // A mutant of the catalogue in an exportable area fails through the same path, by the
-    // case that poses it.
-    let json = dir.join("mutant.json");
-    let out = snell(&[
-        "conformance",
-        "run",
-        dir.to_str().unwrap(),
-        "--renderer",
-        "snell",
-        "-q",
-        "--mutant",
-        "motion-bounds-t0",
-        "--renders",
-        dir.join("mutant").to_str().unwrap(),
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    assert_eq!(
-        out.status.code(),
-        Some(1),
-        "{}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    let failed: Vec<String> = report(&json)["cases"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|c| !c["pass"].as_bool().unwrap())
-        .map(|c| c["id"].as_str().unwrap().to_string())
-        .collect();
-    assert_eq!(failed, ["motion_blur.sphere.coverage"]);
-
     // Bad input: a render of the wrong size is exit 2, naming the file.
-    let first = &manifest["cases"][0]["replicates"][0]["render"];
-    let victim = dir.join("renders").join(first.as_str().unwrap());
-    let other = &manifest["cases"][2]["replicates"][0]["render"];
-    std::fs::copy(dir.join("renders").join(other.as_str().unwrap()), &victim).unwrap();
+    let size = |k: usize| cases[k]["width"].as_u64().unwrap();
+    let other = (1..cases.len()).find(|&k| size(k) != size(0)).unwrap();
+    let render = |k: usize| {
+        dir.join("renders")
+            .join(cases[k]["replicates"][0]["render"].as_str().unwrap())
+    };
+    std::fs::copy(render(other), render(0)).unwrap();
     let out = snell(&[
         "conformance",
         "check",
@@ -160,31 +187,16 @@ fn a_command_template_renderer_is_run_per_scene_and_checked() {
     let dir = tmp("template");
     export(&dir);
     let template = format!("{SNELL} render {{scene}} -o {{out}} --spp {{spp}} --seed {{seed}} -q");
-    let out = snell(&[
-        "conformance",
-        "run",
-        dir.to_str().unwrap(),
-        "--renderer",
-        &template,
-        "-q",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let (code, report) = run(&dir, &template, "template", &[]);
+    assert_eq!(code, Some(0), "{report}");
     // A renderer that writes nothing is bad input.
     let none = dir.join("none");
-    let out = snell(&[
-        "conformance",
-        "run",
-        dir.to_str().unwrap(),
-        "--renderer",
+    let (code, _) = run(
+        &dir,
         "true {scene} {out}",
-        "-q",
-        "--renders",
-        none.to_str().unwrap(),
-    ]);
-    assert_eq!(out.status.code(), Some(2));
+        "none",
+        &["--renders", none.to_str().unwrap()],
+    );
+    assert_eq!(code, Some(2));
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -5,10 +5,13 @@ renderer of `snell conformance run`, which calls it once per scene as
     python tools/mitsuba_conformance.py --variant scalar_rgb SCENE.xml OUT.exr SPP SEED
 
 `SPP` and `SEED` are passed to `mi.render` (they equal the ones in the scene file; the
-manifest's seed is the scene's, reduced below 2**31). The variant is `scalar_rgb` by default;
-`llvm_ad_rgb` needs libLLVM (exit status 2 with the reason when it is missing). Every scene
-convention this relies on is documented in check/src/conformance/translate_mitsuba.rs and
-docs/conformance.md.
+manifest's seed is the scene's, reduced below 2**31). The variant is `scalar_rgb` by default.
+`llvm_*` variants need libLLVM >= 16 (Dr.Jit's LLVM backend aborts on 14): the script uses
+DRJIT_LIBLLVM_PATH when it is set, else the newest libLLVM-16..20 it finds in the system's
+library directories or in target/llvm/ (where tools/fetch_libllvm.sh unpacks Debian's
+libllvm16 without installing it), and exits with status 2 and the way to get one when there is
+none. Every scene convention this relies on is documented in
+check/src/conformance/translate_mitsuba.rs and docs/conformance.md.
 
 Exit status: 0 rendered, 2 bad input or Mitsuba unavailable.
 """
@@ -16,9 +19,34 @@ Exit status: 0 rendered, 2 bad input or Mitsuba unavailable.
 from __future__ import annotations
 
 import argparse
+import glob
 import os
+import re
 import sys
 import tempfile
+
+# Dr.Jit's LLVM backend needs libLLVM >= 16 (with 14 it aborts: `Cannot select: fmaximum`).
+LLVM_MIN, LLVM_MAX = 16, 20
+HERE = os.path.dirname(os.path.abspath(__file__))
+LLVM_DIRS = [
+    os.path.join(HERE, "..", "target", "llvm", "root", "usr", "lib", "x86_64-linux-gnu"),
+    "/usr/lib/x86_64-linux-gnu",
+    "/usr/lib64",
+    "/usr/lib",
+    "/usr/local/lib",
+] + sorted(glob.glob("/usr/lib/llvm-*/lib"))
+
+
+def find_libllvm() -> str | None:
+    """The newest libLLVM-N.so* with LLVM_MIN <= N <= LLVM_MAX in LLVM_DIRS, or None."""
+    found = []
+    for d in LLVM_DIRS:
+        for path in glob.glob(os.path.join(d, "libLLVM-*.so*")) + glob.glob(
+                os.path.join(d, "libLLVM.so.*")):
+            m = re.search(r"libLLVM(?:-|\.so\.)(\d+)", os.path.basename(path))
+            if m and LLVM_MIN <= int(m.group(1)) <= LLVM_MAX:
+                found.append((int(m.group(1)), os.path.realpath(path)))
+    return max(found)[1] if found else None
 
 
 def main() -> int:
@@ -29,6 +57,15 @@ def main() -> int:
     ap.add_argument("spp", type=int)
     ap.add_argument("seed", type=int)
     a = ap.parse_args()
+    if a.variant.startswith("llvm") and not os.environ.get("DRJIT_LIBLLVM_PATH"):
+        lib = find_libllvm()
+        if lib is None:
+            print(f"mitsuba_conformance: variant {a.variant} needs libLLVM {LLVM_MIN}..{LLVM_MAX} "
+                  "and none was found; install Debian's libllvm16 (apt-get install libllvm16), "
+                  "or unpack it without installing (bash tools/fetch_libllvm.sh), or set "
+                  "DRJIT_LIBLLVM_PATH to a libLLVM.so of version >= 16", file=sys.stderr)
+            return 2
+        os.environ["DRJIT_LIBLLVM_PATH"] = lib
     try:
         import mitsuba as mi
     except ImportError as e:

@@ -66,26 +66,46 @@ target/release/snell merge "$cal"/part{3,1,2}.json -o "$cal/all.json" --junit ta
 step "snell validate --mutants (every injected bug caught; ~1 min)"
 target/release/snell validate --quiet --mutants
 
-step "snell conformance: Mitsuba 3 scalar_rgb passes; a 1 % dimmer light fails (target/venv-peers, ~1 min)"
+step "snell conformance: Mitsuba 3 passes (scalar_rgb, llvm_ad_rgb); each mistranslation fails by its case (target/venv-peers, ~3 min)"
 peers=target/venv-peers
 if [ ! -x "$peers/bin/python" ]; then
     python3 -m venv "$peers"
 fi
 "$peers/bin/python" -m pip install --quiet --disable-pip-version-check \
     -r tools/requirements.txt -r tools/requirements-peers.txt
-rm -rf target/conformance-mitsuba target/conformance-dimmer
-target/release/snell conformance export target/conformance-mitsuba --format mitsuba --quiet >/dev/null
-target/release/snell conformance run target/conformance-mitsuba --renderer mitsuba:scalar_rgb \
+conf=target/conformance
+rm -rf "$conf"
+mkdir -p "$conf"
+target/release/snell conformance export "$conf/mitsuba" --format mitsuba --quiet >/dev/null
+target/release/snell conformance run "$conf/mitsuba" --renderer mitsuba:scalar_rgb \
     --python "$peers/bin/python" --quiet
-target/release/snell conformance export target/conformance-dimmer --format mitsuba \
-    --mistranslate dimmer --quiet >/dev/null
-status=0
-target/release/snell conformance run target/conformance-dimmer --renderer mitsuba:scalar_rgb \
-    --python "$peers/bin/python" --quiet >/dev/null || status=$?
-if [ "$status" -ne 1 ]; then
-    echo "conformance: the 1 % dimmer Mitsuba light was not caught (exit $status, want 1)"
-    exit 1
+# llvm_ad_rgb needs libLLVM >= 16: Debian's libllvm16, unpacked into target/llvm (no install).
+if bash tools/fetch_libllvm.sh >/dev/null; then
+    target/release/snell conformance run "$conf/mitsuba" --renderer mitsuba:llvm_ad_rgb \
+        --python "$peers/bin/python" --renders "$conf/mitsuba/llvm" --quiet >/dev/null
+    echo "llvm_ad_rgb: every case passed"
+else
+    echo "llvm_ad_rgb: not run (libllvm16 could not be fetched: see docs/conformance.md)"
 fi
+# Each mistranslation must fail (exit 1) with exactly the cases that pose what it breaks.
+mistranslation() {
+    local m=$1 want=$2 status=0
+    target/release/snell conformance export "$conf/$m" --format mitsuba --mistranslate "$m" \
+        --quiet >/dev/null
+    target/release/snell conformance run "$conf/$m" --renderer mitsuba:scalar_rgb \
+        --python "$peers/bin/python" --quiet --json "$conf/$m.json" >/dev/null || status=$?
+    local failed
+    failed=$("$peers/bin/python" -c 'import json, sys; print(" ".join(sorted(c["id"] for c in json.load(open(sys.argv[1]))["cases"] if not c["pass"])))' "$conf/$m.json")
+    if [ "$status" -ne 1 ] || [ "$failed" != "$want" ]; then
+        echo "conformance: mistranslation $m: exit $status (want 1), failed [$failed], want [$want]"
+        exit 1
+    fi
+    echo "mistranslation $m: fails [$failed]"
+}
+mistranslation gaussian "antialiasing.disk.jittered.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
+mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile beer.slab.stochastic fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile"
+mistranslation ior "fresnel.exact.stochastic_normal"
+mistranslation flipped "beer.slab.stochastic fresnel.exact.stochastic fresnel.exact.stochastic_normal"
 
 step "snell fixtures check (references in fixtures/ref; JUnit report checked)"
 target/release/snell fixtures check --quiet --junit target/junit/fixtures.xml

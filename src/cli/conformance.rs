@@ -34,7 +34,7 @@ pub enum Sub {
         /// Suite seed: the same seed poses the scenes `snell validate --seed` renders.
         #[arg(long, default_value_t = 0)]
         seed: u64,
-        /// Power checks only (mitsuba): deliberately mistranslate (gaussian, dimmer).
+        /// Power checks only (mitsuba): deliberately mistranslate (gaussian, dimmer, ior, flipped).
         #[arg(long, value_parser = parse_wrong)]
         mistranslate: Option<Mistranslation>,
         #[arg(short, long)]
@@ -94,8 +94,9 @@ fn parse_profile(s: &str) -> Result<Profile, String> {
 }
 
 fn parse_wrong(s: &str) -> Result<Mistranslation, String> {
-    Mistranslation::parse(s)
-        .ok_or_else(|| format!("unknown mistranslation {s:?} (expected gaussian or dimmer)"))
+    Mistranslation::parse(s).ok_or_else(|| {
+        format!("unknown mistranslation {s:?} (expected gaussian, dimmer, ior or flipped)")
+    })
 }
 
 pub fn run(a: ConformanceArgs) -> Result<(), CliError> {

@@ -1,6 +1,7 @@
 //! Which cases of the suite are posed as images, how, and what each format can express.
 
-use crate::validate::areas::{antialiasing, instancing, motion_blur};
+use crate::validate::areas::{antialiasing, beer, fresnel, instancing, motion_blur};
+use crate::validate::case::test;
 use crate::validate::scenes::Posed;
 use crate::validate::suite::{Ctx, Kind, Profile, case_seed, in_profile};
 
@@ -11,19 +12,79 @@ pub const COMMON: &[&str] = &[
     "pixel (i, j) covers raster [i, i+1] x [j, j+1], row 0 at the top; a pixel's value is the \
      plain mean of its samples (box filter of radius 1/2 pixel: a sample counts in its own \
      pixel only)",
-    "linear radiance, no tone mapping, float EXR; the test reads channel R",
+    "linear radiance, no tone mapping, float EXR with channels R, G, B",
     "orthographic camera: the view is `height` world units tall and width/height times that \
-     wide, centred on the eye, looking from eye to look_at with +y up",
-    "the background is a constant environment of radiance 1 seen by rays that miss; the \
-     black sphere reflects nothing (a mirror of reflectance 0), so a pixel's expected value \
-     is exactly 1 minus the fraction of it the silhouette covers",
+     wide, centred on the eye, looking from eye to look_at with `up` (default +y) up",
 ];
+
+/// Conventions of the silhouette (coverage) cases.
+const SILHOUETTE: &str = "the background is a constant environment of radiance 1 seen by \
+     rays that miss; the black shape reflects nothing (a mirror of reflectance 0), so a \
+     pixel's expected value is exactly 1 minus the fraction of it the silhouette covers";
+
+// Conventions of the lit dielectric cases.
+const LIGHTS: &str = "lights are parallelograms of constant radiance that block nothing and are seen only by \
+     reflected and refracted rays (never by the camera here); a two-sided light emits from \
+     both faces, and here only the face towards the dielectric matters";
+const VACUUM: &str = "outside the dielectric is vacuum: exterior index of refraction exactly 1";
+const DEPTH: &str = "max_depth counts interactions: the camera ray's first hit is level 0, and a ray spawned \
+     at level max_depth contributes nothing; no Russian roulette";
+const BLACK: &str = "the background is black";
+
+/// The statistical test a case's renders get (the test of the `snell validate` case).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Test {
+    /// Mean of `render − expected` over the masked pixels, standard error from their spread.
+    PooledZ,
+    /// The same over pixels of one constant expected value (`snell validate`'s `z`).
+    Z,
+    /// One-sample pixels that are 0 or 1: the count of ones is Binomial(n, expected).
+    Binomial,
+}
+
+impl Test {
+    pub fn name(self) -> &'static str {
+        match self {
+            Test::PooledZ => test::POOLED_Z,
+            Test::Z => test::Z,
+            Test::Binomial => test::BINOMIAL,
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Test> {
+        [Test::PooledZ, Test::Z, Test::Binomial]
+            .into_iter()
+            .find(|t| t.name() == s)
+    }
+}
+
+/// Which pixels a case tests.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mask {
+    /// Pixels whose expected value is strictly inside (0, 1) (a silhouette's edge).
+    PartlyCovered,
+    /// Every pixel.
+    All,
+}
+
+/// The channel a case's test reads: `R`, or `grey` = (R + G + B) / 3.
+pub const RED: &str = "R";
+pub const GREY: &str = "grey";
 
 /// A case the exporter poses as images.
 #[derive(Clone, Copy)]
 pub struct Exportable {
     pub id: &'static str,
     pub pose: fn(&Ctx) -> Posed,
+    pub test: Test,
+    pub mask: Mask,
+    /// [`RED`] or [`GREY`].
+    pub channel: &'static str,
+    /// Whether the edge-profile test ([`super::profile`]) also runs (cases whose expected
+    /// values vary across the tested pixels).
+    pub profile: bool,
+    /// Every ray meets the case's dielectrics at normal incidence (Schlick is exact there).
+    pub normal_incidence: bool,
     /// Conventions beyond [`COMMON`].
     pub conventions: &'static [&'static str],
     /// `None` when Mitsuba 3 can express the case, else why not.
@@ -32,52 +93,195 @@ pub struct Exportable {
 
 /// Every exportable case, in report order.
 pub fn exportable() -> Vec<Exportable> {
+    let silhouette = |id, pose, conventions, mitsuba_cannot| Exportable {
+        id,
+        pose,
+        test: Test::PooledZ,
+        mask: Mask::PartlyCovered,
+        channel: RED,
+        profile: true,
+        normal_incidence: false,
+        conventions,
+        mitsuba_cannot,
+    };
+    let schlick = Some(
+        "Schlick's approximation: Mitsuba 3's dielectric BSDF uses the exact Fresnel equations",
+    );
     vec![
+        silhouette(
+            "antialiasing.disk.jittered",
+            |c| antialiasing::disk_pose(c, "jittered"),
+            &[
+                SILHOUETTE,
+                "jittered (stratified) pixel samples, spp a perfect square",
+            ],
+            None,
+        ),
+        silhouette(
+            "antialiasing.disk.random",
+            |c| antialiasing::disk_pose(c, "random"),
+            &[SILHOUETTE, "independent uniform pixel samples"],
+            None,
+        ),
         Exportable {
-            id: "antialiasing.disk.jittered",
-            pose: |c| antialiasing::disk_pose(c, "jittered"),
-            conventions: &["jittered (stratified) pixel samples, spp a perfect square"],
-            mitsuba_cannot: None,
-        },
-        Exportable {
-            id: "antialiasing.disk.random",
-            pose: |c| antialiasing::disk_pose(c, "random"),
-            conventions: &["independent uniform pixel samples"],
-            mitsuba_cannot: None,
-        },
-        Exportable {
-            id: "instancing.ellipse.silhouette",
-            pose: instancing::silhouette_pose,
+            id: "beer.slab.stochastic",
+            pose: beer::stochastic_pose,
+            test: Test::Z,
+            mask: Mask::All,
+            channel: GREY,
+            profile: false,
+            normal_incidence: true,
             conventions: &[
+                LIGHTS,
+                VACUUM,
+                DEPTH,
+                BLACK,
+                "a glass box 1.3 thick (ior 1.5) seen face-on; its interior absorbs by Beer's \
+                 law, the fraction left after one unit of distance being (0.5, 0.8, 0.95) per \
+                 channel (an absorbing, non-scattering interior medium); a light of radiance 1 \
+                 behind it and one of 0.5 in front, behind the camera",
+                "the dielectric picks reflection with probability R or refraction with 1 − R \
+                 (either split is unbiased); max_depth 8",
+                "every ray meets the faces at normal incidence, where Schlick's reflectance \
+                 the scene names equals the exact Fresnel reflectance ((n − 1)/(n + 1))²",
+                "one independent sample per pixel; the test reads the mean of R, G and B",
+            ],
+            mitsuba_cannot: None,
+        },
+        Exportable {
+            id: "fresnel.exact.stochastic",
+            pose: |c| fresnel::stochastic_pose(c, "exact", 2.42, 75.0),
+            test: Test::Binomial,
+            mask: Mask::All,
+            channel: RED,
+            profile: false,
+            normal_incidence: false,
+            conventions: &[
+                LIGHTS,
+                VACUUM,
+                DEPTH,
+                BLACK,
+                FRESNEL_PLANE,
+                "exact (unpolarised) Fresnel reflectance, ior 2.42, every camera ray at 75° \
+                 from the normal",
+            ],
+            mitsuba_cannot: None,
+        },
+        Exportable {
+            id: "fresnel.exact.stochastic_normal",
+            pose: |c| fresnel::stochastic_pose(c, "exact", 2.42, 0.0),
+            test: Test::Binomial,
+            mask: Mask::All,
+            channel: RED,
+            profile: false,
+            normal_incidence: false,
+            conventions: &[
+                LIGHTS,
+                VACUUM,
+                DEPTH,
+                BLACK,
+                FRESNEL_PLANE,
+                "exact (unpolarised) Fresnel reflectance, ior 2.42, every camera ray along the \
+                 normal (the camera looks straight down; the light is above the camera)",
+            ],
+            mitsuba_cannot: None,
+        },
+        Exportable {
+            id: "fresnel.schlick.stochastic",
+            pose: |c| fresnel::stochastic_pose(c, "schlick", 1.5, 60.0),
+            test: Test::Binomial,
+            mask: Mask::All,
+            channel: RED,
+            profile: false,
+            normal_incidence: false,
+            conventions: &[
+                LIGHTS,
+                VACUUM,
+                DEPTH,
+                BLACK,
+                FRESNEL_PLANE,
+                "Schlick's reflectance R0 + (1 − R0)(1 − cos)^5 with the air-side cosine, ior \
+                 1.5, every camera ray at 60° from the normal",
+            ],
+            mitsuba_cannot: schlick,
+        },
+        Exportable {
+            id: "fresnel.schlick.stochastic_grazing",
+            pose: |c| fresnel::stochastic_pose(c, "schlick", 1.33, 85.0),
+            test: Test::Binomial,
+            mask: Mask::All,
+            channel: RED,
+            profile: false,
+            normal_incidence: false,
+            conventions: &[
+                LIGHTS,
+                VACUUM,
+                DEPTH,
+                BLACK,
+                FRESNEL_PLANE,
+                "Schlick's reflectance with the air-side cosine, ior 1.33, every camera ray at \
+                 85° from the normal",
+            ],
+            mitsuba_cannot: schlick,
+        },
+        silhouette(
+            "instancing.ellipse.silhouette",
+            instancing::silhouette_pose,
+            &[
+                SILHOUETTE,
                 "a unit sphere drawn through an instance scaled by (ax, ay, 0.5) then \
                  translated: an ellipsoid whose orthographic silhouette is an ellipse",
                 "jittered (stratified) pixel samples, spp a perfect square",
             ],
-            mitsuba_cannot: None,
-        },
-        Exportable {
-            id: "motion_blur.sphere.coverage",
-            pose: motion_blur::coverage_pose,
-            conventions: &[
+            None,
+        ),
+        silhouette(
+            "motion_blur.sphere.coverage",
+            motion_blur::coverage_pose,
+            &[
+                SILHOUETTE,
                 "a sphere moving linearly from center0 at time 0 to center1 at time 1, \
                  shutter [0, 1], each sample's time uniform in the shutter",
                 "jittered (stratified) pixel samples, spp a perfect square",
             ],
-            mitsuba_cannot: Some(
-                "moving shapes: Mitsuba 3 has no moving sphere and no motion blur of shapes",
-            ),
-        },
+            Some("moving shapes: Mitsuba 3 has no moving sphere and no motion blur of shapes"),
+        ),
     ]
 }
 
+/// The Fresnel cases' scene.
+const FRESNEL_PLANE: &str = "a dielectric half-space below the plane y = 0 (nothing else \
+     below it), a light of radiance 1 far above it, seen by reflected rays only; one \
+     independent sample per pixel, max_depth 1: a pixel is 1 when its sample reflects (with \
+     probability R) and 0 when it refracts";
+
 /// Why a case of the suite that is not in [`exportable`] is not exported.
-pub fn not_posed_reason(kind: Kind) -> &'static str {
-    match kind {
-        Kind::Deterministic => {
-            "a deterministic check of values computed inside the tracer (formula, hit or \
-             sample-set values), not an image a renderer produces"
+pub fn not_posed_reason(id: &str, kind: Kind) -> &'static str {
+    if kind == Kind::Deterministic {
+        return "a deterministic check of values computed inside the tracer (formula, hit or \
+                sample-set values), not an image a renderer produces";
+    }
+    match id.split('.').next().unwrap_or(id) {
+        "soft_shadows" => {
+            "not posed as an image yet: the case estimates a light's visibility along fixed \
+             rays from chosen receiver points (the integrator along a ray); as an image each \
+             pixel needs the irradiance integrated over its footprint"
         }
-        Kind::Null | Kind::Power => {
+        "depth_of_field" => {
+            "not posed as an image yet: the case reads chosen pixels of a perspective thin-lens \
+             view (Mitsuba's `thinlens` would express the disk lens, not the square one)"
+        }
+        "glossy" => {
+            "not posed as an image yet; and FCG's glossy perturbation (the mirror direction \
+             offset uniformly over a square) is no Mitsuba 3 BSDF (its rough BSDFs are \
+             microfacet models)"
+        }
+        "convergence" => {
+            "not posed as an image yet: the case fits the error's slope over an spp ladder of \
+             chosen edge pixels"
+        }
+        "csg" => "CSG: Mitsuba 3 has none; not posed as an image yet",
+        _ => {
             "not posed as an image yet: the case samples chosen pixels or fixed rays through \
              the tracer's own API (render_pixel, the integrator along a ray)"
         }
@@ -104,7 +308,7 @@ pub fn plan(profile: Profile, format: Format) -> (Vec<Exportable>, Vec<(String, 
                 (Format::Mitsuba, Some(why)) => no.push((d.id.to_string(), why.to_string())),
                 _ => yes.push(*e),
             },
-            None => no.push((d.id.to_string(), not_posed_reason(d.kind).to_string())),
+            None => no.push((d.id.to_string(), not_posed_reason(d.id, d.kind).to_string())),
         }
     }
     (yes, no)

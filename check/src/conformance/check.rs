@@ -3,12 +3,15 @@
 //! independent replicate: the spread between pixels of independent replicates estimates the
 //! variance of their mean), each case at its α share of one family α.
 
+use super::cases::{GREY, Test};
 use super::export::{EXPECTED, MASK};
 use super::manifest::{CaseEntry, Manifest};
+use super::profile::profile_test;
 use crate::Error;
 use crate::validate::areas::antialiasing::pooled;
-use crate::validate::case::Case;
+use crate::validate::case::{Case, test};
 use crate::validate::report::{Report, Summary};
+use crate::validate::stat;
 use snell_core::output::{ExrImage, read_exr};
 use std::path::Path;
 use std::time::Instant;
@@ -46,8 +49,32 @@ fn channel<'a>(img: &'a ExrImage, name: &str, path: &Path) -> Result<&'a [f32], 
     })
 }
 
-/// Judge one case's renders.
-pub fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Case, Error> {
+/// The channel `name` of a render: `R`, or `grey` = (R + G + B) / 3.
+fn read_channel(img: &ExrImage, name: &str, path: &Path) -> Result<Vec<f64>, Error> {
+    if name != GREY {
+        return Ok(channel(img, name, path)?
+            .iter()
+            .map(|&v| v as f64)
+            .collect());
+    }
+    let (r, g, b) = (
+        channel(img, "R", path)?,
+        channel(img, "G", path)?,
+        channel(img, "B", path)?,
+    );
+    Ok(r.iter()
+        .zip(g)
+        .zip(b)
+        .map(|((r, g), b)| (*r as f64 + *g as f64 + *b as f64) / 3.0)
+        .collect())
+}
+
+/// A one-sample pixel of a binomial case must be 0 or 1 (the reflected radiance is exactly 1,
+/// the refracted exactly 0) up to this much f32 rounding of the renderer's weights.
+pub const BINARY_TOL: f64 = 1e-3;
+
+/// Judge one case's renders: its own test, then its profile test if it has one.
+pub fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Vec<Case>, Error> {
     let t = Instant::now();
     let epath = dir.join(&c.expected);
     let exp = read_sized(&epath, c.width, c.height)?;
@@ -57,36 +84,78 @@ pub fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Case, Err
     for r in &c.replicates {
         let path = renders.join(&r.render);
         let img = read_sized(&path, c.width, c.height)?;
-        let px = channel(&img, &c.channel, &path)?;
+        let px = read_channel(&img, &c.channel, &path)?;
         for ((&v, &w), &m) in px.iter().zip(want).zip(mask) {
             if m > 0.5 {
                 non_finite += usize::from(!v.is_finite());
-                est.push(v as f64);
+                est.push(v);
                 oracle.push(w as f64);
             }
         }
     }
     let n = oracle.len() / c.replicates.len().max(1);
+    let test = Test::parse(&c.test).expect("the manifest was validated");
+    let what = format!(
+        "{n} pixels × {} replicates × {} spp",
+        c.replicates.len(),
+        c.spp
+    );
     let mut case = if est.len() < 2 {
         Case::custom(&c.test).note("fewer than 2 tested pixels")
     } else {
-        pooled(&est, &oracle, 1.0, c.alpha)
-            .samples(est.len() as u64 * c.spp as u64)
-            .note(format!(
-                "{n} pixels × {} replicates × {} spp",
-                c.replicates.len(),
-                c.spp
-            ))
+        match test {
+            Test::PooledZ => pooled(&est, &oracle, 1.0, c.alpha),
+            Test::Z => {
+                let (m, se) = stat::mean_se(&est);
+                let w = oracle.iter().sum::<f64>() / oracle.len() as f64;
+                Case::z(test::Z, w, m, se, c.alpha)
+            }
+            Test::Binomial => {
+                let p0 = oracle.iter().sum::<f64>() / oracle.len() as f64;
+                let k = est.iter().filter(|v| **v > 0.5).count() as u64;
+                let off = est
+                    .iter()
+                    .filter(|v| v.abs() > BINARY_TOL && (*v - 1.0).abs() > BINARY_TOL)
+                    .count();
+                let mut b = Case::binomial(p0, k, est.len() as u64, c.alpha);
+                if off > 0 {
+                    b.pass = false;
+                    b = b.note(format!(
+                        "{off} pixels neither 0 nor 1 (a one-sample pixel of this scene is 0 \
+                         or 1: is the pixel filter a box?)"
+                    ));
+                }
+                b
+            }
+        }
+        .samples(est.len() as u64 * c.spp as u64)
+        .note(what)
     };
-    if non_finite > 0 || !case.statistic.is_finite() {
+    if non_finite > 0 {
         case.pass = false;
         case = case.note(format!("{non_finite} NaN/Inf pixels"));
+    } else if !case.statistic.is_finite() {
+        case.pass = false;
+        case = case
+            .note("the statistic is not finite (every pixel equal, and not the expected value)");
     }
     case.id = c.id.clone();
     case.area = c.area.clone();
     case.alpha = c.alpha;
     case.time_s = t.elapsed().as_secs_f64();
-    Ok(case)
+    let mut out = vec![case];
+    if let Some(p) = &c.profile {
+        let d: Vec<f64> = est.iter().zip(&oracle).map(|(e, o)| e - o).collect();
+        let mut prof = profile_test(&d, &oracle, p.alpha);
+        if non_finite > 0 {
+            prof.pass = false;
+        }
+        prof.id = format!("{}.profile", c.id);
+        prof.area = c.area.clone();
+        prof.time_s = t.elapsed().as_secs_f64();
+        out.push(prof);
+    }
+    Ok(out)
 }
 
 /// Judge every case of the manifest in `dir` against the renders in `renders`.
@@ -97,7 +166,10 @@ pub fn check(dir: &Path, renders: &Path) -> Result<Report, Error> {
         .cases
         .iter()
         .map(|c| check_case(dir, renders, c))
-        .collect::<Result<Vec<_>, _>>()?;
+        .collect::<Result<Vec<_>, _>>()?
+        .into_iter()
+        .flatten()
+        .collect::<Vec<_>>();
     let passed = cases.iter().filter(|c| c.pass).count();
     let mut provenance =
         crate::provenance::Provenance::of_this_process(env!("CARGO_PKG_VERSION"), "unknown");
@@ -114,7 +186,7 @@ pub fn check(dir: &Path, renders: &Path) -> Result<Report, Error> {
             passed,
             failed: cases.len() - passed,
             family_alpha: m.family_alpha,
-            // Šidák over the exported cases of the manifest.
+            // Šidák over the exported tests of the manifest (cases and their profile tests).
             budget: "exported".to_string(),
         },
         cases,

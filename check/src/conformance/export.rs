@@ -1,12 +1,12 @@
 //! `snell conformance export DIR`: scene files per replicate, the exact expected image with its
 //! mask, and the manifest.
 
-use super::cases::{COMMON, ctx, plan};
-use super::manifest::{CaseEntry, Format, Manifest, Replicate, Unsupported, VERSION};
-use super::translate_mitsuba::{Mistranslation, mitsuba_seed, to_mitsuba};
+use super::cases::{COMMON, Mask, ctx, plan};
+use super::manifest::{CaseEntry, Format, Manifest, ProfileTest, Replicate, Unsupported, VERSION};
+use super::profile::PROFILE_BINS;
+use super::translate_mitsuba::{self, Mistranslation, mitsuba_seed, to_mitsuba};
 use crate::Error;
 use crate::validate::budget::{FAMILY_ALPHA, sidak};
-use crate::validate::case::test;
 use crate::validate::scenes::partly_covered;
 use crate::validate::suite::Profile;
 use snell_core::output::{ExrImage, write_atomically, write_exr};
@@ -62,7 +62,9 @@ pub fn export(
         )));
     }
     let (cases, not) = plan(opts.profile, opts.format);
-    let alpha = sidak(FAMILY_ALPHA, cases.len());
+    // One family α over every test of the export: each case's own test, plus its profile test.
+    let tests = cases.iter().map(|e| 1 + usize::from(e.profile)).sum();
+    let alpha = sidak(FAMILY_ALPHA, tests);
     let mut entries = Vec::new();
     for (i, e) in cases.iter().enumerate() {
         progress(i, cases.len(), e.id);
@@ -74,8 +76,14 @@ pub fn export(
             let name = format!("scenes/{}/r{r}.{}", e.id, opts.format.extension());
             let text = match opts.format {
                 Format::Snell => serde_json::to_string_pretty(v).expect("JSON value"),
-                Format::Mitsuba => to_mitsuba(v, opts.mistranslate)
-                    .unwrap_or_else(|m| panic!("{}: exportable case untranslatable: {m}", e.id)),
+                Format::Mitsuba => to_mitsuba(
+                    v,
+                    &translate_mitsuba::Options {
+                        wrong: opts.mistranslate,
+                        normal_incidence: e.normal_incidence,
+                    },
+                )
+                .unwrap_or_else(|m| panic!("{}: exportable case untranslatable: {m}", e.id)),
             };
             write_text(&dir.join(&name), &text)?;
             let seed = v["render"]["seed"].as_u64().expect("scene seed");
@@ -103,7 +111,10 @@ pub fn export(
                     MASK.into(),
                     pose.want
                         .iter()
-                        .map(|&w| if partly_covered(w) { 1.0 } else { 0.0 })
+                        .map(|&w| match e.mask {
+                            Mask::PartlyCovered if !partly_covered(w) => 0.0,
+                            _ => 1.0,
+                        })
                         .collect(),
                 ),
             ],
@@ -113,13 +124,17 @@ pub fn export(
         entries.push(CaseEntry {
             id: e.id.into(),
             area: e.id.split('.').next().unwrap_or(e.id).into(),
-            test: test::POOLED_Z.into(),
+            test: e.test.name().into(),
             spp: pose.spp,
             width: pose.size,
             height: pose.size,
-            channel: "R".into(),
+            channel: e.channel.into(),
             expected,
             alpha,
+            profile: e.profile.then_some(ProfileTest {
+                bins: PROFILE_BINS as u32,
+                alpha,
+            }),
             replicates,
             conventions: COMMON
                 .iter()

@@ -1,11 +1,13 @@
 //! The manifest of an exported suite (`manifest.json`): what to render, where to put the
 //! images, and how they are judged.
 
+use super::cases::{GREY, RED, Test};
+use super::profile::PROFILE_BINS;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The manifest's own format version: `check` refuses any other.
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
 /// Largest image side a manifest may name (bounds every allocation `check` makes).
 pub const MAX_SIDE: u32 = 8192;
 /// Largest number of replicates a case may name.
@@ -52,19 +54,29 @@ pub struct Replicate {
 pub struct CaseEntry {
     pub id: String,
     pub area: String,
-    /// The report's test name (`pooled_z`).
+    /// The report's test name (`pooled_z`, `z` or `binomial`).
     pub test: String,
     pub spp: u32,
     pub width: u32,
     pub height: u32,
-    /// The channel of the render the test reads.
+    /// The channel of the render the test reads: `R`, or `grey` = (R + G + B) / 3.
     pub channel: String,
     /// The exact expected image: an EXR with channels `expected` and `mask` (1 = tested).
     pub expected: String,
     pub alpha: f64,
+    /// The edge-profile test (`profile_chi2`) over the same pixels, when the case has one.
+    pub profile: Option<ProfileTest>,
     pub replicates: Vec<Replicate>,
     /// The conventions the scene relies on, each one sentence.
     pub conventions: Vec<String>,
+}
+
+/// The edge-profile test of a case: residuals binned by expected value (`bins` equal-count
+/// bins), each bin's mean tested, combined by χ² at `alpha`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ProfileTest {
+    pub bins: u32,
+    pub alpha: f64,
 }
 
 /// A case of the suite that this export does not pose, and why.
@@ -109,8 +121,31 @@ impl Manifest {
             if c.replicates.is_empty() || c.replicates.len() > MAX_REPLICATES {
                 return Err(format!("{at}: {} replicates", c.replicates.len()));
             }
-            if !(c.alpha > 0.0 && c.alpha < 1.0) {
-                return Err(format!("{at}: alpha {} not in (0, 1)", c.alpha));
+            let alphas = std::iter::once(c.alpha).chain(c.profile.as_ref().map(|p| p.alpha));
+            for a in alphas {
+                if !(a > 0.0 && a < 1.0) {
+                    return Err(format!("{at}: alpha {a} not in (0, 1)"));
+                }
+            }
+            if Test::parse(&c.test).is_none() {
+                return Err(format!(
+                    "{at}: test {:?} (expected pooled_z, z or binomial)",
+                    c.test
+                ));
+            }
+            if c.channel != RED && c.channel != GREY {
+                return Err(format!(
+                    "{at}: channel {:?} (expected R or grey)",
+                    c.channel
+                ));
+            }
+            if let Some(p) = &c.profile
+                && p.bins as usize != PROFILE_BINS
+            {
+                return Err(format!(
+                    "{at}: profile bins {} (this snell bins by {PROFILE_BINS})",
+                    p.bins
+                ));
             }
             for name in std::iter::once(&c.expected)
                 .chain(c.replicates.iter().flat_map(|r| [&r.scene, &r.render]))

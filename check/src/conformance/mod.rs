@@ -13,6 +13,7 @@ pub mod cases;
 pub mod check;
 pub mod export;
 pub mod manifest;
+pub mod profile;
 pub mod run;
 pub mod translate_mitsuba;
 

@@ -5,10 +5,10 @@
 //! that fits in `max_depth` exactly (`snell_oracle::beer::slab_radiance`).
 
 use crate::validate::case::{Case, test};
-use crate::validate::scenes::{build, grey, light, render_all};
+use crate::validate::scenes::{Posed, build, grey, light, render_all};
 use crate::validate::stat;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
-use serde_json::json;
+use serde_json::{Value, json};
 use snell_core::scene::Scene;
 use snell_oracle::{beer, fresnel};
 
@@ -32,8 +32,13 @@ pub fn cases() -> Vec<CaseDef> {
 }
 
 fn scene(split: &str, max_depth: u32, size: u32, seed: u64) -> Scene {
+    build(scene_json(split, max_depth, size, seed))
+}
+
+/// [`scene`] as its JSON description (what `snell conformance export` writes out).
+fn scene_json(split: &str, max_depth: u32, size: u32, seed: u64) -> Value {
     let w = 400.0;
-    build(json!({
+    json!({
         "render": {"width": size, "height": size, "spp": 1, "sampler": "random", "seed": seed,
                    "max_depth": max_depth},
         "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
@@ -47,7 +52,7 @@ fn scene(split: &str, max_depth: u32, size: u32, seed: u64) -> Scene {
         ],
         "objects": [{"type": "box", "min": [-100, -100, -THICKNESS], "max": [100, 100, 0],
                      "material": "glass"}]
-    }))
+    })
 }
 
 /// The oracle per channel for `max_depth`.
@@ -83,13 +88,27 @@ fn deterministic() -> Case {
 /// z-test with the standard error from the spread of the pixels (independent streams).
 /// `perturb` scales the oracle (power checks only).
 pub fn stochastic(ctx: &Ctx, perturb: f64) -> Case {
-    let size = ctx.pick(384u32, 1024);
-    let film = render_all(&scene("stochastic", 8, size, ctx.seed));
+    let pose = stochastic_pose(ctx);
+    let film = render_all(&build(pose.scenes[0].clone()));
     let xs: Vec<f64> = film.mean.iter().map(|p| grey(*p)).collect();
     let (m, se) = stat::mean_se(&xs);
-    let o = oracle(8);
-    let want = (o[0] + o[1] + o[2]) / 3.0 * (1.0 + perturb);
+    let want = pose.want[0] * (1.0 + perturb);
     Case::z(test::Z, want, m, se, ctx.alpha)
         .samples(xs.len() as u64)
         .note("max_depth 8, one sample per pixel")
+}
+
+/// The stochastic case posed as an image (what `snell conformance export` writes): one
+/// replicate of `size²` one-sample pixels at `max_depth` 8, each expected to be the grey
+/// (mean of the channels) oracle.
+pub fn stochastic_pose(ctx: &Ctx) -> Posed {
+    let size = ctx.pick(384u32, 1024);
+    let o = oracle(8);
+    Posed {
+        spp: 1,
+        size,
+        want: vec![(o[0] + o[1] + o[2]) / 3.0; (size * size) as usize],
+        scenes: vec![scene_json("stochastic", 8, size, ctx.seed)],
+        title: "Beer slab, max_depth 8, one sample per pixel".into(),
+    }
 }

@@ -6,9 +6,9 @@
 //! the solid, which checks the air-side cosine convention of Schlick.
 
 use crate::validate::case::Case;
-use crate::validate::scenes::{Pixels, build, light};
+use crate::validate::scenes::{Pixels, Posed, build, light};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
-use serde_json::json;
+use serde_json::{Value, json};
 use snell_core::scene::Scene;
 use snell_oracle::fresnel;
 
@@ -38,6 +38,11 @@ pub fn cases() -> Vec<CaseDef> {
         CaseDef::new("fresnel.exact.stochastic", Kind::Null, |c| {
             stochastic(c, "exact", 2.42, 75.0, 0.0)
         }),
+        // Normal incidence, where R0 = ((n − 1)/(n + 1))² is most sensitive to n relative to
+        // its binomial noise: a 2 % error in n moves R by 9 standard errors here (2 at 75°).
+        CaseDef::new("fresnel.exact.stochastic_normal", Kind::Null, |c| {
+            stochastic(c, "exact", 2.42, 0.0, 0.0)
+        }),
         CaseDef::new("fresnel.schlick.stochastic_grazing", Kind::Null, |c| {
             stochastic(c, "schlick", 1.33, 85.0, 0.0)
         })
@@ -49,10 +54,15 @@ pub fn cases() -> Vec<CaseDef> {
 /// view is small (0.01 wide) and 5 units away (below the light), so even at 89° no ray starts
 /// below the plane.
 fn scene(fresnel: &str, split: &str, ior: f64, theta_deg: f64, size: u32, seed: u64) -> Scene {
+    build(scene_json(fresnel, split, ior, theta_deg, size, seed))
+}
+
+/// [`scene`] as its JSON description (what `snell conformance export` writes out).
+fn scene_json(fresnel: &str, split: &str, ior: f64, theta_deg: f64, size: u32, seed: u64) -> Value {
     let (s, c) = theta_deg.to_radians().sin_cos();
     let dir = [s, -c, 0.0];
     let w = 2000.0;
-    build(json!({
+    json!({
         "render": {"width": size, "height": size, "spp": 1, "sampler": "random", "seed": seed,
                    "max_depth": 1},
         "camera": {"projection": "orthographic", "eye": [-5.0 * dir[0], -5.0 * dir[1], 0.0],
@@ -63,7 +73,7 @@ fn scene(fresnel: &str, split: &str, ior: f64, theta_deg: f64, size: u32, seed: 
         "lights": [light([-w / 2.0, LIGHT_HEIGHT, -w / 2.0], [w, 0.0, 0.0], [0.0, 0.0, w], 1.0)],
         "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0],
                      "material": "glass"}]
-    }))
+    })
 }
 
 /// The camera inside a glass box (top face `y = 0`) looking up at `theta` from the normal: the
@@ -144,11 +154,25 @@ fn deterministic(model: &str, iors: &[f64], entering: bool) -> Case {
 /// Stochastic split: each of `size²` one-sample pixels reflects with probability R; the count
 /// of reflections is Binomial(size², R). `perturb` scales the oracle (power checks only).
 pub fn stochastic(ctx: &Ctx, model: &str, ior: f64, theta: f64, perturb: f64) -> Case {
-    let size = ctx.pick(512u32, 1024);
-    let sc = scene(model, "stochastic", ior, theta, size, ctx.seed);
-    let film = crate::validate::scenes::render_all(&sc);
+    let pose = stochastic_pose(ctx, model, ior, theta);
+    let film = crate::validate::scenes::render_all(&build(pose.scenes[0].clone()));
     let k = film.mean.iter().filter(|p| p.x > 0.5).count() as u64;
     let n = film.mean.len() as u64;
-    let r = oracle_r(model, theta.to_radians().cos(), ior, true) * (1.0 + perturb);
+    let r = pose.want[0] * (1.0 + perturb);
     Case::binomial(r, k, n, ctx.alpha).note(format!("n={ior}, θ={theta}°, one sample per pixel"))
+}
+
+/// The stochastic case posed as an image (what `snell conformance export` writes): one
+/// replicate of `size²` one-sample pixels, each expected to be R (every pixel is 1 with
+/// probability R, else 0).
+pub fn stochastic_pose(ctx: &Ctx, model: &str, ior: f64, theta: f64) -> Posed {
+    let size = ctx.pick(512u32, 1024);
+    let r = oracle_r(model, theta.to_radians().cos(), ior, true);
+    Posed {
+        spp: 1,
+        size,
+        want: vec![r; (size * size) as usize],
+        scenes: vec![scene_json(model, "stochastic", ior, theta, size, ctx.seed)],
+        title: format!("{model} Fresnel, n={ior}, θ={theta}°, one sample per pixel"),
+    }
 }
