@@ -189,6 +189,38 @@ fn a_command_template_renderer_is_run_per_scene_and_checked() {
     let template = format!("{SNELL} render {{scene}} -o {{out}} --spp {{spp}} --seed {{seed}} -q");
     let (code, report) = run(&dir, &template, "template", &[]);
     assert_eq!(code, Some(0), "{report}");
+    // Renders with variance channels: the pooled tests take their standard error from them
+    // (snell's variance of a jittered pixel is conservative, so they still pass), the others
+    // from the spread between pixels as before.
+    // (`--variance` needs 2 samples or more: the one-sample cases render without it.)
+    let with_var = format!(
+        "v=; if [ {{spp}} -gt 1 ]; then v=--variance; fi; {SNELL} render {{scene}} -o {{out}} \
+         --spp {{spp}} --seed {{seed}} -q $v"
+    );
+    let renders = dir.join("var");
+    let (code, var) = run(
+        &dir,
+        &with_var,
+        "var",
+        &["--renders", renders.to_str().unwrap()],
+    );
+    assert_eq!(code, Some(0), "{var}");
+    for (a, b) in report["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(var["cases"].as_array().unwrap())
+    {
+        let id = a["id"].as_str().unwrap();
+        let from_var = b["note"].as_str().unwrap().contains("variance channels");
+        if a["test"] == "pooled_z" {
+            assert!(from_var, "{id}: {b}");
+            assert_ne!(a["stderr"], b["stderr"], "{id}");
+            assert_eq!(a["estimate"], b["estimate"], "{id}");
+        } else {
+            assert!(!from_var, "{id}: {b}");
+        }
+    }
     // A renderer that writes nothing is bad input.
     let none = dir.join("none");
     let (code, _) = run(

@@ -72,7 +72,7 @@ pub const RED: &str = "R";
 pub const GREY: &str = "grey";
 
 /// A case the exporter poses as images.
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 pub struct Exportable {
     pub id: &'static str,
     pub pose: fn(&Ctx) -> Posed,
@@ -86,14 +86,14 @@ pub struct Exportable {
     /// Every ray meets the case's dielectrics at normal incidence (Schlick is exact there).
     pub normal_incidence: bool,
     /// Conventions beyond [`COMMON`].
-    pub conventions: &'static [&'static str],
+    pub conventions: Vec<&'static str>,
     /// `None` when Mitsuba 3 can express the case, else why not.
     pub mitsuba_cannot: Option<&'static str>,
 }
 
 /// Every exportable case, in report order.
 pub fn exportable() -> Vec<Exportable> {
-    let silhouette = |id, pose, conventions, mitsuba_cannot| Exportable {
+    let silhouette = |id, pose, conventions: &[&'static str], mitsuba_cannot| Exportable {
         id,
         pose,
         test: Test::PooledZ,
@@ -101,7 +101,19 @@ pub fn exportable() -> Vec<Exportable> {
         channel: RED,
         profile: true,
         normal_incidence: false,
-        conventions,
+        conventions: [&[SILHOUETTE][..], conventions].concat(),
+        mitsuba_cannot,
+    };
+    // One-sample pixels of the dielectric plane, each 1 with probability R.
+    let plane = |id, pose, what, mitsuba_cannot| Exportable {
+        id,
+        pose,
+        test: Test::Binomial,
+        mask: Mask::All,
+        channel: RED,
+        profile: false,
+        normal_incidence: false,
+        conventions: vec![LIGHTS, VACUUM, DEPTH, BLACK, FRESNEL_PLANE, what],
         mitsuba_cannot,
     };
     let schlick = Some(
@@ -111,16 +123,13 @@ pub fn exportable() -> Vec<Exportable> {
         silhouette(
             "antialiasing.disk.jittered",
             |c| antialiasing::disk_pose(c, "jittered"),
-            &[
-                SILHOUETTE,
-                "jittered (stratified) pixel samples, spp a perfect square",
-            ],
+            &["jittered (stratified) pixel samples, spp a perfect square"],
             None,
         ),
         silhouette(
             "antialiasing.disk.random",
             |c| antialiasing::disk_pose(c, "random"),
-            &[SILHOUETTE, "independent uniform pixel samples"],
+            &["independent uniform pixel samples"],
             None,
         ),
         Exportable {
@@ -131,7 +140,7 @@ pub fn exportable() -> Vec<Exportable> {
             channel: GREY,
             profile: false,
             normal_incidence: true,
-            conventions: &[
+            conventions: vec![
                 LIGHTS,
                 VACUUM,
                 DEPTH,
@@ -148,87 +157,38 @@ pub fn exportable() -> Vec<Exportable> {
             ],
             mitsuba_cannot: None,
         },
-        Exportable {
-            id: "fresnel.exact.stochastic",
-            pose: |c| fresnel::stochastic_pose(c, "exact", 2.42, 75.0),
-            test: Test::Binomial,
-            mask: Mask::All,
-            channel: RED,
-            profile: false,
-            normal_incidence: false,
-            conventions: &[
-                LIGHTS,
-                VACUUM,
-                DEPTH,
-                BLACK,
-                FRESNEL_PLANE,
-                "exact (unpolarised) Fresnel reflectance, ior 2.42, every camera ray at 75° \
+        plane(
+            "fresnel.exact.stochastic",
+            |c| fresnel::stochastic_pose(c, "exact", 2.42, 75.0),
+            "exact (unpolarised) Fresnel reflectance, ior 2.42, every camera ray at 75° \
                  from the normal",
-            ],
-            mitsuba_cannot: None,
-        },
-        Exportable {
-            id: "fresnel.exact.stochastic_normal",
-            pose: |c| fresnel::stochastic_pose(c, "exact", 2.42, 0.0),
-            test: Test::Binomial,
-            mask: Mask::All,
-            channel: RED,
-            profile: false,
-            normal_incidence: false,
-            conventions: &[
-                LIGHTS,
-                VACUUM,
-                DEPTH,
-                BLACK,
-                FRESNEL_PLANE,
-                "exact (unpolarised) Fresnel reflectance, ior 2.42, every camera ray along the \
+            None,
+        ),
+        plane(
+            "fresnel.exact.stochastic_normal",
+            |c| fresnel::stochastic_pose(c, "exact", 2.42, 0.0),
+            "exact (unpolarised) Fresnel reflectance, ior 2.42, every camera ray along the \
                  normal (the camera looks straight down; the light is above the camera)",
-            ],
-            mitsuba_cannot: None,
-        },
-        Exportable {
-            id: "fresnel.schlick.stochastic",
-            pose: |c| fresnel::stochastic_pose(c, "schlick", 1.5, 60.0),
-            test: Test::Binomial,
-            mask: Mask::All,
-            channel: RED,
-            profile: false,
-            normal_incidence: false,
-            conventions: &[
-                LIGHTS,
-                VACUUM,
-                DEPTH,
-                BLACK,
-                FRESNEL_PLANE,
-                "Schlick's reflectance R0 + (1 − R0)(1 − cos)^5 with the air-side cosine, ior \
+            None,
+        ),
+        plane(
+            "fresnel.schlick.stochastic",
+            |c| fresnel::stochastic_pose(c, "schlick", 1.5, 60.0),
+            "Schlick's reflectance R0 + (1 − R0)(1 − cos)^5 with the air-side cosine, ior \
                  1.5, every camera ray at 60° from the normal",
-            ],
-            mitsuba_cannot: schlick,
-        },
-        Exportable {
-            id: "fresnel.schlick.stochastic_grazing",
-            pose: |c| fresnel::stochastic_pose(c, "schlick", 1.33, 85.0),
-            test: Test::Binomial,
-            mask: Mask::All,
-            channel: RED,
-            profile: false,
-            normal_incidence: false,
-            conventions: &[
-                LIGHTS,
-                VACUUM,
-                DEPTH,
-                BLACK,
-                FRESNEL_PLANE,
-                "Schlick's reflectance with the air-side cosine, ior 1.33, every camera ray at \
+            schlick,
+        ),
+        plane(
+            "fresnel.schlick.stochastic_grazing",
+            |c| fresnel::stochastic_pose(c, "schlick", 1.33, 85.0),
+            "Schlick's reflectance with the air-side cosine, ior 1.33, every camera ray at \
                  85° from the normal",
-            ],
-            mitsuba_cannot: schlick,
-        },
+            schlick,
+        ),
         silhouette(
             "instancing.ellipse.silhouette",
             instancing::silhouette_pose,
             &[
-                SILHOUETTE,
                 "a unit sphere drawn through an instance scaled by (ax, ay, 0.5) then \
                  translated: an ellipsoid whose orthographic silhouette is an ellipse",
                 "jittered (stratified) pixel samples, spp a perfect square",
@@ -239,7 +199,6 @@ pub fn exportable() -> Vec<Exportable> {
             "motion_blur.sphere.coverage",
             motion_blur::coverage_pose,
             &[
-                SILHOUETTE,
                 "a sphere moving linearly from center0 at time 0 to center1 at time 1, \
                  shutter [0, 1], each sample's time uniform in the shutter",
                 "jittered (stratified) pixel samples, spp a perfect square",
@@ -306,7 +265,7 @@ pub fn plan(profile: Profile, format: Format) -> (Vec<Exportable>, Vec<(String, 
         match all.iter().find(|e| e.id == d.id) {
             Some(e) => match (format, e.mitsuba_cannot) {
                 (Format::Mitsuba, Some(why)) => no.push((d.id.to_string(), why.to_string())),
-                _ => yes.push(*e),
+                _ => yes.push(e.clone()),
             },
             None => no.push((d.id.to_string(), not_posed_reason(d.id, d.kind).to_string())),
         }

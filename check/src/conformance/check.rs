@@ -69,6 +69,17 @@ fn read_channel(img: &ExrImage, name: &str, path: &Path) -> Result<Vec<f64>, Err
         .collect())
 }
 
+/// The variance of each pixel's mean of channel `name` (`variance.R`, as `snell render
+/// --variance` writes it), when the render carries it. For `grey` none is used: the channels of
+/// one pixel are correlated (grey scenes give equal R, G, B), so their variances do not add;
+/// the spread between pixels is used instead.
+fn variance_channel<'a>(img: &'a ExrImage, name: &str) -> Option<&'a [f32]> {
+    if name == GREY {
+        return None;
+    }
+    img.channel(&format!("variance.{name}"))
+}
+
 /// A one-sample pixel of a binomial case must be 0 or 1 (the reflected radiance is exactly 1,
 /// the refracted exactly 0) up to this much f32 rounding of the renderer's weights.
 pub const BINARY_TOL: f64 = 1e-3;
@@ -81,15 +92,24 @@ pub fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Vec<Case>
     let want = channel(&exp, EXPECTED, &epath)?;
     let mask = channel(&exp, MASK, &epath)?;
     let (mut est, mut oracle, mut non_finite) = (Vec::new(), Vec::new(), 0usize);
+    // The renders' own variance of each pixel's mean, when every replicate carries it.
+    let mut vars = Some(Vec::new());
     for r in &c.replicates {
         let path = renders.join(&r.render);
         let img = read_sized(&path, c.width, c.height)?;
         let px = read_channel(&img, &c.channel, &path)?;
-        for ((&v, &w), &m) in px.iter().zip(want).zip(mask) {
+        let var = variance_channel(&img, &c.channel);
+        if var.is_none() {
+            vars = None;
+        }
+        for (k, ((&v, &w), &m)) in px.iter().zip(want).zip(mask).enumerate() {
             if m > 0.5 {
                 non_finite += usize::from(!v.is_finite());
                 est.push(v);
                 oracle.push(w as f64);
+                if let (Some(vs), Some(var)) = (vars.as_mut(), var) {
+                    vs.push(var[k] as f64);
+                }
             }
         }
     }
@@ -103,14 +123,21 @@ pub fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Vec<Case>
     let mut case = if est.len() < 2 {
         Case::custom(&c.test).note("fewer than 2 tested pixels")
     } else {
-        match test {
-            Test::PooledZ => pooled(&est, &oracle, 1.0, c.alpha),
-            Test::Z => {
+        match (test, &vars) {
+            (Test::PooledZ | Test::Z, Some(vs)) => {
+                let n = est.len() as f64;
+                let (m, w) = (est.iter().sum::<f64>() / n, oracle.iter().sum::<f64>() / n);
+                let se = vs.iter().sum::<f64>().sqrt() / n;
+                Case::z(&c.test, w, m, se, c.alpha)
+                    .note("stderr from the renders' variance channels")
+            }
+            (Test::PooledZ, None) => pooled(&est, &oracle, 1.0, c.alpha),
+            (Test::Z, None) => {
                 let (m, se) = stat::mean_se(&est);
                 let w = oracle.iter().sum::<f64>() / oracle.len() as f64;
                 Case::z(test::Z, w, m, se, c.alpha)
             }
-            Test::Binomial => {
+            (Test::Binomial, _) => {
                 let p0 = oracle.iter().sum::<f64>() / oracle.len() as f64;
                 let k = est.iter().filter(|v| **v > 0.5).count() as u64;
                 let off = est

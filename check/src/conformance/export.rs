@@ -138,7 +138,7 @@ pub fn export(
             replicates,
             conventions: COMMON
                 .iter()
-                .chain(e.conventions)
+                .chain(&e.conventions)
                 .map(|s| s.to_string())
                 .collect(),
         });
