@@ -1,7 +1,9 @@
 //! Progress on long work: a bar on a terminal, and a plain line every few seconds when stderr is
 //! not a terminal (CI logs), so a long job never looks hung.
 
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle, TermLike};
+use indicatif::{
+    HumanDuration, ProgressBar, ProgressDrawTarget, ProgressState, ProgressStyle, TermLike,
+};
 use std::io::{IsTerminal, Write as _};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
@@ -30,10 +32,26 @@ pub fn progress_bar(len: u64, quiet: bool, what: &str) -> ProgressBar {
     pb.set_style(
         ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} {elapsed_precise} eta {eta}")
             .expect("static template")
+            .with_key("eta", |s: &ProgressState, w: &mut dyn std::fmt::Write| {
+                let _ = w.write_str(&linear_eta(s.elapsed(), s.pos(), s.len()));
+            })
             .progress_chars("=> "),
     );
     pb.set_message(what.to_string());
     pb
+}
+
+/// The time left if the remaining steps take as long on average as the finished ones. Indicatif's
+/// own estimate weights recent rates and, with a steady tick and steps minutes apart, decays to
+/// a rate of zero and prints an eta of 584942417355 years.
+fn linear_eta(elapsed: Duration, pos: u64, len: Option<u64>) -> String {
+    match len {
+        Some(len) if pos > 0 && pos <= len => {
+            let left = elapsed.as_secs_f64() * (len - pos) as f64 / pos as f64;
+            format!("{}", HumanDuration(Duration::from_secs_f64(left.round())))
+        }
+        _ => "?".to_string(),
+    }
 }
 
 /// A "terminal" for indicatif that writes each drawn state as one line on stderr, at most one
@@ -107,6 +125,15 @@ impl TermLike for LogLines {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn eta_is_linear_in_the_steps_done_and_unknown_before_the_first() {
+        let e = Duration::from_secs(60);
+        assert_eq!(linear_eta(e, 0, Some(4)), "?");
+        assert_eq!(linear_eta(e, 1, Some(4)), "3 minutes");
+        assert_eq!(linear_eta(e, 4, Some(4)), "0 seconds");
+        assert_eq!(linear_eta(e, 1, None), "?");
+    }
 
     #[test]
     fn log_lines_print_the_first_state_then_at_most_one_per_interval() {
