@@ -92,18 +92,10 @@ pub fn profile_test(d: &[f64], want: &[f64], alpha: f64) -> Case {
 mod tests {
     use super::*;
 
-    /// A fixed stream of uniforms (SplitMix64), so the tests are deterministic.
+    /// A fixed stream of uniforms (the tracer's SplitMix64), so the tests are deterministic.
     fn uniforms(seed: u64, n: usize) -> Vec<f64> {
-        let mut s = seed;
-        (0..n)
-            .map(|_| {
-                s = s.wrapping_add(0x9e37_79b9_7f4a_7c15);
-                let mut z = s;
-                z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-                z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-                ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-            })
-            .collect()
+        let mut g = snell_core::sampling::SplitMix64::new(seed);
+        (0..n).map(|_| g.next_f64()).collect()
     }
 
     #[test]
