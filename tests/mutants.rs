@@ -17,7 +17,7 @@ fn validate(args: &[&str]) -> (i32, String) {
 }
 
 /// (mutant, a case that must catch it).
-const SAMPLE: [(&str, &str); 8] = [
+const SAMPLE: [(&str, &str); 11] = [
     ("schlick-inside-cosine", "fresnel.schlick.leaving"),
     ("no-tir", "stability.tir.critical"),
     ("unshuffled", "soft_shadows.sample_sets.decorrelated"),
@@ -29,6 +29,9 @@ const SAMPLE: [(&str, &str); 8] = [
         "soft_shadows.sheared.per_point",
     ),
     ("mirror-reflectance-twice", "mirror.reflectance.exact"),
+    ("shared-shuffle", "soft_shadows.sample_sets.decorrelated"),
+    ("glossy-frame-normal", "glossy.area_light.corner"),
+    ("csg-no-flip", "refraction.csg.f64_trace"),
 ];
 
 #[test]
