@@ -49,7 +49,7 @@ fn exr_banded(
     on_row: &(dyn Fn() + Sync),
 ) -> Result<u64, String> {
     // Bands must hold whole ZIP blocks of 16 scan lines.
-    const _: () = assert!(BAND_ROWS % 16 == 0);
+    const _: () = assert!(BAND_ROWS.is_multiple_of(16));
     let s = scene.settings;
     let (width, height) = (s.width as usize, s.height as usize);
     let all = ["R", "G", "B", "variance.R", "variance.G", "variance.B"];

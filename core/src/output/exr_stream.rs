@@ -75,7 +75,8 @@ pub(crate) fn stage_exr_streamed(
                 }
                 assert!(
                     band.first_row == next_block * BLOCK_ROWS
-                        && (band.rows % BLOCK_ROWS == 0 || band.first_row + band.rows == height),
+                        && (band.rows.is_multiple_of(BLOCK_ROWS)
+                            || band.first_row + band.rows == height),
                     "bands must cover whole blocks, in order"
                 );
                 let first = next_block;
