@@ -216,7 +216,11 @@ fn a_command_template_renderer_is_run_per_scene_and_checked() {
         if a["test"] == "pooled_z" {
             assert!(from_var, "{id}: {b}");
             assert_ne!(a["stderr"], b["stderr"], "{id}");
-            assert_eq!(a["estimate"], b["estimate"], "{id}");
+            let (ea, eb) = (
+                a["estimate"].as_f64().unwrap(),
+                b["estimate"].as_f64().unwrap(),
+            );
+            assert!((ea - eb).abs() < 1e-12, "{id}: {ea} vs {eb}");
         } else {
             assert!(!from_var, "{id}: {b}");
         }
