@@ -18,6 +18,7 @@ fn radiance(scene: &Scene, ray: Ray) -> f32 {
     let sampler = PixelSampler {
         kind: SamplerKind::Regular,
         spp: 1,
+        batch: 1,
         seed: 0,
         pixel: 0,
     };

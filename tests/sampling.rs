@@ -48,6 +48,7 @@ fn pixel_and_light_samples_are_uncorrelated_but_unshuffled_sets_are_not() {
         let s = PixelSampler {
             kind: SamplerKind::Jittered,
             spp: 16,
+            batch: 16,
             seed: 7,
             pixel,
         };
@@ -85,6 +86,7 @@ fn lens_chi2(shape: LensShape) -> f64 {
         let s = PixelSampler {
             kind: SamplerKind::Jittered,
             spp: 16,
+            batch: 16,
             seed: 3,
             pixel,
         };

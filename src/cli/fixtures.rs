@@ -2,7 +2,8 @@
 
 use super::CliError;
 use clap::{Args, Subcommand};
-use snell_check::fixtures::{check::check, generate, pool, scenes};
+use snell_check::fixtures::check::{CheckArgs, check};
+use snell_check::fixtures::{generate, pool, scenes};
 use snell_core::output::refuse_overwrite;
 use std::path::{Path, PathBuf};
 
@@ -29,16 +30,17 @@ pub struct FixturesArgs {
 
 #[derive(Debug, Subcommand)]
 pub enum FixturesCmd {
-    /// Render the references (high spp) and their provenance.
+    /// Render the references (exact, or many replicas) and their provenance.
     Generate {
-        /// Reference spp for every scene (a square, at least 256), instead of the recorded or
-        /// probed one.
+        /// Samples per pixel of every statistical reference in all (at least 256; rounded up
+        /// to whole replicas of the scene's spp), instead of the recorded or probed count.
         #[arg(long, value_parser = super::spp_parser())]
         spp: Option<u32>,
     },
-    /// Re-render each scene at low spp and diff it against its reference.
+    /// Re-render each scene with its own settings and compare it with its reference.
     Check {
-        /// Check spp (a square, at least 16) instead of the recorded one.
+        /// Re-render statistical fixtures with a jittered or random sampler at this spp
+        /// instead of their own (a multiple of the reference's batch, at least 4 batches).
         #[arg(long, value_parser = super::spp_parser())]
         spp: Option<u32>,
         /// Stale or missing references are reported but do not fail the check.
@@ -60,6 +62,7 @@ pub fn run(a: FixturesArgs) -> Result<(), CliError> {
         )),
         e => e,
     })?;
+    let all: Vec<String> = list.iter().map(|(n, _)| n.clone()).collect();
     let list = match a.shard {
         Some(s) => s.slice(list),
         None => list,
@@ -85,7 +88,12 @@ pub fn run(a: FixturesArgs) -> Result<(), CliError> {
     }
     let pool = pool(a.threads)?;
     pool.install(|| match a.what {
-        FixturesCmd::Generate { spp } => generate(&a.dir, &list, spp, a.quiet),
+        FixturesCmd::Generate { spp } => {
+            let mut prov = super::provenance();
+            prov.only = a.only.clone();
+            prov.shard = a.shard.map(|s| s.to_string());
+            generate(&a.dir, &list, spp, &prov, a.quiet)
+        }
         FixturesCmd::Check {
             spp,
             allow_stale,
@@ -95,16 +103,18 @@ pub fn run(a: FixturesArgs) -> Result<(), CliError> {
             let mut prov = super::provenance();
             prov.only = a.only.clone();
             prov.shard = a.shard.map(|s| s.to_string());
-            let junit = junit.as_deref().map(|p| (p, &prov));
-            check(
-                &a.dir,
-                &list,
+            check(CheckArgs {
+                dir: &a.dir,
+                list: &list,
+                scenes: all.clone(),
+                shard: a.shard,
                 spp,
                 allow_stale,
-                json.as_deref(),
-                junit,
-                a.quiet,
-            )
+                json: json.as_deref(),
+                junit: junit.as_deref(),
+                run: &prov,
+                quiet: a.quiet,
+            })
         }
     })
 }

@@ -29,7 +29,14 @@ pub fn non_finite_count() -> u64 {
 pub fn build(v: Value) -> Scene {
     let desc: SceneDesc = parse_and_validate(&v.to_string())
         .unwrap_or_else(|e| panic!("suite scene is invalid: {e}"));
-    Scene::build(&desc, Path::new(".")).expect("suite scene builds")
+    let mut scene = Scene::build(&desc, Path::new(".")).expect("suite scene builds");
+    // One batch (full stratification, most power): the cases estimate their variance across
+    // pixels and replicates, never from a pixel's variance channel; the batch split that
+    // renders use by default is checked by tests/variance.rs.
+    if desc.render.batch.is_none() {
+        scene.settings.batch = Some(scene.settings.spp);
+    }
+    scene
 }
 
 /// A parallelogram light as JSON (two-sided, distribution shadows).
@@ -86,6 +93,7 @@ impl<'a> Pixels<'a> {
         let sampler = PixelSampler {
             kind: s.sampler,
             spp: s.spp,
+            batch: s.batch_size(),
             seed: s.seed,
             pixel,
         };

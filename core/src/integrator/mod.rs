@@ -19,6 +19,7 @@ pub struct SampleCtx<'a> {
     /// Index of the current sample within the pixel.
     pub k: usize,
     stride: u32,
+    drew: bool,
 }
 
 impl<'a> SampleCtx<'a> {
@@ -29,7 +30,14 @@ impl<'a> SampleCtx<'a> {
             sets: Vec::new(),
             k: 0,
             stride: area_lights + 2,
+            drew: false,
         }
+    }
+
+    /// Whether any sample so far drew a random number from a dimension set (a regular-sampler
+    /// pixel that never did is deterministic: its variance is zero).
+    pub fn drew(&self) -> bool {
+        self.drew
     }
 
     /// Sample `k` of dimension `d`.
@@ -39,6 +47,7 @@ impl<'a> SampleCtx<'a> {
             self.sets.resize(i + 1, None);
         }
         let sampler = self.sampler;
+        self.drew = true;
         self.sets[i].get_or_insert_with(|| sampler.dimension_set(d))[self.k]
     }
 

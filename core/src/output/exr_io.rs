@@ -80,6 +80,23 @@ pub fn stage_exr_owned(
     path: &Path,
     img: ExrImage,
 ) -> std::result::Result<(), WriteError> {
+    let image = exr_image(img);
+    staged.stage(path, |w| {
+        image.write().to_buffered(w).map_err(io::Error::other)
+    })
+}
+
+/// The bytes of the EXR file [`stage_exr`] writes (for a hash recorded beside it).
+pub fn encode_exr(img: ExrImage) -> io::Result<Vec<u8>> {
+    let mut out = io::Cursor::new(Vec::new());
+    exr_image(img)
+        .write()
+        .to_buffered(&mut out)
+        .map_err(io::Error::other)?;
+    Ok(out.into_inner())
+}
+
+fn exr_image(img: ExrImage) -> Image<Layer<AnyChannels<FlatSamples>>> {
     let (width, height) = (img.width, img.height);
     let list: SmallVec<[AnyChannel<FlatSamples>; 4]> = img
         .channels
@@ -92,10 +109,7 @@ pub fn stage_exr_owned(
         Encoding::SMALL_LOSSLESS,
         AnyChannels::sort(list),
     );
-    let image = Image::from_layer(layer);
-    staged.stage(path, |w| {
-        image.write().to_buffered(w).map_err(io::Error::other)
-    })
+    Image::from_layer(layer)
 }
 
 /// Refuse, from its header alone, an EXR too large to read: every layer's data window at most

@@ -14,7 +14,9 @@ mod png;
 pub use atomic::{Staged, WriteError, write_atomically};
 pub use banded::render_to_file;
 pub use clobber::refuse_overwrite;
-pub use exr_io::{ExrImage, MAX_EXR_SAMPLES, MAX_IMAGE_PIXELS, read_exr, stage_exr, write_exr};
+pub use exr_io::{
+    ExrImage, MAX_EXR_SAMPLES, MAX_IMAGE_PIXELS, encode_exr, read_exr, stage_exr, write_exr,
+};
 pub use png::{srgb_encode, write_png, write_rgb8_png};
 
 use crate::render::Film;

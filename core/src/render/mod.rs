@@ -85,7 +85,15 @@ pub struct PixelStats {
     pub non_finite: u32,
 }
 
-/// The box-filtered estimate of pixel `(i, j)`: the mean of its samples, in f64.
+/// The box-filtered estimate of pixel `(i, j)`: the mean of its samples, in f64, and the
+/// variance of that mean (docs/conventions.md#variance-of-the-mean):
+/// - from the `B = spp / batch` batch means `m_b` when `B ≥ 2`:
+///   `Σ (m_b − m̄)² / (B (B − 1))`, unbiased because batches are independent and identically
+///   distributed whatever the stratification inside them;
+/// - zero for a regular-sampler pixel that drew no random number (lens, time, light, glossy or
+///   split): it is deterministic;
+/// - with one batch, the samples' `s² / spp`, the variance of an independent-sample mean (an
+///   overestimate for stratified samples; validate's cases render so and never read it).
 pub fn render_pixel(
     scene: &Scene,
     integrator: &Integrator,
@@ -98,6 +106,7 @@ pub fn render_pixel(
     let sampler = PixelSampler {
         kind: s.sampler,
         spp: s.spp,
+        batch: s.batch_size().clamp(1, s.spp.max(1)),
         seed: s.seed,
         pixel: j as u64 * s.width as u64 + i as u64,
     };
@@ -105,8 +114,10 @@ pub fn render_pixel(
     let lens_set = plan.lens.then(|| sampler.dimension_set(dim::LENS));
     let time_set = plan.time.then(|| sampler.dimension_set(dim::TIME));
     let mut ctx = SampleCtx::new(&sampler, area_lights);
+    let m = sampler.batch as usize;
     let mut sum = DVec3::ZERO;
     let mut sum2 = DVec3::ZERO;
+    let (mut batch_sum, mut means_sum, mut means_sum2) = (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO);
     let mut non_finite = 0;
     for (k, p) in pixel_set.iter().enumerate() {
         ctx.k = k;
@@ -127,10 +138,27 @@ pub fn render_pixel(
         };
         sum += l;
         sum2 += l * l;
+        batch_sum += l;
+        if (k + 1) % m == 0 {
+            let b = batch_sum / m as f64;
+            means_sum += b;
+            means_sum2 += b * b;
+            batch_sum = DVec3::ZERO;
+        }
     }
     let n = pixel_set.len() as f64;
     let mean = sum / n;
-    let var_of_mean = if n > 1.0 {
+    let batches = sampler.batches() as f64;
+    let deterministic = s.sampler == crate::scene::format::SamplerKind::Regular
+        && lens_set.is_none()
+        && time_set.is_none()
+        && !ctx.drew();
+    let var_of_mean = if deterministic {
+        DVec3::ZERO
+    } else if batches > 1.0 {
+        let mb = means_sum / batches;
+        ((means_sum2 - batches * mb * mb) / (batches - 1.0)).max(DVec3::ZERO) / batches
+    } else if n > 1.0 {
         ((sum2 - n * mean * mean) / (n - 1.0)).max(DVec3::ZERO) / n
     } else {
         DVec3::ZERO

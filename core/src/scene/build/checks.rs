@@ -239,10 +239,38 @@ pub(crate) fn settings(r: &Settings) -> Result<(), SceneError> {
         );
         return Err(err("render.spp", message));
     }
+    if let Some(b) = r.batch {
+        batch(b, r)?;
+    }
     if r.max_depth > MAX_DEPTH {
         return Err(err(
             "render.max_depth",
             format!("{} exceeds the limit of {MAX_DEPTH}", r.max_depth),
+        ));
+    }
+    Ok(())
+}
+
+/// `render.batch`: at least 1, divides `spp`, and a perfect square for the stratified samplers
+/// (each batch is a complete `√batch × √batch` set).
+fn batch(b: u32, r: &Settings) -> Result<(), SceneError> {
+    if b == 0 || r.spp % b != 0 {
+        return Err(err(
+            "render.batch",
+            format!(
+                "{b} does not divide spp {}: a pixel's samples are spp / batch whole batches",
+                r.spp
+            ),
+        ));
+    }
+    let root = u64::from(b).isqrt();
+    if r.sampler.is_stratified() && root * root != u64::from(b) {
+        return Err(err(
+            "render.batch",
+            format!(
+                "{b} is not a perfect square, which a batch of the {} sampler needs",
+                r.sampler.name()
+            ),
         ));
     }
     Ok(())

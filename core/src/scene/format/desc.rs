@@ -44,6 +44,30 @@ pub struct Settings {
     pub sampler: SamplerKind,
     pub seed: u64,
     pub max_depth: u32,
+    /// Samples per independent batch (`None`: [`Settings::auto_batch`]). A pixel's `spp`
+    /// samples are `spp / batch` independent batches, each a complete stratified set in every
+    /// sample dimension; the variance of the pixel mean is estimated from the batch means,
+    /// which is honest for stratified sampling (docs/conventions.md#variance-of-the-mean).
+    pub batch: Option<u32>,
+}
+
+impl Settings {
+    /// Samples per batch: the file's `batch`, or [`Settings::auto_batch`].
+    pub fn batch_size(&self) -> u32 {
+        self.batch
+            .unwrap_or_else(|| Self::auto_batch(self.sampler, self.spp))
+    }
+
+    /// The default batch: 2×2 strata (4 samples) for the stratified samplers when `spp` is a
+    /// multiple of 4 and at least 16 (so there are at least 4 batches), else 1 sample (every
+    /// sample independent: the random sampler, and small or odd-sided stratified counts).
+    pub fn auto_batch(sampler: SamplerKind, spp: u32) -> u32 {
+        match sampler {
+            SamplerKind::Random => 1,
+            SamplerKind::Regular | SamplerKind::Jittered if spp >= 16 && spp % 4 == 0 => 4,
+            SamplerKind::Regular | SamplerKind::Jittered => 1,
+        }
+    }
 }
 
 impl Default for Settings {
@@ -55,6 +79,7 @@ impl Default for Settings {
             sampler: SamplerKind::Jittered,
             seed: 0,
             max_depth: 8,
+            batch: None,
         }
     }
 }

@@ -21,6 +21,7 @@ pub(super) fn decorrelated(ctx: &Ctx) -> Case {
         let s = PixelSampler {
             kind: SamplerKind::Jittered,
             spp,
+            batch: spp,
             seed: ctx.seed,
             pixel,
         };
