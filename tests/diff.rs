@@ -12,10 +12,16 @@ const SCENE: &str = "tests/scenes/soft_shadow_64.json";
 
 /// Render the 64×64 soft-shadow scene at `spp` and `seed`.
 fn rendered(spp: u32, seed: u64) -> DiffImage {
+    rendered_in_batches(spp, seed, None)
+}
+
+/// [`rendered`] with `batch` samples per batch (`None`: the default).
+fn rendered_in_batches(spp: u32, seed: u64, batch: Option<u32>) -> DiffImage {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(SCENE);
     let mut desc = load_and_validate(&path).unwrap();
     desc.render.spp = spp;
     desc.render.seed = seed;
+    desc.render.batch = batch;
     let scene = Scene::build(&desc, path.parent().unwrap()).unwrap();
     let film = render(&scene, &|| {});
     assert_eq!(film.non_finite, 0);
@@ -233,4 +239,34 @@ fn snapshots_of_fixed_pairs() {
     insta::assert_json_snapshot!("rerender_seed1", summary(&stats_diff(r, &t)));
     insta::assert_json_snapshot!("loss_2pct", summary(&stats_diff(r, &scaled(&t, 0.98))));
     insta::assert_json_snapshot!("shift_1px", summary(&stats_diff(r, &shifted(&t))));
+}
+
+/// The power table of docs/regression.md: pooled Z and the verdict for uniform losses of 0.5,
+/// 1 and 2 % of a 64-spp render against the 1024-spp reference, with the default batches
+/// (honest variance) and with one batch per pixel (the estimator before batches, whose `s²/n`
+/// overstated the variance of stratified pixels), over seeds 1–3.
+/// `cargo test --release --test diff -- --ignored --nocapture power_table`
+#[test]
+#[ignore = "measurement: cargo test --release --test diff -- --ignored --nocapture power_table"]
+fn power_table() {
+    for (what, one) in [("batches (honest)", false), ("one batch (before)", true)] {
+        let b = |spp: u32| one.then_some(spp);
+        let r = rendered_in_batches(1024, 0, b(1024));
+        for seed in [1, 2, 3] {
+            let t = rendered_in_batches(64, seed, b(64));
+            let mut line = format!("{what:<20} seed {seed}:");
+            for loss in [0.0f32, 0.005, 0.01, 0.02] {
+                let rep = stats_diff(&r, &scaled(&t, 1.0 - loss));
+                let s = rep.stats.as_ref().unwrap();
+                line += &format!(
+                    "  {:.1}% Z {:+.2} max|z| {:.2} {:?}",
+                    loss * 100.0,
+                    s.pooled_z,
+                    s.max_abs_z,
+                    rep.verdict
+                );
+            }
+            eprintln!("{line}");
+        }
+    }
 }

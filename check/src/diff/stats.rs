@@ -15,9 +15,11 @@
 //! - **Max-|z| test** for local differences: the largest `|z|` against a Šidák-corrected
 //!   two-sided threshold, so that the whole image has false-alarm rate `MAX_Z_ALPHA`.
 //! - `χ²/dof = mean(z²)` is reported, not tested: with estimated variances `z` is only
-//!   approximately normal (Student-like tails, and jittered sampling makes `s²/n` overestimate
-//!   the variance), so a χ² test of many thousand values would be decided by those
-//!   approximations, not by the images.
+//!   approximately normal (Student-like tails from a few batches per pixel, and the floor
+//!   below), so a χ² test of many thousand values would be decided by those approximations,
+//!   not by the images. snell's variance channels are unbiased for every sampler
+//!   (docs/conventions.md#variance-of-the-mean), which is what the pooled test needs; a render
+//!   made in one batch of a stratified sampler overstates it, making the tests conservative.
 //!
 //! Zero variance: a value with `v = 0` is exact in both images as far as they say (a constant
 //! background, say). If `|d| ≤ ZERO_VARIANCE_TOLERANCE·max(|r|, |t|, 1e-30)` it is skipped;

@@ -139,7 +139,7 @@ pub fn render_pixel(
         sum += l;
         sum2 += l * l;
         batch_sum += l;
-        if (k + 1) % m == 0 {
+        if (k + 1).is_multiple_of(m) {
             let b = batch_sum / m as f64;
             means_sum += b;
             means_sum2 += b * b;

@@ -105,7 +105,7 @@ fn interleaved(grid: &[Vec2], n: u32, m: u32) -> Vec<Vec2> {
     let s = (n as f64).sqrt().round() as usize;
     let t = (m as f64).sqrt().round() as usize;
     assert!(
-        t > 0 && s % t == 0,
+        t > 0 && s.is_multiple_of(t),
         "a regular batch is a sub-grid of the pixel's grid"
     );
     let g = s / t;

@@ -254,7 +254,7 @@ pub(crate) fn settings(r: &Settings) -> Result<(), SceneError> {
 /// `render.batch`: at least 1, divides `spp`, and a perfect square for the stratified samplers
 /// (each batch is a complete `√batch × √batch` set).
 fn batch(b: u32, r: &Settings) -> Result<(), SceneError> {
-    if b == 0 || r.spp % b != 0 {
+    if b == 0 || !r.spp.is_multiple_of(b) {
         return Err(err(
             "render.batch",
             format!(

@@ -64,7 +64,7 @@ impl Settings {
     pub fn auto_batch(sampler: SamplerKind, spp: u32) -> u32 {
         match sampler {
             SamplerKind::Random => 1,
-            SamplerKind::Regular | SamplerKind::Jittered if spp >= 16 && spp % 4 == 0 => 4,
+            SamplerKind::Regular | SamplerKind::Jittered if spp >= 16 && spp.is_multiple_of(4) => 4,
             SamplerKind::Regular | SamplerKind::Jittered => 1,
         }
     }
