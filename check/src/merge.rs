@@ -14,18 +14,10 @@ pub fn merge(
     parts: &[PathBuf],
     provenance: crate::provenance::Provenance,
 ) -> Result<CalibrationReport, Error> {
-    let mut read = Vec::new();
-    for p in parts {
-        let text = std::fs::read_to_string(p)
-            .map_err(|e| Error::Input(format!("{}: {e}", p.display())))?;
-        let r: CalibrationReport = serde_json::from_str(&text).map_err(|e| {
-            Error::Input(format!(
-                "{}: not a calibration report (`validate --calibrate --json`): {e}",
-                p.display()
-            ))
-        })?;
-        read.push((p.as_path(), r));
-    }
+    let read: Vec<(&Path, CalibrationReport)> = read_parts(
+        parts,
+        "a calibration report (`validate --calibrate --json`)",
+    )?;
     let runs = join(&read)?;
     let calibration = Some(runs.findings());
     let mut provenance = provenance;
@@ -57,7 +49,7 @@ fn join(parts: &[(&Path, CalibrationReport)]) -> Result<Runs, Error> {
         )
     };
     let n = r0.runs.shard.map_or(1, |s| s.count);
-    let mut by_index: Vec<Option<&Path>> = vec![None; n as usize];
+    let mut given = Given::new(n);
     let mut all = Vec::new();
     for (p, r) in parts {
         let what = |m: &str| {
@@ -82,16 +74,7 @@ fn join(parts: &[(&Path, CalibrationReport)]) -> Result<Runs, Error> {
         if s.1 != n {
             return Err(what(&format!("shard {}/{} of a split into {n}", s.0, s.1)));
         }
-        let slot = &mut by_index[(s.0 - 1) as usize];
-        if let Some(prev) = slot {
-            return Err(Error::Input(format!(
-                "shard {}/{n} given twice: {} and {}",
-                s.0,
-                prev.display(),
-                p.display()
-            )));
-        }
-        *slot = Some(p);
+        given.claim(s.0, p)?;
         let expected: Vec<u64> = (0..r.runs.seeds)
             .filter(|k| r.runs.shard.is_none_or(|sh| sh.includes(*k)))
             .map(|k| r.runs.first_seed + k)
@@ -104,25 +87,77 @@ fn join(parts: &[(&Path, CalibrationReport)]) -> Result<Runs, Error> {
         }
         all.extend(r.runs.runs.iter().cloned());
     }
-    let missing: Vec<String> = by_index
-        .iter()
-        .enumerate()
-        .filter(|(_, p)| p.is_none())
-        .map(|(i, _)| format!("{}/{n}", i + 1))
-        .collect();
-    if !missing.is_empty() {
-        return Err(Error::Input(format!(
-            "merge: shard{} {} missing",
-            if missing.len() > 1 { "s" } else { "" },
-            missing.join(", ")
-        )));
-    }
+    given.all_there()?;
     all.sort_by_key(|r| r.seed);
     Ok(Runs {
         shard: None,
         runs: all,
         ..r0.runs.clone()
     })
+}
+
+/// Read and parse every part as a `T` (`what` names the kind in the error).
+pub(crate) fn read_parts<'a, T: serde::de::DeserializeOwned>(
+    parts: &'a [PathBuf],
+    what: &str,
+) -> Result<Vec<(&'a Path, T)>, Error> {
+    let mut read = Vec::new();
+    for p in parts {
+        let text = std::fs::read_to_string(p)
+            .map_err(|e| Error::Input(format!("{}: {e}", p.display())))?;
+        let r: T = serde_json::from_str(&text)
+            .map_err(|e| Error::Input(format!("{}: not {what}: {e}", p.display())))?;
+        read.push((p.as_path(), r));
+    }
+    Ok(read)
+}
+
+/// Which of the N shards of a merge have been given, and by which part.
+pub(crate) struct Given<'a> {
+    by_index: Vec<Option<&'a Path>>,
+}
+
+impl<'a> Given<'a> {
+    pub(crate) fn new(n: u64) -> Self {
+        Given {
+            by_index: vec![None; n as usize],
+        }
+    }
+
+    /// Part `p` is shard `index` (1-based) of N: an error if another part already was.
+    pub(crate) fn claim(&mut self, index: u64, p: &'a Path) -> Result<(), Error> {
+        let n = self.by_index.len();
+        let slot = &mut self.by_index[(index - 1) as usize];
+        if let Some(prev) = slot {
+            return Err(Error::Input(format!(
+                "shard {index}/{n} given twice: {} and {}",
+                prev.display(),
+                p.display()
+            )));
+        }
+        *slot = Some(p);
+        Ok(())
+    }
+
+    /// Every shard was given, or an error naming the missing ones.
+    pub(crate) fn all_there(&self) -> Result<(), Error> {
+        let n = self.by_index.len();
+        let missing: Vec<String> = self
+            .by_index
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.is_none())
+            .map(|(i, _)| format!("{}/{n}", i + 1))
+            .collect();
+        if missing.is_empty() {
+            return Ok(());
+        }
+        Err(Error::Input(format!(
+            "merge: shard{} {} missing",
+            if missing.len() > 1 { "s" } else { "" },
+            missing.join(", ")
+        )))
+    }
 }
 
 /// A self-contained HTML page of a (merged) calibration: provenance and the table.
