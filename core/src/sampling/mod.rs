@@ -9,7 +9,7 @@ mod patterns;
 mod rng;
 
 pub use patterns::{pattern, shuffle};
-pub use rng::{SampleRng, uniform_f32};
+pub use rng::{SampleRng, SplitMix64, splitmix64, uniform_f32};
 
 use crate::scene::format::SamplerKind;
 use glam::Vec2;
@@ -87,9 +87,15 @@ impl PixelSampler {
             SamplerKind::Random
         };
         let mut out = Vec::with_capacity(self.spp as usize);
+        // The SharedShuffle mutant: one permutation per (pixel, batch) for every dimension;
+        // each set is still shuffled against the pixel set, but sample k of two dimensions
+        // comes from one cell.
+        let mut shared = SampleRng::new(self.seed, self.pixel, u32::MAX);
         for _ in 0..self.spp / m {
             let mut set = pattern(kind, m, &mut rng);
-            if !crate::mutant::active(crate::mutant::Mutant::Unshuffled) {
+            if crate::mutant::active(crate::mutant::Mutant::SharedShuffle) {
+                shuffle(&mut set, &mut shared);
+            } else if !crate::mutant::active(crate::mutant::Mutant::Unshuffled) {
                 shuffle(&mut set, &mut rng);
             }
             out.extend(set);
