@@ -202,3 +202,94 @@ fn validate_list_and_bad_shards_and_merges_are_errors_naming_them() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("not-a-part.json"));
     assert!(!tmp("merged.json").exists());
 }
+
+#[test]
+fn bench_render_reports_each_scene_at_each_thread_count_as_table_and_json() {
+    let json = tmp("bench-render.json");
+    let o = snell()
+        .args([
+            "bench",
+            "render",
+            "--scene",
+            "tests/scenes/soft_shadow_64.json",
+            "--scene",
+            "fixtures/scenes/mirror.json",
+            "--spp",
+            "1",
+            "--repeat",
+            "2",
+            "--threads",
+            "1,2",
+            "--quiet",
+            "--json",
+        ])
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table = String::from_utf8(o.stdout).unwrap();
+    let lines: Vec<&str> = table.lines().filter(|l| l.contains(" 1 ")).collect();
+    assert_eq!(lines.len(), 4, "{table}");
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let rows = v["rows"].as_array().unwrap();
+    let got: Vec<(&str, u64, u64)> = rows
+        .iter()
+        .map(|r| {
+            (
+                r["scene"].as_str().unwrap(),
+                r["threads"].as_u64().unwrap(),
+                r["width"].as_u64().unwrap() * r["height"].as_u64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        got,
+        [
+            ("soft_shadow_64", 1, 4096),
+            ("soft_shadow_64", 2, 4096),
+            ("mirror", 1, 19200),
+            ("mirror", 2, 19200)
+        ]
+    );
+    for r in rows {
+        let (best, worst) = (
+            r["best_s"].as_f64().unwrap(),
+            r["worst_s"].as_f64().unwrap(),
+        );
+        assert!(best > 0.0 && best <= worst, "{r}");
+        let rate = r["width"].as_f64().unwrap() * r["height"].as_f64().unwrap() / best / 1e6;
+        assert!((r["msamples_per_s"].as_f64().unwrap() / rate - 1.0).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn bench_render_refuses_bad_scenes_and_input_outputs_before_any_work() {
+    let json = tmp("bench-never.json");
+    for args in [
+        vec!["--scene", "fixtures/scenes/does-not-exist.json"],
+        vec!["--scene", "fixtures/scenes/spheres.json", "--spp", "5"],
+    ] {
+        let o = snell()
+            .args(["bench", "render", "--quiet", "--json"])
+            .arg(&json)
+            .args(&args)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(!o.stderr.is_empty() && o.stdout.is_empty(), "{args:?}");
+        assert!(!json.exists(), "{args:?} wrote the report");
+    }
+    let o = snell()
+        .args([
+            "bench",
+            "render",
+            "--quiet",
+            "--scene",
+            "tests/scenes/soft_shadow_64.json",
+        ])
+        .args(["--json", "tests/scenes/soft_shadow_64.json"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("refusing to overwrite an input"));
+}

@@ -32,7 +32,15 @@ the whole process (and so the snell subprocess) is pinned to a single CPU with
 (`RTC_SCENE_FLAG_ROBUST`, watertight, as snell's test is). The ratio snell/Embree is reported,
 not checked: it measures speed, not correctness.
 
-usage: python tools/embree_crosscheck.py path/to/snell [--quick]
+`--full` times more (issue 13's table; not run by tools/test.sh): three meshes, the fixture
+icosphere, a level-8 icosphere of 1 310 720 triangles and a non-convex stack of 32 wavy sheets
+(262 144 triangles, a ray through the stack crosses up to 32 layers: high depth complexity),
+1 048 576 rays of each kind, best of 5 with the range over the runs; the timing rays' answers
+are also compared (hit/miss, t, primitive, as in the agreement checks) and count as checks.
+`--quick` shrinks every size (with `--full`: level-6 icosphere, 8 sheets, 128² rays, best of 2),
+which checks the script, not the speed.
+
+usage: python tools/embree_crosscheck.py path/to/snell [--quick] [--full]
 """
 
 import os
@@ -106,6 +114,11 @@ RAYS_PER_KIND = 4096
 TIMING_SIDE = 512  # coherent: a TIMING_SIDE x TIMING_SIDE camera grid
 TIMING_RAYS = TIMING_SIDE * TIMING_SIDE  # incoherent
 TIMING_REPEAT = 3  # best of, to be least disturbed by other load
+# `--full`: 1M rays of each kind, best of 5; the big icosphere's level and the sheet stack.
+FULL_TIMING_SIDE = 1024
+FULL_TIMING_REPEAT = 5
+BIG_ICOSPHERE_LEVEL = 8  # 20 * 4**8 = 1 310 720 triangles
+SHEETS, SHEET_GRID = 32, 64  # 32 sheets of 64 x 64 quads: 262 144 triangles
 
 # Embree mode used for the agreement checks (robust = watertight, like snell).
 EMBREE_ROBUST = True
@@ -188,6 +201,38 @@ def icosphere(level):
             nxt += [[a, ab, ca], [b, bc, ab], [c, ca, bc], [ab, bc, ca]]
         faces = nxt
     return np.array(verts), np.array(faces, np.int32)
+
+
+def layered_sheets(layers, n):
+    """A non-convex mesh of high depth complexity: `layers` wavy height-field sheets stacked in
+    y over [-1, 1]², each an n x n grid of quads (two triangles each). Each sheet's wave
+    (amplitude 0.4 of the spacing, a phase of its own) keeps the sheets apart, so a ray through
+    the stack crosses every sheet once; open, so no leak or self-hit checks apply."""
+    g = np.linspace(-1.0, 1.0, n + 1)
+    x, z = np.meshgrid(g, g)
+    verts, faces = [], []
+    for k in range(layers):
+        y = -1 + 2 * (k + 0.5) / layers + (0.8 / layers) * np.sin(3 * x + 1.7 * k) * np.cos(
+            2 * z - k)
+        verts.append(np.stack([x.ravel(), y.ravel(), z.ravel()], 1))
+        i, j = np.meshgrid(np.arange(n), np.arange(n))
+        a = (k * (n + 1) ** 2 + j * (n + 1) + i).ravel()
+        b, c, d = a + 1, a + n + 1, a + n + 2
+        faces.append(np.concatenate([np.stack([a, c, b], 1), np.stack([b, c, d], 1)]))
+    return np.concatenate(verts).astype(np.float32), np.concatenate(faces).astype(np.int32)
+
+
+def timing_meshes(first, tmp, quick):
+    """The meshes `--full` times: the fixture icosphere (`first`), a big icosphere, the stack
+    of sheets; each generated one is written to an OBJ file in `tmp`."""
+    level, layers, grid = (6, 8, 32) if quick else (BIG_ICOSPHERE_LEVEL, SHEETS, SHEET_GRID)
+    bv, bf = icosphere(level)
+    big = Mesh(f"icosphere L{level}", bv.astype(np.float32), bf, closed=True)
+    sv, sf = layered_sheets(layers, grid)
+    sheets = Mesh(f"{layers} sheets", sv, sf, closed=False)
+    for m in (big, sheets):
+        write_obj(m, Path(tmp) / (re.sub(r"\W+", "_", m.name) + ".obj"))
+    return [first, big, sheets]
 
 
 def random_rotation(rng):
@@ -621,22 +666,51 @@ def check(c):
 # Timing
 
 
-def timing(snell, mesh, tmp, rng, side, n_incoherent):
-    """Best-of-TIMING_REPEAT query throughput (Mrays/s) of both engines, one thread."""
+def timing(snell, mesh, tmp, rng, side, n_incoherent, repeat, check_answers=False):
+    """Query throughput (Mrays/s) of both engines, one thread: for each ray set, query and
+    engine, (best, worst) over `repeat` runs. With `check_answers`, also the agreement counts
+    of the last runs' answers (snell against robust Embree) per ray set."""
     sets = {"coherent": camera_rays(mesh.center, mesh.radius, side),
             "incoherent": incoherent_rays(mesh, rng, n_incoherent)}
     engines = {"embree": Embree(mesh, robust=False), "embree-robust": Embree(mesh, robust=True)}
-    rows = []
+    rows, checks = [], {}
     for kind, r in sets.items():
+        answers = {}
         for query in ("nearest", "occluded"):
-            best = {}
-            best["snell"] = min(run_snell(snell, mesh, r, tmp, occluded=query == "occluded")[1]
-                                for _ in range(TIMING_REPEAT))
+            runs = {}
+            for _ in range(repeat):
+                ans, secs = run_snell(snell, mesh, r, tmp, occluded=query == "occluded")
+                runs.setdefault("snell", []).append(secs)
+                answers[("snell", query)] = ans
             for name, eng in engines.items():
                 f = eng.nearest if query == "nearest" else eng.occluded
-                best[name] = min(f(r)[1] for _ in range(TIMING_REPEAT))
-            rows.append((kind, query, len(r), {k: len(r) / v / 1e6 for k, v in best.items()}))
-    return rows, {k: e.build_s for k, e in engines.items()}
+                for _ in range(repeat):
+                    ans, secs = f(r)
+                    runs.setdefault(name, []).append(secs)
+                    answers[(name, query)] = ans
+            rate = {k: (len(r) / min(v) / 1e6, len(r) / max(v) / 1e6) for k, v in runs.items()}
+            rows.append((kind, query, len(r), rate))
+        if check_answers:
+            checks[kind] = compare(mesh, r, answers[("snell", "nearest")],
+                                   answers[("embree-robust", "nearest")], {},
+                                   answers[("snell", "occluded")],
+                                   answers[("embree-robust", "occluded")])
+    return rows, {k: e.build_s for k, e in engines.items()}, checks
+
+
+def print_timing(mesh, rows, builds, repeat):
+    """The timing table of one mesh: best Mrays/s [worst] per engine, and the ratios of the
+    best runs."""
+    print(f"\ntiming on {mesh.name} ({len(mesh.faces)} triangles), one thread, queries only, "
+          f"best [worst] of {repeat} (Embree BVH build: "
+          + ", ".join(f"{k} {v:.3f} s" for k, v in builds.items()) + ")")
+    print(f"{'rays':<11} {'query':<9} {'count':>7} {'snell':>15} {'embree':>15} "
+          f"{'robust':>15} {'snell/embree':>12} {'snell/robust':>12}   (Mrays/s)")
+    for kind, query, count, m in rows:
+        cell = {k: f"{v[0]:.2f} [{v[1]:.2f}]" for k, v in m.items()}
+        print(f"{kind:<11} {query:<9} {count:>7} {cell['snell']:>15} {cell['embree']:>15} "
+              f"{cell['embree-robust']:>15} {m['snell'][0] / m['embree'][0]:>11.2f}x "
+              f"{m['snell'][0] / m['embree-robust'][0]:>11.2f}x")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -646,6 +720,7 @@ def main():
     """Run the agreement checks and the timing; print the tables and the closing line."""
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     quick = "--quick" in sys.argv
+    full = "--full" in sys.argv
     if len(args) != 1:
         print(__doc__.strip().splitlines()[-1], file=sys.stderr)
         return 2
@@ -696,18 +771,25 @@ def main():
               "away from / on edges; uv/tol, Ng/tol = largest difference on the same triangle over its tolerance; leak, self = rays escaping from inside / hitting the "
               "surface they leave (snell/embree)")
 
-        mesh = meshes[0]
-        side = TIMING_SIDE // 2 if quick else TIMING_SIDE
-        rows, builds = timing(snell, mesh, tmp, rng, side, side * side)
-        print(f"\ntiming on {mesh.name} ({len(mesh.faces)} triangles), one thread, queries only, "
-              f"best of {TIMING_REPEAT} (Embree BVH build: "
-              + ", ".join(f"{k} {v:.3f} s" for k, v in builds.items()) + ")")
-        print(f"{'rays':<11} {'query':<9} {'count':>7} {'snell':>8} {'embree':>8} "
-              f"{'robust':>8} {'snell/embree':>12} {'snell/robust':>12}   (Mrays/s)")
-        for kind, query, count, m in rows:
-            print(f"{kind:<11} {query:<9} {count:>7} {m['snell']:>8.2f} {m['embree']:>8.2f} "
-                  f"{m['embree-robust']:>8.2f} {m['snell'] / m['embree']:>11.2f}x "
-                  f"{m['snell'] / m['embree-robust']:>11.2f}x")
+        if full:
+            side = 128 if quick else FULL_TIMING_SIDE
+            repeat = 2 if quick else FULL_TIMING_REPEAT
+            for mesh in timing_meshes(meshes[0], tmp, quick):
+                rows, builds, checks = timing(snell, mesh, tmp, rng, side, side * side, repeat,
+                                              check_answers=True)
+                print_timing(mesh, rows, builds, repeat)
+                for kind, c in checks.items():
+                    fails = check(c)
+                    print(f"  answers, {kind}: {c.both_hit} both hit, {c.both_miss} both miss, "
+                          f"{c.hitmiss_clear}/{c.hitmiss_border} hit/miss disagreements "
+                          f"(clear/edge), {c.ties} ties, {c.prim_err_clear}/{c.prim_err_border} "
+                          f"primitive or t errors: {'FAIL ' + '; '.join(fails) if fails else 'ok'}")
+                    failed, passed = failed + bool(fails), passed + (not fails)
+        else:
+            mesh = meshes[0]
+            side = TIMING_SIDE // 2 if quick else TIMING_SIDE
+            rows, builds, _ = timing(snell, mesh, tmp, rng, side, side * side, TIMING_REPEAT)
+            print_timing(mesh, rows, builds, TIMING_REPEAT)
     print(f"embree_crosscheck: {passed} passed, {failed} failed")
     return 1 if failed else 0
 

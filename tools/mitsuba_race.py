@@ -1,4 +1,6 @@
-"""Peer race: snell against Mitsuba 3 (`scalar_rgb`), single thread, on two scenes.
+"""Peer race: snell against Mitsuba 3 (`scalar_rgb` and the vectorised JIT `llvm_ad_rgb`), on
+one thread and on all, on three scenes (benchmarks/scenes/race_*.json, which `snell bench render`
+also renders).
 
 - **soft_shadow**: a diffuse receiver plane, a parallelogram area light and a parallel
   parallelogram occluder, seen by an orthographic camera that looks straight down at the
@@ -11,56 +13,68 @@
 - **glass**: clear dielectric sphere and box (exact Fresnel, ior 1.5, in air of ior exactly
   1) in front of coloured rectangular area lights and a constant background, seen by a
   perspective camera. Only specular paths exist (no diffuse surface), so both engines estimate
-  the same integral. Ground truth: a shared high-spp reference, the average of one snell and
-  one Mitsuba render (each at REF_SPP); the script reports their difference against its noise,
-  which tests that the two translations agree. Mitsuba: `path` integrator, `max_depth` = snell's
-  `max_depth` + 1 (snell counts interactions, the camera ray being level 0; Mitsuba counts path
-  segments, 1 = directly visible emitters), Russian roulette off (`rr_depth` above
-  `max_depth`).
+  the same integral. Mitsuba: `path` integrator, `max_depth` = snell's `max_depth` + 1 (snell
+  counts interactions, the camera ray being level 0; Mitsuba counts path segments, 1 = directly
+  visible emitters), Russian roulette off (`rr_depth` above `max_depth`).
+- **mesh**: the 81 920-triangle icosphere (fixtures/meshes/icosphere.obj, flat-shaded: Mitsuba
+  `face_normals`), diffuse, casting a soft shadow on a diffuse parallelogram ground under a
+  parallelogram light; Mitsuba `direct` as for soft_shadow, so both estimate the same integral.
+- Ground truth of glass and mesh: a shared high-spp reference, the average of one snell and one
+  Mitsuba `scalar_rgb` render (each at REF_SPP); the script reports their difference against its
+  noise, which tests that the two translations agree, and subtracts the reference's own noise.
 
 Conventions matched: box pixel filter (`rfilter box`, radius ½ pixel: each sample counts in its
 own pixel only), linear RGB radiance in float EXR on both sides (no sRGB), the light's radiance
 L as Mitsuba's `area` emitter radiance (one-sided, the side of snell's `a × b`), `fov_axis`
 "y" for snell's vertical field of view, Mitsuba's default `ext_ior` (air, 1.000277) replaced by
-exactly 1. Samplers: snell `jittered` against Mitsuba `stratified`, and snell `random` against
-Mitsuba `independent` (not like for like: snell's `--sampler` sets the pixel pattern only, its
-light dimensions stay jittered for square spp, where `independent` is independent everywhere);
-snell's glass is raced with both dielectric splits (its default
-deterministic split, which traces both rays, and the stochastic one, which picks one as
-Mitsuba does).
+exactly 1. Samplers: snell `jittered` against Mitsuba `stratified` (snell's light dimensions are
+jittered too). snell's glass is raced with both dielectric splits (its default deterministic
+split, which traces both rays, and the stochastic one, which picks one as Mitsuba does).
 
-Threads: snell runs with `--threads 1`; Mitsuba with `drjit.set_thread_count(1)` (its scalar
-renderer runs blocks on Dr.Jit's thread pool); the CSV shows it: CPU time never exceeds wall time.
-Time, two clocks: wall time — snell's own render time (`snell render` prints samples/s;
-seconds = samples / rate, which leaves out process start and EXR writing) and Mitsuba's
-`mi.render` call (scene loading left out likewise) — and CPU time (user + system) of the same
-work: snell's child-process CPU time less its fixed overhead (`snell_overhead`), Mitsuba's
-`time.process_time()` around `mi.render`. On a shared machine wall time includes waiting for a
-core; CPU time does not, so it is the steadier figure. Each point is the run with the least
-wall time of REPEATS. RMSE over all pixels and channels against the ground truth.
+Threads: `--threads 1` / `drjit.set_thread_count(1)`, and all cores on both sides. Time, two
+clocks: wall time — snell's own render time (`snell render` prints samples/s; seconds =
+samples / rate, which leaves out process start and EXR writing) and Mitsuba's `mi.render` call
+(scene loading left out likewise) — and CPU time (user + system, summed over threads) of the
+same work: snell's child-process CPU time less its fixed overhead (`snell_overhead`),
+Mitsuba's `time.process_time()` around `mi.render`. `llvm_ad_rgb` compiles its kernels on first
+use: each point is rendered once untimed first (both engines, to warm caches alike), and the
+JIT's compile time of every timed run (Dr.Jit's kernel history: code generation + LLVM backend)
+is reported apart and taken off its wall time, not charged. Each point is timed REPEATS times.
 
 Equal-time error ratio: snell's RMSE / Mitsuba's RMSE at the same time, and equal-error time
 ratio: snell's time / Mitsuba's time at the same RMSE, both by linear interpolation of
 log RMSE against log time, evaluated over the time (RMSE) range both curves cover and reported
-as the geometric mean over that range (with its min and max). < 1 means snell is better.
+as the geometric mean over that range. The headline figure uses each point's fastest run; the
+spread is the range of the same ratio computed from the i-th run of every point, i = 1..REPEATS.
+< 1 means snell is better.
 
-Writes benchmarks/mitsuba_race.csv, benchmarks/mitsuba_race.svg and prints the ratios.
-Not part of CI (Mitsuba is a 40 MB wheel and the race takes minutes):
+libLLVM: Dr.Jit's LLVM backend loads a shared libLLVM at run time; `llvm_ad_rgb` needs version
+≥ 16. The script takes DRJIT_LIBLLVM_PATH if set, else the newest libLLVM it finds under /usr/lib,
+prints which, and skips `llvm_ad_rgb` (saying how to get one: Debian 12 has `libllvm16` and
+`libllvm19`, `apt-get install libllvm19`) if the newest is older than 16.
+
+Writes benchmarks/mitsuba_race.csv, .json and .svg and prints the table of ratios. Not part of
+CI (Mitsuba is a 40 MB wheel and the race takes long):
 
     python3 -m venv target/venv-peers
     target/venv-peers/bin/pip install -r tools/requirements.txt -r tools/requirements-peers.txt
     cargo build --release --example penumbra_reference
     target/venv-peers/bin/python tools/mitsuba_race.py target/release/snell
 
-usage: python tools/mitsuba_race.py path/to/snell [--quick]
+`--quick` (1–16 spp, reference 64 spp, 2 runs, the scenes at a quarter of their pixels) checks the
+script in about a minute; its figures mean nothing. `--threads N` sets "all" (default: every core).
+
+usage: python tools/mitsuba_race.py path/to/snell [--quick] [--threads N]
 """
 
 from __future__ import annotations
 
 import copy
 import csv
+import glob
 import json
 import math
+import os
 import re
 import subprocess
 import sys
@@ -77,62 +91,54 @@ OUT = ROOT / "benchmarks"
 # spp sweep: perfect squares (both stratified samplers need them), ×4 per step, from noise
 # dominated to well converged.
 SPPS = [1, 4, 16, 64, 256, 1024]
-# Shared glass reference: 4× the largest sweep spp per engine, so its variance (averaged over
-# two renders: 1/8 of the top sweep point's) inflates the top point's RMSE by ≈ 6 %; the
+# Shared reference: 4× the largest sweep spp per engine, so its variance (averaged over two
+# renders: 1/8 of the top sweep point's) inflates the top point's RMSE by ≈ 6 %; the
 # reference's own noise, estimated from the two renders' difference, is also subtracted.
 REF_SPP = 4096
-# Best of this many timed runs per point.
-REPEATS = 2
+# Timed runs per point (after one untimed warm-up run).
+REPEATS = 3
 # Subpixels per axis of the oracle's midpoint rule (its error is printed and is far below the
 # lowest RMSE measured).
 ORACLE_SUBPIXELS = 16
+# Mitsuba variants raced, and the least libLLVM version the JIT one needs.
+VARIANTS = ["scalar_rgb", "llvm_ad_rgb"]
+MIN_LLVM = 16
 
-SOFT_SHADOW = {
-    "render": {"width": 96, "height": 96, "spp": 16, "sampler": "jittered", "seed": 0,
-               "max_depth": 0},
-    # Straight down from below the occluder (y = 1.0 < 1.2): only the receiver is in view.
-    "camera": {"projection": "orthographic", "eye": [0.1, 1.0, 0.05], "look_at": [0.1, 0.0, 0.05],
-               "up": [0, 0, -1], "height": 3.6},
-    "background": [0, 0, 0],
-    "materials": {"floor": {"type": "diffuse", "albedo": [0.8, 0.8, 0.8]},
-                  "block": {"type": "diffuse", "albedo": [0.7, 0.3, 0.2]}},
-    # a × b points down (−y): the light emits toward the receiver.
-    "lights": [{"type": "parallelogram", "corner": [-0.75, 3, -0.75], "edge_a": [1.5, 0, 0],
-                "edge_b": [0, 0, 1.5], "radiance": [4, 4, 4]}],
-    "objects": [
-        {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"},
-        # A sheared, rotated parallelogram in the plane y = 1.2, parallel to the light.
-        {"type": "parallelogram", "corner": [-0.45, 1.2, -0.55], "edge_a": [0.9, 0, 0.25],
-         "edge_b": [-0.2, 0, 0.95], "material": "block"},
-    ],
+SCENES_DIR = ROOT / "benchmarks" / "scenes"
+# name → (scene file, ground truth, [(snell sampler, Mitsuba sampler, snell dielectric split)]).
+RACES = {
+    "soft_shadow": ("race_soft_shadow.json", "oracle", [("jittered", "stratified", None)]),
+    "glass": ("race_glass.json", "shared", [("jittered", "stratified", None),
+                                             ("jittered", "stratified", "stochastic")]),
+    "mesh": ("race_mesh.json", "shared", [("jittered", "stratified", None)]),
 }
 
-GLASS = {
-    "render": {"width": 96, "height": 72, "spp": 16, "sampler": "jittered", "seed": 0,
-               "max_depth": 6},
-    "camera": {"projection": "perspective", "eye": [0, 1.2, 5], "look_at": [0, 0.8, 0],
-               "up": [0, 1, 0], "vfov": 40},
-    "background": [0.3, 0.35, 0.45],
-    "materials": {
-        "clear": {"type": "dielectric", "ior": 1.5, "fresnel": "exact"},
-    },
-    # Emitters on a back wall (z = −3) facing the camera (+z), and a warm one overhead facing
-    # down; a ray can never reach their unlit backs.
-    "lights": [
-        {"type": "parallelogram", "corner": [-3, -0.5, -3], "edge_a": [2.5, 0, 0],
-         "edge_b": [0, 1.2, 0], "radiance": [2.0, 0.4, 0.3]},
-        {"type": "parallelogram", "corner": [-0.4, -0.5, -3], "edge_a": [1.2, 0, 0],
-         "edge_b": [0, 3.5, 0], "radiance": [0.3, 1.6, 0.5]},
-        {"type": "parallelogram", "corner": [1.0, 0.9, -3], "edge_a": [2.2, 0, 0],
-         "edge_b": [0, 1.4, 0], "radiance": [0.4, 0.6, 2.5]},
-        {"type": "parallelogram", "corner": [-2, 4, -2], "edge_a": [0, 0, 3],
-         "edge_b": [4, 0, 0], "radiance": [1.5, 1.3, 1.0]},
-    ],
-    "objects": [
-        {"type": "sphere", "center": [-0.8, 0.8, 0.3], "radius": 0.75, "material": "clear"},
-        {"type": "box", "min": [0.3, 0.1, -0.4], "max": [1.5, 1.5, 0.4], "material": "clear"},
-    ],
-}
+
+def load_scene(file: str) -> dict:
+    """A race scene, its mesh paths made absolute (the scene is rewritten elsewhere)."""
+    path = SCENES_DIR / file
+    desc = json.loads(path.read_text())
+    for o in desc["objects"]:
+        if "obj" in o:
+            o["obj"] = str((path.parent / o["obj"]).resolve())
+    return desc
+
+
+def find_libllvm() -> tuple[str | None, int]:
+    """(path, major version) of the libLLVM Dr.Jit will load: DRJIT_LIBLLVM_PATH, else the
+    newest shared libLLVM under /usr/lib; (None, 0) if there is none."""
+    def major(p: str) -> int:
+        m = re.search(r"libLLVM[-.]?(\d+)", os.path.basename(p)) or re.search(r"llvm-(\d+)", p)
+        return int(m.group(1)) if m else 0
+    env = os.environ.get("DRJIT_LIBLLVM_PATH")
+    if env:
+        return env, major(env)
+    found = glob.glob("/usr/lib/llvm-*/lib/libLLVM*.so*") + glob.glob("/usr/lib/*/libLLVM*.so*")
+    found = [p for p in found if major(p) > 0]
+    if not found:
+        return None, 0
+    best = max(found, key=lambda p: (major(p), -len(p)))
+    return best, major(best)
 
 
 # --------------------------------------------------------------------------------------------
@@ -176,7 +182,8 @@ def mitsuba_scene(desc: dict, sampler: str) -> dict:
                   "to_world": to_world, "film": film, "sampler": smp}
     scene = {"type": "scene", "sensor": sensor}
     depth = r["max_depth"]
-    if desc is SOFT_SHADOW or any(o["type"] == "plane" for o in desc["objects"]):
+    if any(m["type"] == "diffuse" for m in desc["materials"].values()):
+        # Direct light only on diffuse surfaces, as snell's diffuse material.
         scene["integrator"] = {"type": "direct", "emitter_samples": 1, "bsdf_samples": 0}
     else:
         scene["integrator"] = {"type": "path", "max_depth": depth + 1, "rr_depth": depth + 2}
@@ -208,6 +215,8 @@ def mitsuba_scene(desc: dict, sampler: str) -> dict:
         elif o["type"] == "parallelogram":
             shape = {"type": "rectangle",
                      "to_world": _rectangle_to_world(o["corner"], o["edge_a"], o["edge_b"])}
+        elif o["type"] == "mesh":
+            shape = {"type": "obj", "filename": o["obj"], "face_normals": True}
         elif o["type"] == "sphere":
             shape = {"type": "sphere", "center": o["center"], "radius": o["radius"]}
         elif o["type"] == "box":
@@ -222,25 +231,37 @@ def mitsuba_scene(desc: dict, sampler: str) -> dict:
 
 
 class Mitsuba:
-    """Mitsuba 3, scalar_rgb, one thread."""
+    """Mitsuba 3 in one of VARIANTS, at a given thread count."""
 
     def __init__(self):
         import drjit as dr
         import mitsuba as mi
-        mi.set_variant("scalar_rgb")
-        dr.set_thread_count(1)
-        mi.set_log_level(mi.LogLevel.Warn)
-        self.mi, self.version = mi, mi.__version__
+        self.dr, self.mi, self.version = dr, mi, mi.__version__
 
-    def render(self, desc: dict, sampler: str, spp: int, seed: int) -> tuple[np.ndarray, float, float]:
-        """(image, wall seconds, CPU seconds) of `mi.render` (scene loading not timed)."""
+    def render(self, variant: str, desc: dict, sampler: str, spp: int, seed: int,
+               threads: int) -> tuple[np.ndarray, float, float, float]:
+        """(image, wall seconds, CPU seconds, JIT compile seconds) of `mi.render` (scene loading
+        not timed). Wall seconds are less the compile time, which is reported apart."""
+        dr, mi = self.dr, self.mi
+        mi.set_variant(variant)
+        mi.set_log_level(mi.LogLevel.Warn)
+        dr.set_thread_count(threads)
         d = copy.deepcopy(desc)
         d["render"]["spp"] = spp
-        scene = self.mi.load_dict(mitsuba_scene(d, sampler))
+        scene = mi.load_dict(mitsuba_scene(d, sampler))
+        jit = variant.startswith("llvm")
+        if jit:
+            dr.set_flag(dr.JitFlag.KernelHistory, True)
+            dr.kernel_history()  # clears it
         w0, c0 = time.perf_counter(), time.process_time()
-        img = self.mi.render(scene, spp=spp, seed=seed)
-        arr = np.array(img, dtype=np.float64)
-        return arr, time.perf_counter() - w0, time.process_time() - c0
+        img = mi.render(scene, spp=spp, seed=seed)
+        arr = np.array(img, dtype=np.float64)  # waits for the kernels
+        wall, cpu = time.perf_counter() - w0, time.process_time() - c0
+        compile_s = 0.0
+        if jit:
+            for k in dr.kernel_history():
+                compile_s += (k.get("codegen_time", 0.0) + k.get("backend_time", 0.0)) / 1e3
+        return arr, wall - compile_s, cpu, compile_s
 
 
 # --------------------------------------------------------------------------------------------
@@ -261,11 +282,11 @@ def snell_overhead(exe: str, desc: dict, tmp: Path) -> float:
     timing leaves out on Mitsuba's side. Best of 5."""
     d = copy.deepcopy(desc)
     d["render"]["width"] = d["render"]["height"] = 1
-    return min(snell_render(exe, d, tmp, "random", 1, 0)[2] for _ in range(5))
+    return min(snell_render(exe, d, tmp, "random", 1, 0, 1)[2] for _ in range(5))
 
 
 def snell_render(exe: str, desc: dict, tmp: Path, sampler: str, spp: int, seed: int,
-                 split: str | None = None) -> tuple[np.ndarray, float, float]:
+                 threads: int, split: str | None = None) -> tuple[np.ndarray, float, float]:
     """(image, render seconds from snell's samples/s, child CPU seconds)."""
     d = copy.deepcopy(desc)
     if split:
@@ -278,7 +299,7 @@ def snell_render(exe: str, desc: dict, tmp: Path, sampler: str, spp: int, seed: 
     import resource
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     p = subprocess.run([exe, "render", scene, "-o", out, "--spp", str(spp), "--sampler",
-                        sampler, "--seed", str(seed), "--threads", "1"],
+                        sampler, "--seed", str(seed), "--threads", str(threads), "--quiet"],
                        capture_output=True, text=True, check=True)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     m = re.search(r"([\d.]+) s, ([\d.]+) M samples/s", p.stdout)
@@ -332,22 +353,26 @@ def rmse(img: np.ndarray, truth: np.ndarray, truth_var: float = 0.0) -> float:
 
 
 def plot(rows, path: Path) -> None:
-    """One log–log panel per scene: RMSE against seconds, one polyline per engine/variant."""
-    scenes = sorted({r["scene"] for r in rows}, reverse=True)
+    """One log–log panel per scene and thread count: RMSE against wall seconds, one polyline per
+    engine/variant (each point's fastest run)."""
+    panels = list(dict.fromkeys((r["scene"], r["threads"]) for r in rows))
     W, H, PAD = 420.0, 300.0, 50.0
     colors = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
-    svg = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W * len(scenes)}" '
+    svg = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W * len(panels)}" '
            f'height="{H + 110}" font-family="sans-serif" font-size="11">',
-           f'<rect width="100%" height="100%" fill="white"/>']
-    for p, scene in enumerate(scenes):
-        pts = [r for r in rows if r["scene"] == scene and r["rmse"] > 0]
+           '<rect width="100%" height="100%" fill="white"/>']
+    for p, (scene, threads) in enumerate(panels):
+        pts = [r for r in rows if (r["scene"], r["threads"]) == (scene, threads)
+               and r["rmse"] > 0 and r["seconds"] > 0]
+        if not pts:
+            continue
         lx = [math.log10(r["seconds"]) for r in pts]
         ly = [math.log10(r["rmse"]) for r in pts]
         x0, x1, y0, y1 = min(lx), max(lx), min(ly), max(ly)
-        sx = lambda x: p * W + PAD + (x - x0) / (x1 - x0) * (W - 1.5 * PAD)  # noqa: E731
-        sy = lambda y: 25 + (y1 - y) / (y1 - y0) * (H - PAD)  # noqa: E731
+        sx = lambda x: p * W + PAD + (x - x0) / max(x1 - x0, 1e-9) * (W - 1.5 * PAD)  # noqa: E731
+        sy = lambda y: 25 + (y1 - y) / max(y1 - y0, 1e-9) * (H - PAD)  # noqa: E731
         svg.append(f'<text x="{p * W + PAD}" y="15" font-weight="bold">{scene}: RMSE vs '
-                   f'seconds (log-log, 1 thread)</text>')
+                   f'seconds (log-log, {threads} thread{"s" if threads > 1 else ""})</text>')
         svg.append(f'<rect x="{p * W + PAD}" y="25" width="{W - 1.5 * PAD}" height="{H - PAD}"'
                    f' fill="none" stroke="#888"/>')
         for k in range(math.floor(x0), math.ceil(x1) + 1):
@@ -377,98 +402,173 @@ def plot(rows, path: Path) -> None:
 # --------------------------------------------------------------------------------------------
 
 
+def quarter(desc: dict) -> dict:
+    """The scene at half its width and height (for --quick)."""
+    d = copy.deepcopy(desc)
+    d["render"]["width"] //= 2
+    d["render"]["height"] //= 2
+    return d
+
+
+def shared_reference(exe, mts, desc, tmp, ref_spp, threads):
+    """(truth, its mean variance, translation check): the average of a snell and a Mitsuba
+    scalar_rgb render at ref_spp."""
+    g_s, _, _ = snell_render(exe, desc, tmp, "jittered", ref_spp, 7, threads)
+    g_m, _, _, _ = mts.render("scalar_rgb", desc, "stratified", ref_spp, 7, threads)
+    half_diff = 0.5 * (g_s - g_m)
+    check = {
+        "snell_minus_mitsuba_mean": float(np.mean(g_s - g_m)),
+        "stderr_of_that_mean": float(np.std(g_s - g_m) / math.sqrt(g_s.size)),
+        "relative": float(np.mean(g_s - g_m) / np.mean(0.5 * (g_s + g_m))),
+    }
+    # Var(mean of two) = E[(a − b)²]/4 when both are unbiased estimates of one image.
+    return 0.5 * (g_s + g_m), float(np.mean(half_diff ** 2)), check
+
+
+def ratio_with_spread(points, s_key, m_key, clock):
+    """{ratio name: (value from the fastest runs, min over runs i, max over runs i)}."""
+    best_s = [(min(p[clock]), p["rmse_runs"][p[clock].index(min(p[clock]))]) for p in points[s_key]]
+    best_m = [(min(p[clock]), p["rmse_runs"][p[clock].index(min(p[clock]))]) for p in points[m_key]]
+    head = ratios(best_s, best_m)
+    runs = len(points[s_key][0][clock])
+    per_run = [ratios([(p[clock][i], p["rmse_runs"][i]) for p in points[s_key]],
+                      [(p[clock][i], p["rmse_runs"][i]) for p in points[m_key]])
+               for i in range(runs)]
+    out = {}
+    for k, v in head.items():
+        vals = [r[k][0] for r in per_run if k in r]
+        out[k] = (v[0], min(vals), max(vals))
+    return out
+
+
 def main() -> int:
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    quick = "--quick" in sys.argv
-    if len(args) != 1:
+    argv = sys.argv[1:]
+    quick = "--quick" in argv
+    all_threads = os.cpu_count() or 1
+    if "--threads" in argv:
+        i = argv.index("--threads")
+        all_threads = int(argv[i + 1])
+        del argv[i:i + 2]
+    args = [a for a in argv if not a.startswith("--")]
+    if len(args) != 1 or all_threads < 1:
         print(__doc__.strip().splitlines()[-1], file=sys.stderr)
         return 2
     exe = args[0]
-    spps = SPPS[:4] if quick else SPPS
-    ref_spp = 256 if quick else REF_SPP
+    spps = SPPS[:3] if quick else SPPS
+    ref_spp = 64 if quick else REF_SPP
+    repeats = 2 if quick else REPEATS
+    thread_counts = sorted({1, all_threads})
     example = Path(exe).parent / "examples" / "penumbra_reference"
+    llvm_path, llvm_major = find_libllvm()
+    variants = list(VARIANTS)
+    if llvm_path and llvm_major >= MIN_LLVM:
+        os.environ["DRJIT_LIBLLVM_PATH"] = llvm_path
+        print(f"libLLVM: {llvm_path} (version {llvm_major})")
+    else:
+        print(f"libLLVM: {llvm_path or 'none found'} (version {llvm_major or '?'}): llvm_ad_rgb "
+              f"needs ≥ {MIN_LLVM} and is skipped. On Debian 12: apt-get install libllvm19 (or "
+              "libllvm16), or point DRJIT_LIBLLVM_PATH at a libLLVM.so ≥ 16.")
+        variants.remove("llvm_ad_rgb")
     mts = Mitsuba()
+    print(f"Mitsuba {mts.version}, variants {', '.join(variants)}; threads {thread_counts}; "
+          f"spp {spps}; {repeats} timed runs a point")
     rows = []
-    summary = {}
+    summary = {"mitsuba_version": mts.version, "libllvm": llvm_path, "libllvm_version": llvm_major,
+               "variants": variants, "threads": thread_counts, "spps": spps, "ref_spp": ref_spp,
+               "repeats": repeats, "reference_checks": {}, "ratios": []}
+    points = {}
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
-        # Ground truth for the soft shadow: the Rust oracle.
-        scene = tmp / "soft_shadow.json"
-        scene.write_text(json.dumps(SOFT_SHADOW))
-        p = subprocess.run([example, scene, tmp / "truth.exr", str(ORACLE_SUBPIXELS)],
-                           capture_output=True, text=True, check=True)
-        print("oracle:", p.stdout.strip())
-        truths = {"soft_shadow": (read_rgb(tmp / "truth.exr"), 0.0)}
-        # Shared glass reference: one snell and one Mitsuba render at ref_spp, averaged.
-        g_s, _, _ = snell_render(exe, GLASS, tmp, "jittered", ref_spp, 7)
-        g_m, _, _ = mts.render(GLASS, "stratified", ref_spp, 7)
-        half_diff = 0.5 * (g_s - g_m)
-        # Var(mean of two) = E[(a − b)²]/4 when both are unbiased estimates of one image.
-        truths["glass"] = (0.5 * (g_s + g_m), float(np.mean(half_diff ** 2)))
-        summary["glass_reference"] = {
-            "snell_minus_mitsuba_mean": float(np.mean(g_s - g_m)),
-            "stderr_of_that_mean": float(np.std(g_s - g_m) / math.sqrt(g_s.size)),
-            "relative": float(np.mean(g_s - g_m) / np.mean(0.5 * (g_s + g_m))),
-        }
-        print("glass reference: mean(snell − Mitsuba) = "
-              f"{summary['glass_reference']['snell_minus_mitsuba_mean']:+.3e} ± "
-              f"{summary['glass_reference']['stderr_of_that_mean']:.1e} "
-              f"({100 * summary['glass_reference']['relative']:+.3f} %)")
-        races = {
-            "soft_shadow": (SOFT_SHADOW, [("jittered", "stratified", None),
-                                          ("random", "independent", None)]),
-            "glass": (GLASS, [("jittered", "stratified", None),
-                              ("jittered", "stratified", "stochastic"),
-                              ("random", "independent", None)]),
-        }
-        for name, (desc, pairs) in races.items():
-            truth, tvar = truths[name]
+        for name, (file, truth_kind, pairs) in RACES.items():
+            desc = load_scene(file)
+            if quick:
+                desc = quarter(desc)
+            if truth_kind == "oracle":
+                scene = tmp / f"{name}.json"
+                scene.write_text(json.dumps(desc))
+                p = subprocess.run([example, scene, tmp / "truth.exr", str(ORACLE_SUBPIXELS)],
+                                   capture_output=True, text=True, check=True)
+                print(f"{name} oracle:", p.stdout.strip())
+                truth, tvar = read_rgb(tmp / "truth.exr"), 0.0
+            else:
+                truth, tvar, check = shared_reference(exe, mts, desc, tmp, ref_spp, all_threads)
+                summary["reference_checks"][name] = check
+                print(f"{name} reference: mean(snell − Mitsuba) = "
+                      f"{check['snell_minus_mitsuba_mean']:+.3e} ± "
+                      f"{check['stderr_of_that_mean']:.1e} ({100 * check['relative']:+.3f} %)")
             overhead = snell_overhead(exe, desc, tmp)
             summary[f"{name}_snell_cpu_overhead_s"] = overhead
             print(f"{name}: snell's fixed CPU overhead {overhead:.4f} s (subtracted)")
-            done_mitsuba = set()
-            for s_sampler, m_sampler, split in pairs:
-                s_variant = s_sampler + (f", {split} split" if split else "")
-                jobs = [("snell", s_variant)]
-                if m_sampler not in done_mitsuba:
-                    jobs.append(("mitsuba", m_sampler))
-                    done_mitsuba.add(m_sampler)
-                for engine, variant in jobs:
+            for threads in thread_counts:
+                jobs = []
+                for s_sampler, _, split in pairs:
+                    jobs.append(("snell", s_sampler + (f", {split} split" if split else ""),
+                                 s_sampler, split))
+                for m_sampler in dict.fromkeys(m for _, m, _ in pairs):
+                    for v in variants:
+                        jobs.append(("mitsuba", f"{v} {m_sampler}", (v, m_sampler), None))
+                for engine, label, how, split in jobs:
+                    key = (name, threads, engine, label)
+                    points[key] = []
                     for spp in spps:
-                        best = None
-                        for rep in range(REPEATS):
+                        runs = []
+                        for rep in range(repeats + 1):
                             if engine == "snell":
-                                img, secs, cpu = snell_render(exe, desc, tmp, s_sampler, spp,
-                                                              1 + rep, split)
-                                cpu = max(cpu - overhead, 1e-4)
+                                img, secs, cpu = snell_render(exe, desc, tmp, how, spp, rep,
+                                                              threads, split)
+                                cpu, jit = max(cpu - overhead, 1e-4), 0.0
                             else:
-                                img, secs, cpu = mts.render(desc, m_sampler, spp, 1 + rep)
-                            e = rmse(img, truth, tvar)
-                            if best is None or secs < best["seconds"]:
-                                best = {"scene": name, "engine": engine, "variant": variant,
-                                        "spp": spp, "seconds": secs, "cpu_seconds": cpu,
-                                        "rmse": e}
-                        rows.append(best)
-                        print(f"{name:12} {engine:8} {variant:26} {spp:5} spp "
-                              f"{best['seconds']:9.4f} s (cpu {best['cpu_seconds']:8.4f}) "
-                              f"RMSE {best['rmse']:.4e}", flush=True)
-    # Ratios: each snell variant against the Mitsuba sampler it was paired with.
+                                img, secs, cpu, jit = mts.render(how[0], desc, how[1], spp, rep,
+                                                                 threads)
+                            if rep > 0:  # run 0 warms up (and compiles the JIT's kernels)
+                                runs.append((secs, cpu, jit, rmse(img, truth, tvar)))
+                        best = min(range(repeats), key=lambda i: runs[i][0])
+                        row = {"scene": name, "threads": threads, "engine": engine,
+                               "variant": label, "spp": spp, "seconds": runs[best][0],
+                               "seconds_max": max(r[0] for r in runs),
+                               "cpu_seconds": runs[best][1],
+                               "jit_compile_seconds": max(r[2] for r in runs),
+                               "rmse": runs[best][3]}
+                        rows.append(row)
+                        points[key].append({"seconds": [r[0] for r in runs],
+                                            "cpu_seconds": [r[1] for r in runs],
+                                            "rmse_runs": [r[3] for r in runs]})
+                        jit_note = (f" + JIT {row['jit_compile_seconds']:.3f} s"
+                                    if engine == "mitsuba" and label.startswith("llvm") else "")
+                        print(f"{name:12} {threads:2} thr {engine:8} {label:26} {spp:5} spp "
+                              f"{row['seconds']:9.4f} s..{row['seconds_max']:.4f}{jit_note} "
+                              f"(cpu {row['cpu_seconds']:8.4f}) RMSE {row['rmse']:.4e}",
+                              flush=True)
+    # Ratios: each snell variant against each Mitsuba variant of the sampler it was paired with.
+    table = []
+    for name, (_, _, pairs) in RACES.items():
+        for threads in thread_counts:
+            for s_sampler, m_sampler, split in pairs:
+                s_label = s_sampler + (f", {split} split" if split else "")
+                for v in variants:
+                    m_label = f"{v} {m_sampler}"
+                    entry = {"scene": name, "threads": threads, "snell": s_label, "mitsuba": m_label}
+                    for clock in ("seconds", "cpu_seconds"):
+                        entry[clock] = ratio_with_spread(points, (name, threads, "snell", s_label),
+                                                         (name, threads, "mitsuba", m_label), clock)
+                    entry["jit_compile_seconds_max"] = max(
+                        r["jit_compile_seconds"] for r in rows if r["scene"] == name
+                        and r["threads"] == threads and r["variant"] == m_label)
+                    table.append(entry)
+    summary["ratios"] = table
     print()
-    for name, (desc, pairs) in races.items():
-        for s_sampler, m_sampler, split in pairs:
-            s_variant = s_sampler + (f", {split} split" if split else "")
-            key = f"{name}: snell {s_variant} / mitsuba {m_sampler}"
-            summary[key] = {}
-            for clock in ("seconds", "cpu_seconds"):
-                sp = [(r[clock], r["rmse"]) for r in rows if r["scene"] == name
-                      and r["engine"] == "snell" and r["variant"] == s_variant]
-                mp = [(r[clock], r["rmse"]) for r in rows if r["scene"] == name
-                      and r["engine"] == "mitsuba" and r["variant"] == m_sampler]
-                rr = ratios(sp, mp)
-                summary[key][clock] = rr
-                parts = [f"{k.replace('_', ' ')} {v[0]:.3f} (range {v[1]:.3f}..{v[2]:.3f})"
-                         for k, v in rr.items()]
-                print(f"{key} [{clock}]: " + "; ".join(parts))
+    print("snell ÷ Mitsuba (< 1: snell better); value from each point's fastest run, "
+          "[min..max] over runs")
+    print(f"{'scene':12} {'thr':>3} {'snell':24} {'mitsuba':24} {'clock':5} "
+          f"{'equal-time error':>24} {'equal-error time':>24} {'JIT s':>7}")
+    for e in table:
+        for clock, short in (("seconds", "wall"), ("cpu_seconds", "cpu")):
+            cells = []
+            for k in ("equal_time_error", "equal_error_time"):
+                v = e[clock].get(k)
+                cells.append(f"{v[0]:.3f} [{v[1]:.3f}..{v[2]:.3f}]" if v else "(no overlap)")
+            print(f"{e['scene']:12} {e['threads']:3} {e['snell']:24} {e['mitsuba']:24} {short:5} "
+                  f"{cells[0]:>24} {cells[1]:>24} {e['jit_compile_seconds_max']:7.3f}")
     OUT.mkdir(exist_ok=True)
     suffix = "_quick" if quick else ""
     with open(OUT / f"mitsuba_race{suffix}.csv", "w", newline="") as f:
@@ -476,9 +576,6 @@ def main() -> int:
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
-    summary["mitsuba_version"] = mts.version
-    summary["spps"] = spps
-    summary["ref_spp"] = ref_spp
     (OUT / f"mitsuba_race{suffix}.json").write_text(json.dumps(summary, indent=2) + "\n")
     plot(rows, OUT / f"mitsuba_race{suffix}.svg")
     print(f"wrote benchmarks/mitsuba_race{suffix}.csv, .json and .svg")

@@ -1,8 +1,8 @@
-//! `snell bench rays|error` (the work is `snell_check::bench`).
+//! `snell bench rays|render|error` (the work is `snell_check::bench`).
 
 use super::CliError;
 use clap::{Args, Subcommand};
-use snell_check::bench::{error, rays::rays_bench};
+use snell_check::bench::{error, rays::rays_bench, render};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -27,11 +27,51 @@ pub enum BenchKind {
         #[arg(long, default_value_t = 3, value_parser = super::positive_u32())]
         repeat: u32,
     },
+    /// Msamples/s of the race scenes and the fixtures, on one thread and on all.
+    Render(RenderArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// Scene files (default: benchmarks/scenes/race_*.json, then fixtures/scenes/*.json).
+    #[arg(long = "scene")]
+    pub scenes: Vec<PathBuf>,
+    /// Samples per pixel for every scene (default: each scene's own).
+    #[arg(long, value_parser = super::spp_parser())]
+    pub spp: Option<u32>,
+    /// Runs per scene and thread count; the fastest is reported, the slowest beside it.
+    #[arg(long, default_value_t = 3, value_parser = super::positive_u32())]
+    pub repeat: u32,
+    /// Thread counts to measure, e.g. `--threads 1,2` (default: 1 and all cores).
+    #[arg(long, value_delimiter = ',', value_parser = super::threads_parser())]
+    pub threads: Vec<usize>,
+    /// Also write the table as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
 pub fn run(a: BenchArgs) -> Result<(), CliError> {
     match a.what {
         BenchKind::Rays { mesh, rays, repeat } => rays_bench(&mesh, rays, repeat),
+        BenchKind::Render(a) => {
+            let threads = if a.threads.is_empty() {
+                let all = std::thread::available_parallelism().map_or(1, |n| n.get());
+                if all > 1 { vec![1, all] } else { vec![1] }
+            } else {
+                a.threads
+            };
+            render::run(render::RenderBenchOptions {
+                scenes: a.scenes,
+                spp: a.spp,
+                repeat: a.repeat,
+                threads,
+                json: a.json,
+                quiet: a.quiet,
+            })
+            .map(|_| ())
+        }
         BenchKind::Error(a) => error::run(error::ErrorOptions {
             out: a.out,
             width: a.width,

@@ -35,8 +35,8 @@ pub enum Command {
         /// Scene file (JSON).
         scene: PathBuf,
     },
-    /// Benchmarks: `rays` (ray throughput of the BVH) and `error` (error against run time per
-    /// sampler and strategy).
+    /// Benchmarks: `rays` (ray throughput of the BVH), `render` (render throughput) and `error`
+    /// (error against run time per sampler and strategy).
     Bench(bench::BenchArgs),
     /// The validation suite: every estimator checked against exact answers (exit 1 on failure).
     Validate(validate::ValidateArgs),

@@ -1,4 +1,6 @@
-//! Benchmarks: ray throughput of the BVH ([`rays`]) and render time against error ([`error`]).
+//! Benchmarks: ray throughput of the BVH ([`rays`]), render throughput ([`render`]) and render
+//! time against error ([`error`]).
 
 pub mod error;
 pub mod rays;
+pub mod render;

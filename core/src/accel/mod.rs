@@ -22,7 +22,7 @@ use crate::geometry::{Aabb, SurfacePoint, TriangleHit, WatertightRay};
 use crate::math::{Interval, Ray};
 use build::build_bvh2;
 use std::ops::Range;
-use traverse::{TraversalRay, traverse};
+use traverse::visit_leaves;
 use wide::{Child, WideBvh};
 
 /// The best hit so far during traversal: primitive index, and either a small leaf hit or a
@@ -40,6 +40,8 @@ pub struct Accel {
     /// Bounded primitives first, in BVH leaf order, then the unbounded ones.
     prims: Vec<Prim>,
     bounded: usize,
+    /// Whether any primitive is a triangle (else queries skip the watertight ray setup).
+    triangles: bool,
     bounds: Aabb,
     instances: Vec<Instance>,
     csgs: Vec<Csg>,
@@ -91,10 +93,14 @@ impl Accel {
         };
         let n_bounded = bounded.len();
         bounded.extend(unbounded);
+        let triangles = bounded
+            .iter()
+            .any(|p| matches!(p.shape, Shape::Triangle(_)));
         Accel {
             bvh,
             prims: bounded,
             bounded: n_bounded,
+            triangles,
             bounds,
             instances,
             csgs,
@@ -188,7 +194,7 @@ impl Accel {
     /// in the AVX2 one.
     #[inline(always)]
     fn intersect_impl<const AVX: bool>(&self, ray: &Ray, range: Interval) -> Option<Hit> {
-        let wr = WatertightRay::new(ray);
+        let wr = self.watertight(ray);
         let mut best = Best {
             k: usize::MAX,
             leaf: TriangleHit {
@@ -204,7 +210,6 @@ impl Accel {
             t_max = t_max.min(t);
         }
         if let Some(bvh) = &self.bvh {
-            let tr = TraversalRay::new(ray);
             let mut v = query::Nearest {
                 accel: self,
                 bvh,
@@ -213,7 +218,7 @@ impl Accel {
                 range,
                 best: &mut best,
             };
-            traverse::<AVX>(bvh, &tr, range.min, t_max, &mut v);
+            visit_leaves::<AVX>(bvh, ray, range.min, t_max, &mut v);
         }
         if best.k == usize::MAX {
             return None;
@@ -222,6 +227,17 @@ impl Accel {
             Some(h) => h.prepend(best.k as u32),
             None => Hit::top(best.leaf.t, best.leaf.b1, best.leaf.b2, best.k as u32),
         })
+    }
+
+    /// The watertight triangle test's per-ray constants, set up only if there are triangles:
+    /// without any, no test reads them and [`WatertightRay::unused`] stands in.
+    #[inline(always)]
+    fn watertight(&self, ray: &Ray) -> WatertightRay {
+        if self.triangles {
+            WatertightRay::new(ray)
+        } else {
+            WatertightRay::unused(ray)
+        }
     }
 
     /// t of any hit of primitive `k` inside `range` (∞ if none), for any-hit queries.
@@ -248,14 +264,13 @@ impl Accel {
     /// in the AVX2 one.
     #[inline(always)]
     fn occluded_impl<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
-        let wr = WatertightRay::new(ray);
+        let wr = self.watertight(ray);
         if (self.bounded..self.prims.len()).any(|k| self.any_t(k, ray, &wr, range).is_finite()) {
             return true;
         }
         match &self.bvh {
             None => false,
             Some(bvh) => {
-                let tr = TraversalRay::new(ray);
                 let mut v = query::Any {
                     accel: self,
                     bvh,
@@ -264,7 +279,7 @@ impl Accel {
                     range,
                     hit: false,
                 };
-                traverse::<AVX>(bvh, &tr, range.min, range.max, &mut v);
+                visit_leaves::<AVX>(bvh, ray, range.min, range.max, &mut v);
                 v.hit
             }
         }
@@ -322,4 +337,89 @@ fn pad(b: Aabb) -> Aabb {
     let m = b.min.abs().max(b.max.abs()).max_element();
     let e = m * 4.0 * f32::EPSILON + f32::MIN_POSITIVE;
     Aabb::new(b.min - e, b.max + e)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{AaBox, Parallelogram, Plane, Sphere};
+    use crate::sampling::SampleRng;
+    use glam::{DVec3, Vec3A};
+
+    fn prim(shape: Shape) -> Prim {
+        Prim {
+            shape,
+            material: 0,
+            object: 0,
+            index: 0,
+        }
+    }
+
+    /// A small scene (obvhs puts every bounded primitive in one leaf) answers every query as
+    /// the full traversal does: same t, barycentrics and primitive, same occlusion.
+    #[test]
+    fn lone_leaf_shortcut_gives_the_traversals_answers() {
+        let scene = || {
+            Accel::build(vec![
+                prim(Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y))),
+                prim(Shape::Sphere(Sphere::new(DVec3::new(0.0, 0.6, 0.0), 0.5))),
+                prim(Shape::Parallelogram(Parallelogram::new(
+                    DVec3::new(-0.45, 1.2, -0.55),
+                    DVec3::new(0.9, 0.0, 0.25),
+                    DVec3::new(-0.2, 0.0, 0.95),
+                ))),
+                prim(Shape::Box(AaBox::new(
+                    DVec3::new(0.3, 0.1, -0.4),
+                    DVec3::new(1.5, 1.5, 0.4),
+                ))),
+            ])
+        };
+        let short = scene();
+        assert!(short.bvh.as_ref().is_some_and(|b| b.lone_leaf.is_some()));
+        assert!(!short.triangles);
+        let mut full = scene();
+        full.bvh.as_mut().map(|b| b.lone_leaf = None);
+        let mut rng = SampleRng::new(11, 0, 0);
+        let mut r = || rng.next_f32() * 4.0 - 2.0;
+        let (mut hits, mut blocked) = (0, 0);
+        for _ in 0..20_000 {
+            let o = Vec3A::new(r(), r().abs() * 2.0, r());
+            let ray = Ray::new(o, Vec3A::new(r(), r(), r()) * 0.5);
+            for range in [Interval::forward(), Interval::new(1e-3, 1.0)] {
+                let bits = |h: Option<Hit>| {
+                    h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()))
+                };
+                let got = short.intersect(&ray, range);
+                assert_eq!(bits(got), bits(full.intersect(&ray, range)));
+                let occ = short.occluded(&ray, range);
+                assert_eq!(occ, full.occluded(&ray, range));
+                hits += got.is_some_and(|h| h.prim() < short.bounded as u32) as u32;
+                blocked += occ as u32;
+            }
+        }
+        assert!(
+            hits > 5_000 && blocked > 5_000,
+            "{hits} bounded hits, {blocked} blocked"
+        );
+    }
+
+    /// A mesh is more than one leaf: no shortcut, and the watertight setup is kept.
+    #[test]
+    fn meshes_keep_the_traversal_and_the_watertight_setup() {
+        let mut rng = SampleRng::new(5, 0, 0);
+        let mut r = || Vec3A::new(rng.next_f32(), rng.next_f32(), rng.next_f32());
+        let prims = (0..64)
+            .map(|_| {
+                let v = r();
+                prim(Shape::Triangle(crate::geometry::Triangle::new(
+                    v,
+                    v + 0.1 * r(),
+                    v + 0.1 * r(),
+                )))
+            })
+            .collect();
+        let a = Accel::build(prims);
+        assert!(a.triangles);
+        assert!(a.bvh.as_ref().is_some_and(|b| b.lone_leaf.is_none()));
+    }
 }

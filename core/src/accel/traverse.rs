@@ -6,6 +6,7 @@
 pub use super::slab::TraversalRay;
 use super::slab::{FAR_SCALE, slab8};
 use super::wide::{Child, Node, WIDTH, WideBvh};
+use crate::math::Ray;
 use std::mem::MaybeUninit;
 
 /// Start loading a child that will be visited soon (boxes hit by incoherent rays are rarely
@@ -80,6 +81,25 @@ impl<F: FnMut(Child, f32) -> f32> Visit for F {
     #[inline(always)]
     fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
         self(leaf, t_max)
+    }
+}
+
+/// Visit the leaves the ray may meet within `[tmin, tmax]`: the lone leaf of a one-leaf tree
+/// directly (its box, which holds every primitive, would be the only test the traversal
+/// skips; the leaf's own tests decide), else by [`traverse`].
+#[inline(always)]
+pub fn visit_leaves<const AVX: bool>(
+    bvh: &WideBvh,
+    ray: &Ray,
+    tmin: f32,
+    tmax: f32,
+    visit: &mut impl Visit,
+) {
+    match bvh.lone_leaf {
+        Some(leaf) => {
+            visit.leaf(leaf, tmax);
+        }
+        None => traverse::<AVX>(bvh, &TraversalRay::new(ray), tmin, tmax, visit),
     }
 }
 

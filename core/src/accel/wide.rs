@@ -70,6 +70,10 @@ pub struct Node {
 pub struct WideBvh {
     pub nodes: Vec<Node>,
     pub packets: Vec<TrianglePacket>,
+    /// The only leaf, when the whole tree is one leaf under the root (obvhs collapsed every
+    /// primitive of a small scene into it): a traversal would test the root's one box and then
+    /// this leaf, so queries visit it directly (`traverse::visit_leaves`).
+    pub lone_leaf: Option<Child>,
 }
 
 impl WideBvh {
@@ -126,7 +130,16 @@ impl WideBvh {
                 }
             }
         }
-        WideBvh { nodes, packets }
+        let root = &nodes[0].child;
+        let lone_leaf = match root.iter().filter(|&&w| w != EMPTY).count() {
+            1 if nodes.len() == 1 => Some(Child::decode(root[0])),
+            _ => None,
+        };
+        WideBvh {
+            nodes,
+            packets,
+            lone_leaf,
+        }
     }
 }
 

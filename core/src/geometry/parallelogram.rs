@@ -48,28 +48,50 @@ impl Parallelogram {
         Aabb::from_f64(lo, hi)
     }
 
-    /// Parameter t and coordinates (α, β) where the ray meets the parallelogram's plane.
-    fn solve(&self, ray: &Ray) -> Option<(f64, f64, f64)> {
+    /// Parameter t where the ray meets the parallelogram's plane (`None` if parallel), with
+    /// the ray's origin and direction in f64.
+    #[inline(always)]
+    fn plane_t(&self, ray: &Ray) -> Option<(f64, DVec3, DVec3)> {
         let o = ray.origin.as_dvec3();
         let d = ray.dir.as_dvec3();
         let denom = d.dot(self.cross);
         if denom == 0.0 {
             return None;
         }
-        let t = (self.corner - o).dot(self.cross) / denom;
-        let q = o + t * d - self.corner;
-        let inv = 1.0 / self.cross.length_squared();
-        let alpha = q.cross(self.edge_b).dot(self.cross) * inv;
-        let beta = self.edge_a.cross(q).dot(self.cross) * inv;
-        Some((t, alpha, beta))
+        Some(((self.corner - o).dot(self.cross) / denom, o, d))
     }
 
+    /// Coordinates (α, β) of the point `q` of the plane, relative to the corner.
+    #[inline(always)]
+    fn coords(&self, q: DVec3) -> (impl Fn() -> f64, impl Fn() -> f64) {
+        let inv = 1.0 / self.cross.length_squared();
+        (
+            move || q.cross(self.edge_b).dot(self.cross) * inv,
+            move || self.edge_a.cross(q).dot(self.cross) * inv,
+        )
+    }
+
+    /// Parameter t and coordinates (α, β) where the ray meets the parallelogram's plane.
+    fn solve(&self, ray: &Ray) -> Option<(f64, f64, f64)> {
+        let (t, o, d) = self.plane_t(ray)?;
+        let (alpha, beta) = self.coords(o + t * d - self.corner);
+        Some((t, alpha(), beta()))
+    }
+
+    /// The hit's t, if the ray meets the parallelogram strictly inside `range`. The same
+    /// operations as [`Parallelogram::solve`] (so the same bits), each test made as soon as its
+    /// operand is known: t against the range first (most rays that miss are going away or
+    /// blocked before), then α, then β.
     #[inline]
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<f32> {
-        let (t, a, b) = self.solve(ray)?;
-        let inside = (0.0..=1.0).contains(&a) && (0.0..=1.0).contains(&b);
-        let t = t as f32;
-        (inside && range.surrounds(t)).then_some(t)
+        let (t, o, d) = self.plane_t(ray)?;
+        let t32 = t as f32;
+        if !range.surrounds(t32) {
+            return None;
+        }
+        let (alpha, beta) = self.coords(o + t * d - self.corner);
+        let unit = |c: f64| (0.0..=1.0).contains(&c);
+        (unit(alpha()) && unit(beta())).then_some(t32)
     }
 
     /// The point `c + α a + β b`, exactly on the plane up to f64 noise.
@@ -112,6 +134,48 @@ mod tests {
         );
         assert_eq!(q.normal(), DVec3::new(0.0, -1.0, 0.0));
         assert!((q.area() - 6.0).abs() < 1e-12);
+    }
+
+    /// The early-exit test gives the bits of the full solve followed by the range and edge
+    /// tests (the form it replaced), on rays at random, through corners and edges, and with
+    /// ranges that end on the hit.
+    #[test]
+    fn early_exits_give_the_full_solves_answers() {
+        let p = Parallelogram::new(
+            DVec3::new(-0.45, 1.2, -0.55),
+            DVec3::new(0.9, 0.0, 0.25),
+            DVec3::new(-0.2, 0.0, 0.95),
+        );
+        let full = |r: &Ray, range: Interval| {
+            let (t, a, b) = p.solve(r)?;
+            let inside = (0.0..=1.0).contains(&a) && (0.0..=1.0).contains(&b);
+            let t = t as f32;
+            (inside && range.surrounds(t)).then_some(t)
+        };
+        let mut rng = crate::sampling::SampleRng::new(7, 0, 0);
+        let mut r = || rng.next_f32() * 4.0 - 2.0;
+        let mut hits = 0;
+        for i in 0..50_000 {
+            let o = vec3a(r(), r(), r());
+            let target = match i % 3 {
+                0 => vec3a(r(), r(), r()),
+                1 => p.point_at((i % 2) as f64, (i % 5) as f64 * 0.25).as_vec3a(),
+                _ => p.point_at(0.5, 0.5).as_vec3a() + 0.5 * vec3a(r(), 0.0, r()),
+            };
+            let ray = Ray::new(o, target - o);
+            let t_end = full(&ray, Interval::forward()).unwrap_or(1.0);
+            for range in [
+                Interval::forward(),
+                Interval::new(0.0, t_end),
+                Interval::new(0.0, t_end.next_up()),
+                Interval::new(t_end, f32::INFINITY),
+            ] {
+                let got = p.intersect(&ray, range);
+                assert_eq!(got.map(f32::to_bits), full(&ray, range).map(f32::to_bits));
+                hits += got.is_some() as u32;
+            }
+        }
+        assert!(hits > 10_000, "{hits} hits: too few to test the edges");
     }
 
     #[test]

@@ -49,6 +49,22 @@ impl WatertightRay {
             sz: 1.0 / dz,
         }
     }
+
+    /// A stand-in for the queries of an accelerator that holds no triangle, so never reads it:
+    /// no shear set up (NaN, so a misuse could never report a hit).
+    #[inline(always)]
+    pub fn unused(ray: &Ray) -> Self {
+        WatertightRay {
+            origin: ray.origin,
+            dir: ray.dir,
+            kx: 0,
+            ky: 1,
+            kz: 2,
+            sx: f32::NAN,
+            sy: f32::NAN,
+            sz: f32::NAN,
+        }
+    }
 }
 
 /// A triangle with its vertices; `Copy` so leaves can hold it inline.

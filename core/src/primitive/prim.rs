@@ -47,7 +47,9 @@ impl Shape {
     }
 
     /// The nearest hit of a leaf shape strictly inside `range`: t and triangle barycentrics.
-    #[inline]
+    /// Always inlined: small scenes make a call per primitive per ray, whose overhead was about
+    /// 21 instructions against 66 for the parallelogram test itself (callgrind).
+    #[inline(always)]
     pub fn intersect_leaf(
         &self,
         ray: &Ray,
