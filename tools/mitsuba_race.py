@@ -62,9 +62,10 @@ CI (Mitsuba is a 40 MB wheel and the race takes long):
     target/venv-peers/bin/python tools/mitsuba_race.py target/release/snell
 
 `--quick` (1–16 spp, reference 64 spp, 2 runs, the scenes at a quarter of their pixels) checks the
-script in about a minute; its figures mean nothing. `--threads N` sets "all" (default: every core).
+script in a few minutes; its figures mean nothing. `--threads N` sets "all" (default: every
+core); `--scene NAME` (repeatable: soft_shadow, glass, mesh) races only those scenes.
 
-usage: python tools/mitsuba_race.py path/to/snell [--quick] [--threads N]
+usage: python tools/mitsuba_race.py path/to/snell [--quick] [--threads N] [--scene NAME]...
 """
 
 from __future__ import annotations
@@ -449,8 +450,14 @@ def main() -> int:
         i = argv.index("--threads")
         all_threads = int(argv[i + 1])
         del argv[i:i + 2]
+    only = []
+    while "--scene" in argv:
+        i = argv.index("--scene")
+        only.append(argv[i + 1])
+        del argv[i:i + 2]
+    races = {k: v for k, v in RACES.items() if not only or k in only}
     args = [a for a in argv if not a.startswith("--")]
-    if len(args) != 1 or all_threads < 1:
+    if len(args) != 1 or all_threads < 1 or not races or set(only) - set(RACES):
         print(__doc__.strip().splitlines()[-1], file=sys.stderr)
         return 2
     exe = args[0]
@@ -479,7 +486,7 @@ def main() -> int:
     points = {}
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
-        for name, (file, truth_kind, pairs) in RACES.items():
+        for name, (file, truth_kind, pairs) in races.items():
             desc = load_scene(file)
             if quick:
                 desc = quarter(desc)
@@ -541,7 +548,7 @@ def main() -> int:
                               flush=True)
     # Ratios: each snell variant against each Mitsuba variant of the sampler it was paired with.
     table = []
-    for name, (_, _, pairs) in RACES.items():
+    for name, (_, _, pairs) in races.items():
         for threads in thread_counts:
             for s_sampler, m_sampler, split in pairs:
                 s_label = s_sampler + (f", {split} split" if split else "")

@@ -1,43 +1,38 @@
-//! Runtime instruction-set dispatch of the traversal: on CPUs with AVX2 and FMA, nearest-hit
-//! and any-hit queries run a copy of the same code compiled with those features, chosen once
-//! per query by `is_x86_feature_detected!` (a cached flag), so the binary still runs on any
-//! x86-64.
+//! Runtime instruction-set dispatch of the traversal, by `multiversion`: nearest-hit and
+//! any-hit queries are compiled twice, for the x86-64 baseline (SSE2) and for AVX2 + FMA, and
+//! the first call picks the copy this CPU runs (then a function pointer in an atomic), so the
+//! binary still runs on any x86-64 (and elsewhere, the portable copy alone).
 //!
 //! The two copies give the same bits. Rust never contracts `a * b + c` into a fused
 //! multiply-add, so every separate multiply and add rounds the same in both; the only fused
 //! operations are the explicit `mul_add`s of the watertight triangle test, which are correctly
-//! rounded either way (one `vfmadd` instruction here, the C library's exact `fmaf` in the
-//! baseline copy). Vector width does not change IEEE results: the slab test (8 lanes as two
-//! SSE halves, or one AVX pass here) does the same subtract, multiply, min and max per lane,
-//! and `minps`/`maxps` mean the same on SSE and AVX. What the FMA copy
-//! saves is the `fmaf` library calls of the triangle test and some register pressure.
+//! rounded either way (one `vfmadd` instruction in the AVX2 copy, the C library's exact `fmaf`
+//! in the baseline copy). Vector width does not change IEEE results: the slab test (8 lanes as
+//! two SSE halves, or one AVX pass in the AVX2 copy, chosen by `match_target!`) does the same
+//! subtract, multiply, min and max per lane, and `minps`/`maxps` mean the same on SSE and AVX.
+//! What the AVX2 copy saves is the `fmaf` library calls of the triangle test and some register
+//! pressure.
 
 use super::{Accel, Hit};
 use crate::math::{Interval, Ray};
+use multiversion::multiversion;
+use multiversion::target::match_target;
 
-/// Whether this CPU has AVX2 and FMA (detected once, then a relaxed load).
-#[inline(always)]
-pub fn fma() -> bool {
-    is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")
+/// [`Accel::intersect`] in the copy for this CPU.
+#[multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn nearest(accel: &Accel, ray: &Ray, range: Interval) -> Option<Hit> {
+    match_target! {
+        "x86_64+avx2" => accel.intersect_impl::<true>(ray, range),
+        _ => accel.intersect_impl::<false>(ray, range),
+    }
 }
 
-impl Accel {
-    /// [`Accel::intersect`] compiled for AVX2 + FMA.
-    ///
-    /// # Safety
-    /// The CPU must support AVX2 and FMA ([`fma`]).
-    #[target_feature(enable = "avx2,fma")]
-    pub(super) unsafe fn intersect_fma(&self, ray: &Ray, range: Interval) -> Option<Hit> {
-        self.intersect_impl::<true>(ray, range)
-    }
-
-    /// [`Accel::occluded`] compiled for AVX2 + FMA.
-    ///
-    /// # Safety
-    /// The CPU must support AVX2 and FMA ([`fma`]).
-    #[target_feature(enable = "avx2,fma")]
-    pub(super) unsafe fn occluded_fma(&self, ray: &Ray, range: Interval) -> bool {
-        self.occluded_impl::<true>(ray, range)
+/// [`Accel::occluded`] in the copy for this CPU.
+#[multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn any(accel: &Accel, ray: &Ray, range: Interval) -> bool {
+    match_target! {
+        "x86_64+avx2" => accel.occluded_impl::<true>(ray, range),
+        _ => accel.occluded_impl::<false>(ray, range),
     }
 }
 
@@ -49,11 +44,13 @@ mod tests {
     use crate::sampling::SampleRng;
     use glam::Vec3A;
 
-    /// Both variants give the same bits (t, barycentrics, path) for rays at random and through
-    /// vertices, where ties and the watertight test's f64 fallback happen.
+    /// The AVX2 + FMA copy (the one dispatched on this CPU, when it has them) gives the bits of
+    /// the baseline copy (t, barycentrics, path), for rays at random and through vertices,
+    /// where ties and the watertight test's f64 fallback happen.
     #[test]
     fn variants_agree_bit_for_bit() {
-        if !fma() {
+        #[cfg(target_arch = "x86_64")]
+        if !(is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")) {
             return;
         }
         let mut rng = SampleRng::new(3, 0, 0);
@@ -80,18 +77,18 @@ mod tests {
             };
             let ray = Ray::new(o, target - o);
             let range = Interval::new(0.0, f32::INFINITY);
-            // SAFETY: `fma()` said the CPU has AVX2 and FMA.
-            let (a, b) = (accel.intersect_impl::<false>(&ray, range), unsafe {
-                accel.intersect_fma(&ray, range)
-            });
+            let (a, b) = (
+                accel.intersect_impl::<false>(&ray, range),
+                nearest(&accel, &ray, range),
+            );
             let bits = |h: Option<Hit>| {
                 h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()))
             };
             assert_eq!(bits(a), bits(b), "ray {i}");
-            // SAFETY: as above.
-            assert_eq!(accel.occluded_impl::<false>(&ray, range), unsafe {
-                accel.occluded_fma(&ray, range)
-            });
+            assert_eq!(
+                accel.occluded_impl::<false>(&ray, range),
+                any(&accel, &ray, range)
+            );
         }
     }
 }

@@ -9,7 +9,6 @@
 
 mod build;
 mod crossings;
-#[cfg(target_arch = "x86_64")]
 mod dispatch;
 mod query;
 mod slab;
@@ -182,12 +181,7 @@ impl Accel {
 
     /// Nearest hit with t strictly inside `range`.
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<Hit> {
-        #[cfg(target_arch = "x86_64")]
-        if dispatch::fma() {
-            // SAFETY: the CPU has AVX2 and FMA.
-            return unsafe { self.intersect_fma(ray, range) };
-        }
-        self.intersect_impl::<false>(ray, range)
+        dispatch::nearest(self, ray, range)
     }
 
     /// [`Accel::intersect`], inlined into each instruction-set variant (`dispatch`); `AVX` only
@@ -252,12 +246,7 @@ impl Accel {
 
     /// Whether anything blocks the ray within `range` (any-hit: stops at the first).
     pub fn occluded(&self, ray: &Ray, range: Interval) -> bool {
-        #[cfg(target_arch = "x86_64")]
-        if dispatch::fma() {
-            // SAFETY: the CPU has AVX2 and FMA.
-            return unsafe { self.occluded_fma(ray, range) };
-        }
-        self.occluded_impl::<false>(ray, range)
+        dispatch::any(self, ray, range)
     }
 
     /// [`Accel::occluded`], inlined into each instruction-set variant (`dispatch`); `AVX` only
