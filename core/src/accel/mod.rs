@@ -331,7 +331,7 @@ fn pad(b: Aabb) -> Aabb {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{AaBox, Parallelogram, Plane, Sphere};
+    use crate::geometry::{Parallelogram, Plane, Sphere};
     use crate::sampling::SampleRng;
     use glam::{DVec3, Vec3A};
 
@@ -344,52 +344,57 @@ mod tests {
         }
     }
 
-    /// A small scene (obvhs puts every bounded primitive in one leaf) answers every query as
-    /// the full traversal does: same t, barycentrics and primitive, same occlusion.
+    /// Small scenes whose tree is one leaf (a plane beside one bounded primitive, as the race
+    /// soft shadow and `tests/scenes/soft_shadow_64.json`) answer every query as the full
+    /// traversal does: same t, barycentrics and primitive, same occlusion.
     #[test]
     fn lone_leaf_shortcut_gives_the_traversals_answers() {
-        let scene = || {
-            Accel::build(vec![
-                prim(Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y))),
-                prim(Shape::Sphere(Sphere::new(DVec3::new(0.0, 0.6, 0.0), 0.5))),
-                prim(Shape::Parallelogram(Parallelogram::new(
-                    DVec3::new(-0.45, 1.2, -0.55),
-                    DVec3::new(0.9, 0.0, 0.25),
-                    DVec3::new(-0.2, 0.0, 0.95),
-                ))),
-                prim(Shape::Box(AaBox::new(
-                    DVec3::new(0.3, 0.1, -0.4),
-                    DVec3::new(1.5, 1.5, 0.4),
-                ))),
-            ])
-        };
-        let short = scene();
-        assert!(short.bvh.as_ref().is_some_and(|b| b.lone_leaf.is_some()));
-        assert!(!short.triangles);
-        let mut full = scene();
-        full.bvh.as_mut().map(|b| b.lone_leaf = None);
-        let mut rng = SampleRng::new(11, 0, 0);
-        let mut r = || rng.next_f32() * 4.0 - 2.0;
-        let (mut hits, mut blocked) = (0, 0);
-        for _ in 0..20_000 {
-            let o = Vec3A::new(r(), r().abs() * 2.0, r());
-            let ray = Ray::new(o, Vec3A::new(r(), r(), r()) * 0.5);
-            for range in [Interval::forward(), Interval::new(1e-3, 1.0)] {
-                let bits = |h: Option<Hit>| {
-                    h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()))
-                };
-                let got = short.intersect(&ray, range);
-                assert_eq!(bits(got), bits(full.intersect(&ray, range)));
-                let occ = short.occluded(&ray, range);
-                assert_eq!(occ, full.occluded(&ray, range));
-                hits += got.is_some_and(|h| h.prim() < short.bounded as u32) as u32;
-                blocked += occ as u32;
+        let bounded = [
+            Shape::Sphere(Sphere::new(DVec3::new(0.0, 0.6, 0.0), 0.5)),
+            Shape::Parallelogram(Parallelogram::new(
+                DVec3::new(-0.45, 1.2, -0.55),
+                DVec3::new(0.9, 0.0, 0.25),
+                DVec3::new(-0.2, 0.0, 0.95),
+            )),
+        ];
+        for shape in bounded {
+            let scene = || {
+                Accel::build(vec![
+                    prim(Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y))),
+                    prim(shape),
+                ])
+            };
+            let short = scene();
+            assert!(short.bvh.as_ref().is_some_and(|b| b.lone_leaf.is_some()));
+            assert!(!short.triangles);
+            let mut full = scene();
+            if let Some(b) = full.bvh.as_mut() {
+                b.lone_leaf = None;
             }
+            let mut rng = SampleRng::new(11, 0, 0);
+            let mut r = || rng.next_f32() * 2.0 - 1.0;
+            let (mut hits, mut blocked) = (0, 0);
+            for _ in 0..20_000 {
+                let o = Vec3A::new(r(), r().abs() * 2.0, r());
+                let target = Vec3A::new(r() * 0.5, 0.6 + r() * 0.7, r() * 0.5);
+                let ray = Ray::new(o, target - o);
+                for range in [Interval::forward(), Interval::new(1e-3, 1.0)] {
+                    let bits = |h: Option<Hit>| {
+                        h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()))
+                    };
+                    let got = short.intersect(&ray, range);
+                    assert_eq!(bits(got), bits(full.intersect(&ray, range)));
+                    let occ = short.occluded(&ray, range);
+                    assert_eq!(occ, full.occluded(&ray, range));
+                    hits += got.is_some_and(|h| h.prim() < short.bounded as u32) as u32;
+                    blocked += occ as u32;
+                }
+            }
+            assert!(
+                hits > 2_000 && blocked > 2_000,
+                "{hits} bounded hits, {blocked} blocked"
+            );
         }
-        assert!(
-            hits > 5_000 && blocked > 5_000,
-            "{hits} bounded hits, {blocked} blocked"
-        );
     }
 
     /// A mesh is more than one leaf: no shortcut, and the watertight setup is kept.

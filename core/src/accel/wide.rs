@@ -70,9 +70,9 @@ pub struct Node {
 pub struct WideBvh {
     pub nodes: Vec<Node>,
     pub packets: Vec<TrianglePacket>,
-    /// The only leaf, when the whole tree is one leaf under the root (obvhs collapsed every
-    /// primitive of a small scene into it): a traversal would test the root's one box and then
-    /// this leaf, so queries visit it directly (`traverse::visit_leaves`).
+    /// The only leaf, when the whole tree is one leaf under the root (in practice a scene of
+    /// one bounded primitive, e.g. beside a plane): a traversal would test the root's one box
+    /// and then this leaf, so queries visit it directly (`traverse::visit_leaves`).
     pub lone_leaf: Option<Child>,
 }
 
