@@ -142,10 +142,13 @@ fn base_scene_and_a_dollar_schema_key_are_accepted_by_both() {
     assert_eq!(complaints(&v, &scene), Vec::<String>::new());
 }
 
+/// A named edit that makes a valid scene invalid.
+type Edit = (&'static str, fn(&mut Value));
+
 #[test]
 fn scenes_the_loader_refuses_the_schema_refuses_too() {
     let v = validator();
-    let edits: [(&str, fn(&mut Value)); 14] = [
+    let edits: [Edit; 14] = [
         ("unknown sampler", |s| {
             s["render"]["sampler"] = json!("sobol")
         }),
