@@ -11,16 +11,16 @@ use std::path::Path;
 /// One test case of the report.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TestCase {
-    pub name: String,
+    pub(crate) name: String,
     /// JUnit's class name: the case's area, or the command for a scene.
-    pub classname: String,
-    pub time_s: f64,
+    pub(crate) classname: String,
+    pub(crate) time_s: f64,
     /// `Some(message)` when the case failed.
     pub failure: Option<String>,
     /// `Some(message)` when the case could not be run (JUnit's `<error>`).
-    pub error: Option<String>,
+    pub(crate) error: Option<String>,
     /// `Some(reason)` when the case was not checked (JUnit's `<skipped>`).
-    pub skipped: Option<String>,
+    pub(crate) skipped: Option<String>,
 }
 
 impl TestCase {
@@ -116,7 +116,7 @@ pub fn write(
 
 /// XML-escape text for an attribute or element; characters XML 1.0 cannot hold (controls other
 /// than tab, newline, carriage return) become U+FFFD.
-pub fn esc(s: &str) -> String {
+pub(crate) fn esc(s: &str) -> String {
     let mut o = String::with_capacity(s.len());
     for ch in s.chars() {
         match ch {

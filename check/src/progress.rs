@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 /// Seconds between two progress lines in a log (stderr not a terminal): often enough that a CI
 /// job shows it is alive, rare enough not to flood the log.
-pub const LOG_INTERVAL: Duration = Duration::from_secs(5);
+pub(crate) const LOG_INTERVAL: Duration = Duration::from_secs(5);
 
 /// A progress bar on stderr: drawn in place on a terminal, a line every [`LOG_INTERVAL`] in a
 /// log, hidden with `--quiet`.

@@ -45,7 +45,7 @@ impl Provenance {
 
     /// `key: value` pairs of every field that is set, in a fixed order (for the HTML header and
     /// JUnit's `<properties>`).
-    pub fn pairs(&self) -> Vec<(&'static str, String)> {
+    pub(crate) fn pairs(&self) -> Vec<(&'static str, String)> {
         let mut v = vec![
             ("snell_version", self.snell_version.clone()),
             ("git_commit", self.git_commit.clone()),

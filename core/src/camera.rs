@@ -16,23 +16,23 @@ pub struct Lens {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Camera {
-    pub projection: Projection,
-    pub eye: Vec3A,
+    pub(crate) projection: Projection,
+    pub(crate) eye: Vec3A,
     pub forward: Vec3A,
-    pub right: Vec3A,
-    pub up: Vec3A,
+    pub(crate) right: Vec3A,
+    pub(crate) up: Vec3A,
     /// `tan(vfov/2)` (perspective) or `height/2` (orthographic).
-    pub s: f32,
-    pub width: u32,
-    pub height: u32,
-    pub lens: Option<Lens>,
+    pub(crate) s: f32,
+    pub(crate) width: u32,
+    pub(crate) height: u32,
+    pub(crate) lens: Option<Lens>,
     /// `[t0, t1]`; `None` for a static camera (all rays at time 0).
-    pub shutter: Option<[f32; 2]>,
+    pub(crate) shutter: Option<[f32; 2]>,
 }
 
 impl Camera {
     /// Build from a validated description (eye ≠ look_at, up not parallel to forward).
-    pub fn new(desc: &CameraDesc, width: u32, height: u32) -> Self {
+    pub(crate) fn new(desc: &CameraDesc, width: u32, height: u32) -> Self {
         let eye = DVec3::from(desc.eye);
         let forward = (DVec3::from(desc.look_at) - eye).normalize();
         let right = forward.cross(DVec3::from(desc.up)).normalize();
@@ -62,7 +62,7 @@ impl Camera {
     /// Image-plane coordinates `(u, v)` of raster point `(x, y)`:
     /// `u = (2x/W − 1)(W/H)s`, `v = (1 − 2y/H)s`.
     #[inline]
-    pub fn uv(&self, x: f32, y: f32) -> (f32, f32) {
+    pub(crate) fn uv(&self, x: f32, y: f32) -> (f32, f32) {
         let w = self.width as f32;
         let h = self.height as f32;
         (
@@ -73,7 +73,7 @@ impl Camera {
 
     /// The pinhole ray through raster point `(x, y)` (direction not normalised).
     #[inline]
-    pub fn pinhole_ray(&self, x: f32, y: f32) -> Ray {
+    pub(crate) fn pinhole_ray(&self, x: f32, y: f32) -> Ray {
         let (u, v) = self.uv(x, y);
         match self.projection {
             Projection::Perspective => {
@@ -91,7 +91,7 @@ impl Camera {
     /// Thin lens: the ray starts at a point of the aperture (square of side `size`, or disk of
     /// diameter `size`, centred at the pinhole origin in the right/up plane) and passes through
     /// the point where the pinhole ray meets the plane at `focus_distance` along `forward`.
-    pub fn ray(&self, x: f32, y: f32, lens: Vec2, time: f32) -> Ray {
+    pub(crate) fn ray(&self, x: f32, y: f32, lens: Vec2, time: f32) -> Ray {
         let mut ray = self.pinhole_ray(x, y);
         if let Some(l) = &self.lens {
             let focus = ray.at(l.focus_distance / ray.dir.dot(self.forward));

@@ -13,18 +13,18 @@ pub enum Light {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AreaLight {
-    pub shape: Parallelogram,
-    pub radiance: Vec3,
-    pub two_sided: bool,
+    pub(crate) shape: Parallelogram,
+    pub(crate) radiance: Vec3,
+    pub(crate) two_sided: bool,
     /// `None`: one random point per sample (unbiased). `Some(n)`: `n × n` point lights at the
     /// cell centres (the biased approximation, for comparison).
-    pub grid: Option<u32>,
+    pub(crate) grid: Option<u32>,
 }
 
 impl AreaLight {
     /// Whether the light emits toward direction `w` leaving its surface.
     #[inline]
-    pub fn emits_toward(&self, w: Vec3A) -> bool {
+    pub(crate) fn emits_toward(&self, w: Vec3A) -> bool {
         use crate::mutant::{Mutant, active};
         if active(Mutant::LightAlwaysTwoSided) {
             return true;

@@ -4,7 +4,7 @@ use crate::scene::format::{FresnelKind, SplitKind};
 use glam::Vec3;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Material {
+pub(crate) enum Material {
     /// Lambertian, BRDF `albedo/π`, direct light only.
     Diffuse { albedo: Vec3 },
     /// Ideal mirror scaled by `reflectance`.
@@ -18,11 +18,4 @@ pub enum Material {
     },
     /// Mirror direction perturbed over a square of side `blur` (FCG 13.4.4).
     Glossy { reflectance: Vec3, blur: f32 },
-}
-
-impl Material {
-    /// Whether light can pass through (so shadow rays need more than an any-hit query).
-    pub fn is_transmissive(&self) -> bool {
-        matches!(self, Material::Dielectric { .. })
-    }
 }

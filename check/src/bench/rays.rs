@@ -9,7 +9,7 @@ use snell_core::scene::mesh;
 use std::time::Instant;
 
 /// Rays of two kinds aimed at a mesh's bounds.
-pub fn bench_rays(bounds_min: Vec3A, bounds_max: Vec3A, n: u32) -> (Vec<Ray>, Vec<Ray>) {
+pub(crate) fn bench_rays(bounds_min: Vec3A, bounds_max: Vec3A, n: u32) -> (Vec<Ray>, Vec<Ray>) {
     let center = 0.5 * (bounds_min + bounds_max);
     let radius = 0.5 * (bounds_max - bounds_min).length();
     let side = (n as f64).sqrt().ceil() as u32;

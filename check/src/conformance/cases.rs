@@ -7,7 +7,7 @@ use crate::validate::suite::{Ctx, Kind, Profile, case_seed, in_profile};
 use super::manifest::Format;
 
 /// Conventions every exported case relies on.
-pub const COMMON: &[&str] = &[
+pub(crate) const COMMON: &[&str] = &[
     "pixel (i, j) covers raster [i, i+1] x [j, j+1], row 0 at the top; a pixel's value is the \
      plain mean of its samples (box filter of radius 1/2 pixel: a sample counts in its own \
      pixel only)",
@@ -21,17 +21,17 @@ pub const COMMON: &[&str] = &[
 
 /// A case the exporter poses as images.
 #[derive(Clone, Copy)]
-pub struct Exportable {
-    pub id: &'static str,
-    pub pose: fn(&Ctx) -> Posed,
+pub(crate) struct Exportable {
+    pub(crate) id: &'static str,
+    pub(crate) pose: fn(&Ctx) -> Posed,
     /// Conventions beyond [`COMMON`].
-    pub conventions: &'static [&'static str],
+    pub(crate) conventions: &'static [&'static str],
     /// `None` when Mitsuba 3 can express the case, else why not.
-    pub mitsuba_cannot: Option<&'static str>,
+    pub(crate) mitsuba_cannot: Option<&'static str>,
 }
 
 /// Every exportable case, in report order.
-pub fn exportable() -> Vec<Exportable> {
+pub(crate) fn exportable() -> Vec<Exportable> {
     vec![
         Exportable {
             id: "antialiasing.disk.jittered",
@@ -71,7 +71,7 @@ pub fn exportable() -> Vec<Exportable> {
 }
 
 /// Why a case of the suite that is not in [`exportable`] is not exported.
-pub fn not_posed_reason(kind: Kind) -> &'static str {
+pub(crate) fn not_posed_reason(kind: Kind) -> &'static str {
     match kind {
         Kind::Deterministic => {
             "a deterministic check of values computed inside the tracer (formula, hit or \
@@ -85,7 +85,7 @@ pub fn not_posed_reason(kind: Kind) -> &'static str {
 }
 
 /// The context `snell validate` gives case `id` at suite seed `seed`.
-pub fn ctx(profile: Profile, seed: u64, id: &str, alpha: f64) -> Ctx {
+pub(crate) fn ctx(profile: Profile, seed: u64, id: &str, alpha: f64) -> Ctx {
     Ctx {
         profile,
         seed: case_seed(seed, id),
@@ -95,7 +95,7 @@ pub fn ctx(profile: Profile, seed: u64, id: &str, alpha: f64) -> Ctx {
 
 /// The exportable cases of `profile` that `format` can express, and every other case of the
 /// profile with the reason it is not exported.
-pub fn plan(profile: Profile, format: Format) -> (Vec<Exportable>, Vec<(String, String)>) {
+pub(crate) fn plan(profile: Profile, format: Format) -> (Vec<Exportable>, Vec<(String, String)>) {
     let all = exportable();
     let (mut yes, mut no) = (Vec::new(), Vec::new());
     for d in in_profile(profile) {

@@ -15,7 +15,7 @@ use std::time::Instant;
 
 /// Read an EXR whose size must be `w × h`, checking the header before reading the pixels (so
 /// a hostile file cannot make us allocate more than the manifest's bounded image).
-pub fn read_sized(path: &Path, w: u32, h: u32) -> Result<ExrImage, Error> {
+pub(crate) fn read_sized(path: &Path, w: u32, h: u32) -> Result<ExrImage, Error> {
     let bad = |m: String| Error::Input(format!("{}: {m}", path.display()));
     let meta = exr::meta::MetaData::read_from_file(path, false).map_err(|e| bad(e.to_string()))?;
     let header = meta
@@ -47,7 +47,7 @@ fn channel<'a>(img: &'a ExrImage, name: &str, path: &Path) -> Result<&'a [f32], 
 }
 
 /// Judge one case's renders.
-pub fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Case, Error> {
+pub(crate) fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Case, Error> {
     let t = Instant::now();
     let epath = dir.join(&c.expected);
     let exp = read_sized(&epath, c.width, c.height)?;

@@ -24,8 +24,8 @@ pub struct ExportOptions {
 }
 
 /// The expected image's channels: `expected` (the exact value) and `mask` (1 where tested).
-pub const EXPECTED: &str = "expected";
-pub const MASK: &str = "mask";
+pub(crate) const EXPECTED: &str = "expected";
+pub(crate) const MASK: &str = "mask";
 
 fn io_err(path: &Path, e: impl std::fmt::Display) -> Error {
     Error::Input(format!("{}: cannot write: {e}", path.display()))

@@ -5,11 +5,11 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The manifest's own format version: `check` refuses any other.
-pub const VERSION: u32 = 1;
+pub(crate) const VERSION: u32 = 1;
 /// Largest image side a manifest may name (bounds every allocation `check` makes).
-pub const MAX_SIDE: u32 = 8192;
+pub(crate) const MAX_SIDE: u32 = 8192;
 /// Largest number of replicates a case may name.
-pub const MAX_REPLICATES: usize = 1024;
+pub(crate) const MAX_REPLICATES: usize = 1024;
 
 /// The scene format of an export.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -30,7 +30,7 @@ impl Format {
         }
     }
 
-    pub fn extension(self) -> &'static str {
+    pub(crate) fn extension(self) -> &'static str {
         match self {
             Format::Snell => "json",
             Format::Mitsuba => "xml",
@@ -42,29 +42,29 @@ impl Format {
 /// relative: the scene to the export directory, the render to the renders directory).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Replicate {
-    pub scene: String,
-    pub render: String,
-    pub seed: u64,
+    pub(crate) scene: String,
+    pub(crate) render: String,
+    pub(crate) seed: u64,
 }
 
 /// An exported case.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct CaseEntry {
-    pub id: String,
-    pub area: String,
+    pub(crate) id: String,
+    pub(crate) area: String,
     /// The report's test name (`pooled_z`).
-    pub test: String,
-    pub spp: u32,
-    pub width: u32,
-    pub height: u32,
+    pub(crate) test: String,
+    pub(crate) spp: u32,
+    pub(crate) width: u32,
+    pub(crate) height: u32,
     /// The channel of the render the test reads.
-    pub channel: String,
+    pub(crate) channel: String,
     /// The exact expected image: an EXR with channels `expected` and `mask` (1 = tested).
-    pub expected: String,
-    pub alpha: f64,
+    pub(crate) expected: String,
+    pub(crate) alpha: f64,
     pub replicates: Vec<Replicate>,
     /// The conventions the scene relies on, each one sentence.
-    pub conventions: Vec<String>,
+    pub(crate) conventions: Vec<String>,
 }
 
 /// A case of the suite that this export does not pose, and why.
@@ -76,19 +76,19 @@ pub struct Unsupported {
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Manifest {
-    pub version: u32,
-    pub snell_version: String,
+    pub(crate) version: u32,
+    pub(crate) snell_version: String,
     pub format: Format,
     pub profile: String,
     pub seed: u64,
-    pub family_alpha: f64,
+    pub(crate) family_alpha: f64,
     pub cases: Vec<CaseEntry>,
     pub unsupported: Vec<Unsupported>,
 }
 
 impl Manifest {
     /// Read and validate `DIR/manifest.json`; every error names the file and the place.
-    pub fn read(dir: &Path) -> Result<Manifest, String> {
+    pub(crate) fn read(dir: &Path) -> Result<Manifest, String> {
         let path = dir.join("manifest.json");
         let text = std::fs::read_to_string(&path)
             .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
@@ -125,7 +125,7 @@ impl Manifest {
 }
 
 /// A relative path with no `..`, root or prefix component.
-pub fn relative_inside(p: &str) -> bool {
+pub(crate) fn relative_inside(p: &str) -> bool {
     use std::path::Component;
     !p.is_empty()
         && Path::new(p)

@@ -9,10 +9,10 @@
 //! (snell in process, Mitsuba through `tools/mitsuba_conformance.py`, or any command
 //! template) and then checks.
 
-pub mod cases;
+pub(crate) mod cases;
 pub mod check;
 pub mod export;
-pub mod manifest;
+pub(crate) mod manifest;
 pub mod run;
 pub mod translate_mitsuba;
 

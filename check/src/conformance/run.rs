@@ -27,9 +27,6 @@ pub enum Renderer {
     Template(String),
 }
 
-/// The placeholders a command template gets.
-pub const PLACEHOLDERS: [&str; 4] = ["{scene}", "{out}", "{spp}", "{seed}"];
-
 /// Parse `--renderer`: `snell`, `mitsuba[:VARIANT]` (default `scalar_rgb`) or a template
 /// (anything containing `{scene}` and `{out}`).
 pub fn parse_renderer(s: &str, python: &str, script: &str) -> Result<Renderer, String> {
@@ -67,7 +64,7 @@ fn quote(s: &str) -> String {
 }
 
 /// The command line for one scene.
-pub fn expand(template: &str, scene: &Path, out: &Path, spp: u32, seed: u64) -> String {
+pub(crate) fn expand(template: &str, scene: &Path, out: &Path, spp: u32, seed: u64) -> String {
     template
         .replace("{scene}", &quote(&scene.to_string_lossy()))
         .replace("{out}", &quote(&out.to_string_lossy()))

@@ -36,17 +36,10 @@ impl Mistranslation {
             _ => None,
         }
     }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Mistranslation::Gaussian => "gaussian",
-            Mistranslation::Dimmer => "dimmer",
-        }
-    }
 }
 
 /// Mitsuba's seeds are 32-bit: the scene's seed reduced below 2³¹.
-pub fn mitsuba_seed(seed: u64) -> u64 {
+pub(crate) fn mitsuba_seed(seed: u64) -> u64 {
     seed % (1 << 31)
 }
 
@@ -80,7 +73,7 @@ fn black_bsdf(desc: &Value, material: &Value) -> Result<&'static str, String> {
 }
 
 /// The Mitsuba 3 XML of one exported snell scene.
-pub fn to_mitsuba(desc: &Value, wrong: Option<Mistranslation>) -> Result<String, String> {
+pub(crate) fn to_mitsuba(desc: &Value, wrong: Option<Mistranslation>) -> Result<String, String> {
     let r = &desc["render"];
     let cam = &desc["camera"];
     let (w, h) = (num(&r["width"], "width")?, num(&r["height"], "height")?);

@@ -57,7 +57,7 @@ pub enum Verdict {
 }
 
 impl Verdict {
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Verdict::Pass => "PASS",
             Verdict::Warn => "WARN",
@@ -67,35 +67,35 @@ impl Verdict {
 }
 
 /// ε in relative MSE `(t − r)² / (r² + ε)`: keeps dark pixels from dominating.
-pub const RELMSE_EPSILON: f64 = 1e-2;
+pub(crate) const RELMSE_EPSILON: f64 = 1e-2;
 
 /// Every classic figure.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ClassicReport {
     /// Values compared per pixel (3, or 4 with alpha).
-    pub channels: usize,
+    pub(crate) channels: usize,
     pub mean_abs: f64,
     pub rmse: f64,
     pub relmse: f64,
     pub max_abs: f64,
     /// (x, y, channel name) of the largest difference.
-    pub max_at: (usize, usize, String),
+    pub(crate) max_at: (usize, usize, String),
     /// idiff's PSNR: peak = max(1, largest |value| in either image).
-    pub psnr: f64,
-    pub mean_ref: f64,
-    pub mean_test: f64,
-    pub pixels_failed: u64,
-    pub pixels_warned: u64,
+    pub(crate) psnr: f64,
+    pub(crate) mean_ref: f64,
+    pub(crate) mean_test: f64,
+    pub(crate) pixels_failed: u64,
+    pub(crate) pixels_warned: u64,
     pub percent_failed: f64,
-    pub percent_warned: f64,
+    pub(crate) percent_warned: f64,
     /// NaN or Inf values in TEST.
-    pub non_finite_test: u64,
-    pub thresholds: Thresholds,
+    pub(crate) non_finite_test: u64,
+    pub(crate) thresholds: Thresholds,
     pub verdict: Verdict,
 }
 
 /// Compare `test` against `reference` (same size and layout; checked by the caller).
-pub fn classic(reference: &DiffImage, test: &DiffImage, th: &Thresholds) -> ClassicReport {
+pub(crate) fn classic(reference: &DiffImage, test: &DiffImage, th: &Thresholds) -> ClassicReport {
     let with_alpha = reference.alpha.is_some() && test.alpha.is_some();
     let nch = if with_alpha { 4 } else { 3 };
     let names = ["R", "G", "B", "A"];

@@ -26,9 +26,9 @@ use snell_core::output::{Staged, write_rgb8_png};
 use std::path::Path;
 
 /// FLIP's default viewing condition: 0.7 m from a 0.7 m wide 4K monitor.
-pub const PIXELS_PER_DEGREE: f32 = nv_flip::DEFAULT_PIXELS_PER_DEGREE;
+pub(crate) const PIXELS_PER_DEGREE: f32 = nv_flip::DEFAULT_PIXELS_PER_DEGREE;
 /// More exposures than this are never evaluated (an image with a vast dynamic range).
-pub const MAX_EXPOSURES: usize = 64;
+pub(crate) const MAX_EXPOSURES: usize = 64;
 /// FLIP's ACES coefficients (a, b, c, d, e, f) with the 0.6 pre-exposure cancellation.
 const ACES: [f64; 6] = [
     0.6 * 0.6 * 2.51,
@@ -42,14 +42,14 @@ const ACES: [f64; 6] = [
 /// The exposure range of HDR-FLIP, in stops.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct ExposureRange {
-    pub start: f64,
-    pub stop: f64,
-    pub count: usize,
+    pub(crate) start: f64,
+    pub(crate) stop: f64,
+    pub(crate) count: usize,
 }
 
 impl ExposureRange {
     /// `N = max(2, ⌈stop − start⌉)` exposures (at most [`MAX_EXPOSURES`]).
-    pub fn new(start: f64, stop: f64) -> ExposureRange {
+    pub(crate) fn new(start: f64, stop: f64) -> ExposureRange {
         let n = (stop - start).ceil();
         let count = if n.is_finite() {
             n.max(2.0) as usize
@@ -70,7 +70,7 @@ impl ExposureRange {
     /// averaged the two middle values). Where FLIP would divide by a zero median (a mostly
     /// black image: `c_stop = ∞`), the median of the non-zero luminances is used instead; an
     /// all-black reference gets the range [0, 0]. Non-finite pixels are left out.
-    pub fn from_reference(rgb: &[[f32; 3]]) -> ExposureRange {
+    pub(crate) fn from_reference(rgb: &[[f32; 3]]) -> ExposureRange {
         let mut y: Vec<f64> = rgb
             .iter()
             .map(flip_luminance)
@@ -91,7 +91,7 @@ impl ExposureRange {
         ExposureRange::new((x_max / max).log2(), (x_max / med).log2())
     }
 
-    pub fn exposures(&self) -> Vec<f64> {
+    pub(crate) fn exposures(&self) -> Vec<f64> {
         let step = (self.stop - self.start) / (self.count as f64 - 1.0);
         (0..self.count)
             .map(|i| self.start + i as f64 * step)
@@ -105,13 +105,8 @@ fn flip_luminance(p: &[f32; 3]) -> f64 {
     0.2126 * p[0] as f64 + 0.7152 * p[1] as f64 + 0.0722 * p[2] as f64
 }
 
-/// Luminance Y of linear sRGB (FLIP's linear RGB → XYZ matrix, D65).
-pub fn luminance(p: &[f32; 3]) -> f64 {
-    0.212_672_9 * p[0] as f64 + 0.715_152_2 * p[1] as f64 + 0.072_175_0 * p[2] as f64
-}
-
 /// FLIP's ACES tone map of one linear value, clamped to [0, 1].
-pub fn tone_map(x: f64) -> f64 {
+pub(crate) fn tone_map(x: f64) -> f64 {
     let [a, b, c, d, e, f] = ACES;
     let x = x.max(0.0);
     ((a * x * x + b * x + c) / (d * x * x + e * x + f)).clamp(0.0, 1.0)
@@ -136,15 +131,15 @@ pub struct FlipReport {
     /// "ldr" or "hdr".
     pub mode: &'static str,
     pub mean: f64,
-    pub p50: f64,
+    pub(crate) p50: f64,
     pub p95: f64,
-    pub p99: f64,
-    pub max: f64,
-    pub pixels_per_degree: f32,
+    pub(crate) p99: f64,
+    pub(crate) max: f64,
+    pub(crate) pixels_per_degree: f32,
     /// HDR-FLIP only.
     pub exposure: Option<ExposureRange>,
     /// Whether the exposure range was pinned (command line or fixture) or computed.
-    pub exposure_pinned: bool,
+    pub(crate) exposure_pinned: bool,
 }
 
 fn to_flip_image(w: usize, h: usize, bytes: &[u8]) -> nv_flip::FlipImageRgb8 {
@@ -152,7 +147,7 @@ fn to_flip_image(w: usize, h: usize, bytes: &[u8]) -> nv_flip::FlipImageRgb8 {
 }
 
 /// LDR-FLIP of two 8-bit sRGB images (RGB, packed). Returns the per-pixel error in [0, 1].
-pub fn ldr_flip(w: usize, h: usize, reference: &[u8], test: &[u8]) -> Vec<f32> {
+pub(crate) fn ldr_flip(w: usize, h: usize, reference: &[u8], test: &[u8]) -> Vec<f32> {
     let map = nv_flip::flip(
         to_flip_image(w, h, reference),
         to_flip_image(w, h, test),
@@ -163,7 +158,12 @@ pub fn ldr_flip(w: usize, h: usize, reference: &[u8], test: &[u8]) -> Vec<f32> {
 
 /// LDR-FLIP of two linear RGB images with values in [0, 1] (the caller clamps), in f32 all
 /// the way. Returns the per-pixel error in [0, 1].
-pub fn ldr_flip_linear(w: usize, h: usize, reference: &[[f32; 3]], test: &[[f32; 3]]) -> Vec<f32> {
+pub(crate) fn ldr_flip_linear(
+    w: usize,
+    h: usize,
+    reference: &[[f32; 3]],
+    test: &[[f32; 3]],
+) -> Vec<f32> {
     let (reference, test) = (
         ffi::Color3::new(w, h, reference),
         ffi::Color3::new(w, h, test),
@@ -172,7 +172,7 @@ pub fn ldr_flip_linear(w: usize, h: usize, reference: &[[f32; 3]], test: &[[f32;
 }
 
 /// A linear image as LDR-FLIP takes it: non-finite values → 0, then clamped to [0, 1].
-pub fn clamped_linear(rgb: &[[f32; 3]]) -> Vec<[f32; 3]> {
+pub(crate) fn clamped_linear(rgb: &[[f32; 3]]) -> Vec<[f32; 3]> {
     let clamp = |c: f32| {
         if c.is_finite() {
             c.clamp(0.0, 1.0)
@@ -194,7 +194,7 @@ fn exposed(rgb: &[[f32; 3]], exposure: f64) -> Vec<[f32; 3]> {
 }
 
 /// HDR-FLIP of two linear images over `range`: the per-pixel maximum of LDR-FLIP.
-pub fn hdr_flip(
+pub(crate) fn hdr_flip(
     w: usize,
     h: usize,
     reference: &[[f32; 3]],
@@ -217,7 +217,7 @@ mod ffi {
     use std::ptr::NonNull;
 
     /// A colour image of the binding, `w × h`.
-    pub struct Color3 {
+    pub(crate) struct Color3 {
         ptr: NonNull<sys::FlipImageColor3>,
         w: usize,
         h: usize,
@@ -225,7 +225,7 @@ mod ffi {
 
     impl Color3 {
         /// A `w × h` image of interleaved RGB floats, taken as they are.
-        pub fn new(w: usize, h: usize, rgb: &[[f32; 3]]) -> Color3 {
+        pub(crate) fn new(w: usize, h: usize, rgb: &[[f32; 3]]) -> Color3 {
             assert_eq!(rgb.len(), w * h, "image size");
             let (wu, hu) = (u32::try_from(w).unwrap(), u32::try_from(h).unwrap());
             // SAFETY: `rgb` holds `w·h` pixels of 3 contiguous f32 each, which is what the
@@ -255,7 +255,7 @@ mod ffi {
 
     /// LDR-FLIP of two linear images of one size; FLIP overwrites both (with YCxCz), hence
     /// they are taken by value.
-    pub fn flip_linear(reference: Color3, test: Color3, ppd: f32) -> Vec<f32> {
+    pub(crate) fn flip_linear(reference: Color3, test: Color3, ppd: f32) -> Vec<f32> {
         let (w, h) = (reference.w, reference.h);
         assert_eq!((test.w, test.h), (w, h), "image sizes");
         // SAFETY: a null data pointer asks for a zero-filled `w × h` map (sizes fit u32, as
@@ -275,7 +275,7 @@ mod ffi {
 }
 
 /// Mean, percentiles (linear interpolation between order statistics) and max of a map.
-pub fn summarize(map: &[f32]) -> (f64, f64, f64, f64, f64) {
+pub(crate) fn summarize(map: &[f32]) -> (f64, f64, f64, f64, f64) {
     if map.is_empty() {
         return (0.0, 0.0, 0.0, 0.0, 0.0);
     }

@@ -27,13 +27,6 @@ pub enum SourceKind {
     Film,
 }
 
-impl SourceKind {
-    /// True for sources that hold linear HDR values (EXR or a film).
-    pub fn is_hdr(self) -> bool {
-        matches!(self, SourceKind::Exr | SourceKind::Film)
-    }
-}
-
 /// One image ready to be diffed. Pixels are row-major, row 0 at the top.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DiffImage {
@@ -47,14 +40,14 @@ pub struct DiffImage {
     /// Per-pixel variance of the mean, per channel.
     pub variance: Option<Vec<[f32; 3]>>,
     /// The original 8-bit sRGB bytes (RGB, tightly packed), for 8-bit PNGs.
-    pub srgb8: Option<Vec<u8>>,
-    pub kind: SourceKind,
+    pub(crate) srgb8: Option<Vec<u8>>,
+    pub(crate) kind: SourceKind,
     /// Channels present in the file and not used.
-    pub ignored_channels: Vec<String>,
+    pub(crate) ignored_channels: Vec<String>,
 }
 
 /// The sRGB decoding (IEC 61966-2-1) of an encoded value in [0, 1].
-pub fn srgb_decode(c: f64) -> f64 {
+pub(crate) fn srgb_decode(c: f64) -> f64 {
     if c <= 0.040_45 {
         c / 12.92
     } else {
@@ -85,7 +78,7 @@ impl DiffImage {
     }
 
     /// Channels matched by name.
-    pub fn from_exr(exr: &ExrImage) -> Result<DiffImage, DiffError> {
+    pub(crate) fn from_exr(exr: &ExrImage) -> Result<DiffImage, DiffError> {
         let n = exr.width * exr.height;
         if n == 0 {
             return Err(DiffError::new("image has no pixels"));
@@ -231,7 +224,7 @@ impl DiffImage {
 }
 
 /// Sizes and colour layouts must match exactly (alpha included); variance channels may differ.
-pub fn check_compatible(reference: &DiffImage, test: &DiffImage) -> Result<(), DiffError> {
+pub(crate) fn check_compatible(reference: &DiffImage, test: &DiffImage) -> Result<(), DiffError> {
     if (reference.width, reference.height) != (test.width, test.height) {
         return Err(DiffError::new(format!(
             "size mismatch: REF is {}x{}, TEST is {}x{}",

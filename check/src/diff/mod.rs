@@ -11,30 +11,30 @@
 //! Whatever the mode, NaN or Inf in TEST fails the diff, and a size or channel mismatch is an
 //! error (exit 2), never a comparison against black.
 
-pub mod classic;
+pub(crate) mod classic;
 pub mod flip;
-pub mod image;
-pub mod report;
-pub mod stats;
+pub(crate) mod image;
+pub(crate) mod report;
+pub(crate) mod stats;
 
 pub use classic::{ClassicReport, Thresholds, Verdict};
-pub use flip::{ExposureRange, FlipReport};
+pub(crate) use flip::{ExposureRange, FlipReport};
 pub use image::{DiffImage, SourceKind};
 pub use report::DiffReport;
-pub use stats::StatsReport;
+pub(crate) use stats::StatsReport;
 
 use std::fmt;
 
 /// Bad input to a diff (unreadable file, size or channel mismatch, broken reference): exit 2.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct DiffError(pub String);
+pub struct DiffError(pub(crate) String);
 
 impl DiffError {
-    pub fn new(m: impl Into<String>) -> Self {
+    pub(crate) fn new(m: impl Into<String>) -> Self {
         DiffError(m.into())
     }
     /// Prefix the message with `what: `.
-    pub fn context(self, what: &str) -> Self {
+    pub(crate) fn context(self, what: &str) -> Self {
         DiffError(format!("{what}: {}", self.0))
     }
 }
@@ -94,7 +94,7 @@ pub struct DiffOutcome {
 }
 
 /// Count NaN/Inf values in an image's colour and alpha channels.
-pub fn count_non_finite(img: &DiffImage) -> u64 {
+pub(crate) fn count_non_finite(img: &DiffImage) -> u64 {
     let rgb = img.rgb.iter().flatten().filter(|v| !v.is_finite()).count();
     let a = img
         .alpha

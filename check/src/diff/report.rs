@@ -10,22 +10,22 @@ use serde::Serialize;
 /// Everything a diff found.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DiffReport {
-    pub snell_version: &'static str,
+    pub(crate) snell_version: &'static str,
     pub width: usize,
     pub height: usize,
-    pub channels: Vec<String>,
-    pub reference_kind: SourceKind,
-    pub test_kind: SourceKind,
-    pub reference_variance: bool,
-    pub test_variance: bool,
-    pub ignored_channels_reference: Vec<String>,
-    pub ignored_channels_test: Vec<String>,
+    pub(crate) channels: Vec<String>,
+    pub(crate) reference_kind: SourceKind,
+    pub(crate) test_kind: SourceKind,
+    pub(crate) reference_variance: bool,
+    pub(crate) test_variance: bool,
+    pub(crate) ignored_channels_reference: Vec<String>,
+    pub(crate) ignored_channels_test: Vec<String>,
     /// NaN or Inf values in TEST (any is a failure).
     pub non_finite_test: u64,
     pub classic: ClassicReport,
     pub stats: Option<StatsReport>,
     pub flip: Option<FlipReport>,
-    pub verdict_mode: VerdictMode,
+    pub(crate) verdict_mode: VerdictMode,
     /// The checks that decided: "stats", "classic", "flip".
     pub deciding: Vec<&'static str>,
     pub verdict: Verdict,
@@ -36,7 +36,7 @@ pub struct DiffReport {
 }
 
 /// Decide the verdict from the figures and the options.
-pub fn assemble(
+pub(crate) fn assemble(
     reference: &DiffImage,
     test: &DiffImage,
     opts: &DiffOptions,

@@ -44,50 +44,50 @@ use snell_oracle::stats::{FamilyBudget, normal_two_sided_p, normal_upper_quantil
 /// Family-wise false-alarm rate of the pooled bias tests (overall + R, G, B; Bonferroni over
 /// the four, each two-sided). 1e-3 keeps `fixtures check` over dozens of scenes quiet (about one
 /// false alarm per thousand diffs) while a 2 % loss on 64×64 at 64 spp still gives |Z| ≫ 4.
-pub const POOLED_ALPHA: f64 = 1e-3;
+pub(crate) const POOLED_ALPHA: f64 = 1e-3;
 /// Number of pooled tests sharing `POOLED_ALPHA`.
-pub const POOLED_TESTS: usize = 4;
+pub(crate) const POOLED_TESTS: usize = 4;
 /// Family-wise false-alarm rate of the max-|z| test, Šidák-corrected over all tested values.
-pub const MAX_Z_ALPHA: f64 = 1e-3;
+pub(crate) const MAX_Z_ALPHA: f64 = 1e-3;
 /// Relative size of a difference that a zero-variance value may have and still match
 /// (f32 rounding of equal estimates).
-pub const ZERO_VARIANCE_TOLERANCE: f64 = 1e-6;
+pub(crate) const ZERO_VARIANCE_TOLERANCE: f64 = 1e-6;
 
 /// All figures of the statistical diff.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StatsReport {
     /// Whether TEST's own variance channels were used (otherwise TEST is taken as exact).
-    pub test_variance_used: bool,
+    pub(crate) test_variance_used: bool,
     /// Values (pixel × channel) in the tests.
-    pub values: u64,
+    pub(crate) values: u64,
     /// Values with zero variance that matched and were skipped.
-    pub zero_variance_matched: u64,
+    pub(crate) zero_variance_matched: u64,
     /// Values with zero variance and a real difference (each one fails the diff).
-    pub zero_variance_mismatched: u64,
+    pub(crate) zero_variance_mismatched: u64,
     /// Pooled bias test over all channels.
     pub pooled_z: f64,
-    pub pooled_p: f64,
+    pub(crate) pooled_p: f64,
     /// Per channel R, G, B.
-    pub pooled_z_rgb: [f64; 3],
-    pub pooled_p_rgb: [f64; 3],
+    pub(crate) pooled_z_rgb: [f64; 3],
+    pub(crate) pooled_p_rgb: [f64; 3],
     /// |Z| above which a pooled test fails.
     pub pooled_critical: f64,
     /// Mean difference per value and its standard error; `relative_bias` = mean diff / mean ref.
-    pub mean_diff: f64,
-    pub mean_diff_stderr: f64,
+    pub(crate) mean_diff: f64,
+    pub(crate) mean_diff_stderr: f64,
     pub relative_bias: f64,
     pub max_abs_z: f64,
-    pub max_z_at: (usize, usize, String),
+    pub(crate) max_z_at: (usize, usize, String),
     /// Šidák-adjusted p-value of the largest |z|.
-    pub max_z_p: f64,
+    pub(crate) max_z_p: f64,
     pub max_z_critical: f64,
-    pub chi2_per_dof: f64,
+    pub(crate) chi2_per_dof: f64,
     /// Values with |z| > 3 and > 5.
-    pub over_3_sigma: u64,
-    pub over_5_sigma: u64,
+    pub(crate) over_3_sigma: u64,
+    pub(crate) over_5_sigma: u64,
     pub pass_pooled: bool,
     pub pass_max_z: bool,
-    pub pass: bool,
+    pub(crate) pass: bool,
 }
 
 /// Two-sided p-value of a standard normal statistic, `P(|Z| ≥ |z|)`.
@@ -107,7 +107,7 @@ fn sidak_level(alpha: f64, m: u64) -> f64 {
 
 /// `Σ var_t / Σ var_r` over values where both are finite and positive: how much noisier TEST
 /// is than REF overall (≈ spp_ref / spp_test for two renders of one scene).
-pub fn variance_ratio(var_r: &[[f32; 3]], var_t: &[[f32; 3]]) -> f64 {
+pub(crate) fn variance_ratio(var_r: &[[f32; 3]], var_t: &[[f32; 3]]) -> f64 {
     let (mut sr, mut st) = (0.0f64, 0.0f64);
     for (r, t) in var_r.iter().flatten().zip(var_t.iter().flatten()) {
         if *r > 0.0 && *t > 0.0 && r.is_finite() && t.is_finite() {
@@ -119,7 +119,7 @@ pub fn variance_ratio(var_r: &[[f32; 3]], var_t: &[[f32; 3]]) -> f64 {
 }
 
 /// The statistical diff. `None` if REF has no variance channels.
-pub fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<StatsReport> {
+pub(crate) fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<StatsReport> {
     let var_r = reference.variance.as_ref()?;
     let var_t = test.variance.as_ref();
     let k = var_t.map_or(0.0, |vt| variance_ratio(var_r, vt));

@@ -23,47 +23,47 @@ const INTERVAL_ALPHA: f64 = 0.05;
 
 /// One case's result in one seed's run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct CaseRun {
-    pub id: String,
-    pub p_value: f64,
-    pub pass: bool,
+pub(crate) struct CaseRun {
+    pub(crate) id: String,
+    pub(crate) p_value: f64,
+    pub(crate) pass: bool,
 }
 
 /// One seed's run of the suite.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SeedRun {
-    pub seed: u64,
-    pub cases: Vec<CaseRun>,
+    pub(crate) seed: u64,
+    pub(crate) cases: Vec<CaseRun>,
 }
 
 /// What a calibration (or one shard of it) ran: the settings that must agree for shards to be
 /// merged, and every seed's results.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Runs {
-    pub profile: String,
+    pub(crate) profile: String,
     /// First seed; the calibration covers `first_seed .. first_seed + seeds`.
-    pub first_seed: u64,
-    pub seeds: u64,
-    pub only: Option<String>,
-    pub budget: String,
+    pub(crate) first_seed: u64,
+    pub(crate) seeds: u64,
+    pub(crate) only: Option<String>,
+    pub(crate) budget: String,
     /// The budgeted (null-hypothesis) cases, in report order.
-    pub null_cases: Vec<String>,
-    pub shard: Option<Shard>,
+    pub(crate) null_cases: Vec<String>,
+    pub(crate) shard: Option<Shard>,
     pub runs: Vec<SeedRun>,
 }
 
 /// The calibration's findings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Calibration {
-    pub seeds: u64,
+    pub(crate) seeds: u64,
     /// Per budgeted case: id, KS statistic D, KS p-value, number of failures.
-    pub cases: Vec<(String, f64, f64, usize)>,
+    pub(crate) cases: Vec<(String, f64, f64, usize)>,
     /// Runs in which at least one case failed.
-    pub failed_runs: u64,
+    pub(crate) failed_runs: u64,
     /// Failures of cases outside the budget (deterministic and power cases): id, count. These
     /// are not false alarms but seed-dependent real failures.
-    pub other_failures: Vec<(String, usize)>,
-    pub interval: (f64, f64),
+    pub(crate) other_failures: Vec<(String, usize)>,
+    pub(crate) interval: (f64, f64),
 }
 
 /// The `--json` file of a calibration or of one shard: provenance, the runs, and (for a whole
@@ -123,11 +123,6 @@ pub fn calibrate_runs(
         shard,
         runs,
     })
-}
-
-/// The whole calibration in one run.
-pub fn calibrate(opts: &Options, k: u64, progress: &dyn Fn(u64)) -> Result<Calibration, String> {
-    Ok(calibrate_runs(opts, k, None, progress)?.findings())
 }
 
 impl Runs {

@@ -5,26 +5,26 @@ use super::stat;
 use serde::Serialize;
 
 /// Test names used in the report's `test` field.
-pub mod test {
+pub(crate) mod test {
     /// Two-sided z-test of `estimate` against `oracle` with standard error `stderr`.
-    pub const Z: &str = "z";
+    pub(crate) const Z: &str = "z";
     /// Pooled z-test: the mean over many pixels of `estimate − oracle`, standard error from
     /// the spread between pixels.
-    pub const POOLED_Z: &str = "pooled_z";
+    pub(crate) const POOLED_Z: &str = "pooled_z";
     /// Šidák-combined per-pixel t-tests over independent replicate renders: `statistic` is
     /// the largest |t|, `p_value` is `1 − (1 − p_min)^P`.
-    pub const PER_PIXEL_T: &str = "per_pixel_t";
+    pub(crate) const PER_PIXEL_T: &str = "per_pixel_t";
     /// Exact two-sided binomial test of a count against a probability.
-    pub const BINOMIAL: &str = "binomial";
+    pub(crate) const BINOMIAL: &str = "binomial";
     /// Deterministic comparison: `statistic` is the error, the case passes when it is within
     /// the named tolerance. No randomness, so no α (`alpha` is 0).
-    pub const TOLERANCE: &str = "tolerance";
+    pub(crate) const TOLERANCE: &str = "tolerance";
     /// Log–log regression slope with a t confidence interval at level `1 − alpha`: passes when
     /// the interval contains the theoretical slope (`oracle`) and excludes the rival theory.
-    pub const SLOPE_CI: &str = "slope_ci";
+    pub(crate) const SLOPE_CI: &str = "slope_ci";
     /// A known-biased estimator must be shown biased: passes when the z-test *rejects* at
     /// `alpha` (a power check, not a false-alarm test).
-    pub const BIAS_SHOWN: &str = "bias_shown";
+    pub(crate) const BIAS_SHOWN: &str = "bias_shown";
 }
 
 /// A case's result. Field order and names are docs/report-schema.md's, with `note` added last.
@@ -32,10 +32,10 @@ pub mod test {
 pub struct Case {
     pub id: String,
     pub area: String,
-    pub oracle: f64,
+    pub(crate) oracle: f64,
     pub estimate: f64,
     pub stderr: f64,
-    pub test: String,
+    pub(crate) test: String,
     pub statistic: f64,
     pub p_value: f64,
     pub alpha: f64,
@@ -45,38 +45,38 @@ pub struct Case {
     /// One line of context (the table's note column): tolerances, rival theories, NaN counts.
     pub note: String,
     #[serde(skip)]
-    pub plot: Option<Plot>,
+    pub(crate) plot: Option<Plot>,
     #[serde(skip)]
-    pub panels: Vec<Panel>,
+    pub(crate) panels: Vec<Panel>,
 }
 
 /// A log–log plot: measured points and fitted lines.
 #[derive(Debug, Clone, Default)]
-pub struct Plot {
-    pub title: String,
-    pub x_label: String,
-    pub y_label: String,
-    pub series: Vec<Series>,
+pub(crate) struct Plot {
+    pub(crate) title: String,
+    pub(crate) x_label: String,
+    pub(crate) y_label: String,
+    pub(crate) series: Vec<Series>,
 }
 
 #[derive(Debug, Clone)]
-pub struct Series {
-    pub name: String,
+pub(crate) struct Series {
+    pub(crate) name: String,
     /// `(x, y)`, both positive.
-    pub points: Vec<(f64, f64)>,
+    pub(crate) points: Vec<(f64, f64)>,
     /// `log y = intercept + slope · log x` (natural logs).
-    pub fit: Option<(f64, f64)>,
+    pub(crate) fit: Option<(f64, f64)>,
 }
 
 /// Three grey images of one size: the render, the oracle, and (drawn from them) the difference.
 #[derive(Debug, Clone)]
-pub struct Panel {
-    pub title: String,
-    pub width: u32,
-    pub height: u32,
+pub(crate) struct Panel {
+    pub(crate) title: String,
+    pub(crate) width: u32,
+    pub(crate) height: u32,
     /// Row-major, top row first.
-    pub render: Vec<f64>,
-    pub oracle: Vec<f64>,
+    pub(crate) render: Vec<f64>,
+    pub(crate) oracle: Vec<f64>,
 }
 
 impl Case {
@@ -101,7 +101,7 @@ impl Case {
     }
 
     /// Two-sided z-test at level `alpha`; `test` is [`test::Z`] or [`test::POOLED_Z`].
-    pub fn z(test: &str, oracle: f64, estimate: f64, stderr: f64, alpha: f64) -> Case {
+    pub(crate) fn z(test: &str, oracle: f64, estimate: f64, stderr: f64, alpha: f64) -> Case {
         let z = (estimate - oracle) / stderr;
         let p = stat::normal_two_sided_p(z);
         Case {
@@ -116,15 +116,8 @@ impl Case {
         }
     }
 
-    /// A z-test that must reject (the estimator is known to be biased).
-    pub fn bias_shown(oracle: f64, estimate: f64, stderr: f64, alpha: f64) -> Case {
-        let mut c = Case::z(test::BIAS_SHOWN, oracle, estimate, stderr, alpha);
-        c.pass = c.p_value < alpha;
-        c
-    }
-
     /// Exact binomial test of `k` of `n` against `p0`.
-    pub fn binomial(p0: f64, k: u64, n: u64, alpha: f64) -> Case {
+    pub(crate) fn binomial(p0: f64, k: u64, n: u64, alpha: f64) -> Case {
         let est = k as f64 / n as f64;
         let se = (p0 * (1.0 - p0) / n as f64).sqrt();
         let p = stat::binomial_two_sided_p(k, n, p0);
@@ -142,7 +135,7 @@ impl Case {
     }
 
     /// Deterministic comparison: `error` (the statistic) must not exceed `tolerance`.
-    pub fn tolerance(oracle: f64, estimate: f64, error: f64, tolerance: f64) -> Case {
+    pub(crate) fn tolerance(oracle: f64, estimate: f64, error: f64, tolerance: f64) -> Case {
         let pass = error <= tolerance && error.is_finite();
         Case {
             oracle,
@@ -157,16 +150,16 @@ impl Case {
     }
 
     /// A result whose fields the caller fills in (for composite tests).
-    pub fn custom(test: &str) -> Case {
+    pub(crate) fn custom(test: &str) -> Case {
         Case::blank(test)
     }
 
-    pub fn samples(mut self, n: u64) -> Case {
+    pub(crate) fn samples(mut self, n: u64) -> Case {
         self.samples = n;
         self
     }
 
-    pub fn note(mut self, s: impl Into<String>) -> Case {
+    pub(crate) fn note(mut self, s: impl Into<String>) -> Case {
         let s = s.into();
         self.note = if self.note.is_empty() {
             s
@@ -176,12 +169,12 @@ impl Case {
         self
     }
 
-    pub fn plot(mut self, p: Plot) -> Case {
+    pub(crate) fn plot(mut self, p: Plot) -> Case {
         self.plot = Some(p);
         self
     }
 
-    pub fn panel(mut self, p: Panel) -> Case {
+    pub(crate) fn panel(mut self, p: Panel) -> Case {
         self.panels.push(p);
         self
     }

@@ -113,7 +113,7 @@ pub(crate) fn esc(s: &str) -> String {
 }
 
 /// A log–log SVG plot with decade grid lines, points and fitted lines.
-pub fn svg_plot(p: &Plot) -> String {
+pub(crate) fn svg_plot(p: &Plot) -> String {
     let (w, h, m) = (420.0, 300.0, 50.0);
     let pts = p.series.iter().flat_map(|s| s.points.iter());
     let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
@@ -266,7 +266,7 @@ fn png_bytes(w: u32, h: u32, rgb: Vec<u8>) -> Vec<u8> {
 }
 
 /// Standard base64 (RFC 4648 §4) with padding.
-pub fn base64(data: &[u8]) -> String {
+pub(crate) fn base64(data: &[u8]) -> String {
     const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut s = String::with_capacity(data.len().div_ceil(3) * 4);
     for c in data.chunks(3) {

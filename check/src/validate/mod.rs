@@ -11,14 +11,13 @@
 pub mod areas;
 pub mod budget;
 pub mod calibrate;
-pub mod case;
+pub(crate) mod case;
 pub mod html;
 pub mod mutants;
-pub mod report;
-pub mod scenes;
-pub mod stat;
+pub(crate) mod report;
+pub(crate) mod scenes;
+pub(crate) mod stat;
 pub mod suite;
 
-pub use case::Case;
 pub use report::Report;
 pub use suite::{Options, Profile, run};

@@ -14,9 +14,9 @@ pub struct Row {
     /// `None` for the unmodified tracer.
     pub mutant: Option<Mutant>,
     /// Failed cases, most significant first.
-    pub failed: Vec<Case>,
-    pub cases: usize,
-    pub duration_s: f64,
+    pub(crate) failed: Vec<Case>,
+    pub(crate) cases: usize,
+    pub(crate) duration_s: f64,
 }
 
 impl Row {
@@ -30,7 +30,7 @@ impl Row {
 }
 
 /// Run the suite with `m` injected (restoring "no mutant" afterwards).
-pub fn run_with(
+pub(crate) fn run_with(
     m: Option<Mutant>,
     opts: &Options,
     progress: &dyn Fn(usize, &str),

@@ -12,10 +12,10 @@ use std::path::Path;
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Report {
-    pub snell_version: String,
-    pub profile: String,
-    pub seed: u64,
-    pub duration_s: f64,
+    pub(crate) snell_version: String,
+    pub(crate) profile: String,
+    pub(crate) seed: u64,
+    pub(crate) duration_s: f64,
     /// Who made this report, from what and how (the mutant, if one was injected).
     pub provenance: Provenance,
     pub cases: Vec<Case>,
@@ -25,12 +25,12 @@ pub struct Report {
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
     pub total: usize,
-    pub passed: usize,
+    pub(crate) passed: usize,
     pub failed: usize,
     pub family_alpha: f64,
     /// Over which cases `family_alpha` is shared: `profile` (every budgeted case of the
     /// profile, so `--only` changes no verdict) or `selected`.
-    pub budget: String,
+    pub(crate) budget: String,
 }
 
 impl Report {
@@ -47,17 +47,6 @@ impl Report {
     pub fn write_json(&self, path: &Path) -> Result<(), WriteError> {
         let text = self.to_json();
         write_atomically(path, |w| std::io::Write::write_all(w, text.as_bytes()))
-    }
-
-    /// Write the JUnit XML report atomically: one testcase per case, classname its area; a
-    /// failing case's message carries test, statistic, p, α and the note.
-    pub fn write_junit(&self, path: &Path) -> Result<(), crate::Error> {
-        crate::junit::write(
-            path,
-            "snell validate",
-            &self.provenance,
-            &self.junit_cases(),
-        )
     }
 
     /// The JUnit test cases.
@@ -156,7 +145,7 @@ impl Report {
 }
 
 /// A number in at most 9 characters: fixed for moderate magnitudes, else scientific.
-pub fn num(x: f64) -> String {
+pub(crate) fn num(x: f64) -> String {
     if x == 0.0 || (1e-3..1e5).contains(&x.abs()) {
         format!("{x:.6}").chars().take(9).collect::<String>()
     } else {

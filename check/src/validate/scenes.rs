@@ -19,42 +19,42 @@ use std::sync::atomic::{AtomicU64, Ordering};
 static NON_FINITE: AtomicU64 = AtomicU64::new(0);
 
 /// The count of non-finite samples the suite's renders have produced in this process.
-pub fn non_finite_count() -> u64 {
+pub(crate) fn non_finite_count() -> u64 {
     NON_FINITE.load(Ordering::Relaxed)
 }
 
 /// Build a scene from its JSON description (docs/scene-format.md), through the loader's
 /// own parser and validator. The suite's scenes are fixed and valid, so a failure here is a bug
 /// in the suite: panic with the loader's message.
-pub fn build(v: Value) -> Scene {
+pub(crate) fn build(v: Value) -> Scene {
     let desc: SceneDesc = parse_and_validate(&v.to_string())
         .unwrap_or_else(|e| panic!("suite scene is invalid: {e}"));
     Scene::build(&desc, Path::new(".")).expect("suite scene builds")
 }
 
 /// A parallelogram light as JSON (two-sided, distribution shadows).
-pub fn light(corner: [f64; 3], a: [f64; 3], b: [f64; 3], radiance: f64) -> Value {
+pub(crate) fn light(corner: [f64; 3], a: [f64; 3], b: [f64; 3], radiance: f64) -> Value {
     serde_json::json!({"type": "parallelogram", "corner": corner, "edge_a": a, "edge_b": b,
                        "radiance": [radiance, radiance, radiance], "two_sided": true})
 }
 
 /// Render the whole image.
-pub fn render_all(scene: &Scene) -> Film {
+pub(crate) fn render_all(scene: &Scene) -> Film {
     let film = render(scene, &|| {});
     NON_FINITE.fetch_add(film.non_finite, Ordering::Relaxed);
     film
 }
 
 /// A scene plus what `render_pixel` needs, to estimate chosen pixels only.
-pub struct Pixels<'a> {
-    pub scene: &'a Scene,
+pub(crate) struct Pixels<'a> {
+    pub(crate) scene: &'a Scene,
     integrator: Integrator<'a>,
     plan: Plan,
     area_lights: u32,
 }
 
 impl<'a> Pixels<'a> {
-    pub fn new(scene: &'a Scene) -> Self {
+    pub(crate) fn new(scene: &'a Scene) -> Self {
         Pixels {
             scene,
             integrator: Integrator::new(scene),
@@ -64,7 +64,7 @@ impl<'a> Pixels<'a> {
     }
 
     /// `render_pixel` of pixel `(i, j)`.
-    pub fn pixel(&self, i: u32, j: u32) -> PixelStats {
+    pub(crate) fn pixel(&self, i: u32, j: u32) -> PixelStats {
         let p = render_pixel(
             self.scene,
             &self.integrator,
@@ -81,7 +81,7 @@ impl<'a> Pixels<'a> {
     /// pixel number `pixel` (so different `pixel` values are independent streams). This is
     /// `render_pixel` with the camera replaced by the given ray: the integrator, sample sets
     /// and dimension bookkeeping are the tracer's.
-    pub fn along(&self, ray: &Ray, pixel: u64) -> DVec3 {
+    pub(crate) fn along(&self, ray: &Ray, pixel: u64) -> DVec3 {
         let s = self.scene.settings;
         let sampler = PixelSampler {
             kind: s.sampler,
@@ -112,40 +112,40 @@ fn area_lights(scene: &Scene) -> u32 {
 }
 
 /// Mean of the three channels.
-pub fn grey(v: DVec3) -> f64 {
+pub(crate) fn grey(v: DVec3) -> f64 {
     (v.x + v.y + v.z) / 3.0
 }
 
 /// The partly covered pixels of `reps` independent renders of one square image.
-pub struct Replicates {
+pub(crate) struct Replicates {
     /// Red channel of every pixel whose oracle value is strictly inside (0, 1), all replicates.
-    pub estimate: Vec<f64>,
+    pub(crate) estimate: Vec<f64>,
     /// The oracle values of those pixels, in the same order.
-    pub oracle: Vec<f64>,
+    pub(crate) oracle: Vec<f64>,
     /// The first replicate beside the oracle image.
-    pub panel: Panel,
+    pub(crate) panel: Panel,
 }
 
 /// A case posed as images (what `snell conformance export` writes out): replicate `r` renders
 /// `scenes[r]`, a `size × size` image whose expected red channel is `want` (row-major); the
 /// test uses the pixels [`partly_covered`] by the oracle.
 #[derive(Debug, Clone)]
-pub struct Posed {
-    pub spp: u32,
-    pub size: u32,
-    pub want: Vec<f64>,
-    pub scenes: Vec<Value>,
-    pub title: String,
+pub(crate) struct Posed {
+    pub(crate) spp: u32,
+    pub(crate) size: u32,
+    pub(crate) want: Vec<f64>,
+    pub(crate) scenes: Vec<Value>,
+    pub(crate) title: String,
 }
 
 /// Whether an oracle value is strictly inside (0, 1): the pixels the coverage tests use.
-pub fn partly_covered(w: f64) -> bool {
+pub(crate) fn partly_covered(w: f64) -> bool {
     w > 1e-9 && w < 1.0 - 1e-9
 }
 
 /// Render every replicate of `pose` (typically a sub-seed apart) and collect the pixels the
 /// oracle image has partly covered.
-pub fn replicates(pose: &Posed) -> Replicates {
+pub(crate) fn replicates(pose: &Posed) -> Replicates {
     let size = pose.size;
     assert!(!pose.scenes.is_empty() && pose.want.len() == (size * size) as usize);
     let (mut estimate, mut oracle, mut first) = (Vec::new(), Vec::new(), None);

@@ -5,7 +5,7 @@
 use snell_oracle::stats;
 
 /// Two-sided p-value of a standard-normal statistic: `2 Φ(−|z|)`.
-pub fn normal_two_sided_p(z: f64) -> f64 {
+pub(crate) fn normal_two_sided_p(z: f64) -> f64 {
     if z.is_infinite() {
         return 0.0;
     }
@@ -13,40 +13,40 @@ pub fn normal_two_sided_p(z: f64) -> f64 {
 }
 
 /// Two-sided p-value of a Student-t statistic with `df` degrees of freedom.
-pub fn t_two_sided_p(t: f64, df: f64) -> f64 {
+pub(crate) fn t_two_sided_p(t: f64, df: f64) -> f64 {
     stats::t_two_sided_p(t, df)
 }
 
 /// Exact two-sided binomial test of `k` successes in `n` trials against probability `p`
 /// (`binom.test`'s convention): the p-value.
-pub fn binomial_two_sided_p(k: u64, n: u64, p: f64) -> f64 {
+pub(crate) fn binomial_two_sided_p(k: u64, n: u64, p: f64) -> f64 {
     stats::binomial_test(k, n, p).map_or(f64::NAN, |t| t.p_value)
 }
 
 /// Clopper–Pearson interval for a binomial proportion at confidence `1 − a`.
-pub fn clopper_pearson(k: u64, n: u64, a: f64) -> (f64, f64) {
+pub(crate) fn clopper_pearson(k: u64, n: u64, a: f64) -> (f64, f64) {
     stats::clopper_pearson(k, n, 1.0 - a).map_or((f64::NAN, f64::NAN), |i| (i.lower, i.upper))
 }
 
 /// One-sample Kolmogorov–Smirnov test of `xs` against Uniform(0, 1): `(D, p)`.
-pub fn ks_uniform(xs: &[f64]) -> (f64, f64) {
+pub(crate) fn ks_uniform(xs: &[f64]) -> (f64, f64) {
     let v: Vec<f64> = xs.iter().map(|x| x.clamp(0.0, 1.0)).collect();
     stats::ks_uniform(&v).map_or((f64::NAN, f64::NAN), |t| (t.statistic, t.p_value))
 }
 
 /// Mean and standard error of the mean (`s/√n`, sample standard deviation `s`).
-pub fn mean_se(xs: &[f64]) -> (f64, f64) {
+pub(crate) fn mean_se(xs: &[f64]) -> (f64, f64) {
     let m = stats::RunningMoments::from_slice(xs);
     (m.mean(), m.std_error().unwrap_or(f64::NAN))
 }
 
 /// Log–log least-squares fit of `errors` against `counts` (natural logs).
-pub fn loglog(counts: &[f64], errors: &[f64]) -> stats::LinearFit {
+pub(crate) fn loglog(counts: &[f64], errors: &[f64]) -> stats::LinearFit {
     stats::loglog_fit(counts, errors).expect("positive, finite errors at distinct counts")
 }
 
 /// Pearson correlation of the first coordinate of two equally long point lists.
-pub fn pearson(a: &[f64], b: &[f64]) -> f64 {
+pub(crate) fn pearson(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len() as f64;
     let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
     let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);

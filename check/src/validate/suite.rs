@@ -55,7 +55,7 @@ pub struct Ctx {
 
 impl Ctx {
     /// `quick` in the quick profile, `full` otherwise.
-    pub fn pick<T>(&self, quick: T, full: T) -> T {
+    pub(crate) fn pick<T>(&self, quick: T, full: T) -> T {
         match self.profile {
             Profile::Quick => quick,
             Profile::Full => full,
@@ -63,7 +63,7 @@ impl Ctx {
     }
 
     /// A seed derived from this case's seed for sub-render `k` (replicates, sample counts).
-    pub fn sub_seed(&self, k: u64) -> u64 {
+    pub(crate) fn sub_seed(&self, k: u64) -> u64 {
         mix(self.seed ^ mix(k.wrapping_add(0x51ed_270b_2736_97d5)))
     }
 }
@@ -75,11 +75,11 @@ pub struct CaseDef {
     pub kind: Kind,
     /// Run only in the full profile.
     pub full_only: bool,
-    pub run: fn(&Ctx) -> Case,
+    pub(crate) run: fn(&Ctx) -> Case,
 }
 
 impl CaseDef {
-    pub const fn new(id: &'static str, kind: Kind, run: fn(&Ctx) -> Case) -> Self {
+    pub(crate) const fn new(id: &'static str, kind: Kind, run: fn(&Ctx) -> Case) -> Self {
         CaseDef {
             id,
             kind,
@@ -93,7 +93,7 @@ impl CaseDef {
         self.id.split('.').next().unwrap_or(self.id)
     }
 
-    pub const fn full_only(mut self) -> Self {
+    pub(crate) const fn full_only(mut self) -> Self {
         self.full_only = true;
         self
     }
@@ -107,7 +107,7 @@ pub fn registry() -> Vec<CaseDef> {
 /// The cases a run executes: those of the profile, filtered by `only` — a glob (`*`, `?`,
 /// `[…]`, `{a,b}`) when it contains one of those, else a substring of the id. A malformed glob
 /// is an error naming it.
-pub fn select(profile: Profile, only: Option<&str>) -> Result<Vec<CaseDef>, String> {
+pub(crate) fn select(profile: Profile, only: Option<&str>) -> Result<Vec<CaseDef>, String> {
     let filter = only.map(Filter::new).transpose()?;
     Ok(in_profile(profile)
         .into_iter()
@@ -116,7 +116,7 @@ pub fn select(profile: Profile, only: Option<&str>) -> Result<Vec<CaseDef>, Stri
 }
 
 /// Every case of the profile, unfiltered.
-pub fn in_profile(profile: Profile) -> Vec<CaseDef> {
+pub(crate) fn in_profile(profile: Profile) -> Vec<CaseDef> {
     registry()
         .into_iter()
         .filter(|c| profile == Profile::Full || !c.full_only)
@@ -126,13 +126,13 @@ pub fn in_profile(profile: Profile) -> Vec<CaseDef> {
 /// The `--only` filter: a glob (with `globset`'s syntax; `*` crosses the dots of an id) if the
 /// pattern has a glob metacharacter, otherwise a substring.
 #[derive(Debug, Clone)]
-pub enum Filter {
+pub(crate) enum Filter {
     Glob(globset::GlobMatcher),
     Substring(String),
 }
 
 impl Filter {
-    pub fn new(pattern: &str) -> Result<Filter, String> {
+    pub(crate) fn new(pattern: &str) -> Result<Filter, String> {
         if pattern.contains(['*', '?', '[', '{']) {
             let g = globset::Glob::new(pattern)
                 .map_err(|e| format!("--only {pattern:?}: not a valid glob: {e}"))?;
@@ -142,7 +142,7 @@ impl Filter {
         }
     }
 
-    pub fn matches(&self, id: &str) -> bool {
+    pub(crate) fn matches(&self, id: &str) -> bool {
         match self {
             Filter::Glob(g) => g.is_match(id),
             Filter::Substring(s) => id.contains(s.as_str()),
@@ -163,7 +163,7 @@ pub enum Budget {
 }
 
 impl Budget {
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Budget::Profile => "profile",
             Budget::Selected => "selected",
@@ -283,7 +283,7 @@ pub fn run_one(d: &CaseDef, opts: &Options, alpha: f64) -> Case {
 
 /// The seed a case gets in a suite run with seed `suite_seed` (so `snell conformance export`
 /// poses the very scenes `snell validate` renders).
-pub fn case_seed(suite_seed: u64, id: &str) -> u64 {
+pub(crate) fn case_seed(suite_seed: u64, id: &str) -> u64 {
     mix(suite_seed ^ fnv1a(id))
 }
 

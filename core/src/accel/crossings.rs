@@ -11,7 +11,7 @@ impl Accel {
     /// Every boundary crossing `(t, entering, hit)` of this accelerator's solids along the whole
     /// line through the ray (negative t included), for CSG. Triangles count as entering when
     /// the ray meets their front (outward, counter-clockwise) side.
-    pub fn crossings(&self, ray: &Ray, out: &mut Vec<(f32, bool, Hit)>) {
+    pub(crate) fn crossings(&self, ray: &Ray, out: &mut Vec<(f32, bool, Hit)>) {
         for k in 0..self.prims.len() {
             let mut local = Vec::new();
             match self.prims[k].shape {

@@ -17,7 +17,7 @@ use crate::math::{Interval, Ray};
 
 /// Whether this CPU has AVX2 and FMA (detected once, then a relaxed load).
 #[inline(always)]
-pub fn fma() -> bool {
+pub(crate) fn fma() -> bool {
     is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")
 }
 

@@ -53,7 +53,7 @@ impl Accel {
 
     /// Build over `prims`, whose `Shape::Instance(i)` and `Shape::Csg(i)` index `instances`
     /// and `csgs`. The list is reordered to the BVH's leaf order.
-    pub fn with_parts(prims: Vec<Prim>, instances: Vec<Instance>, csgs: Vec<Csg>) -> Self {
+    pub(crate) fn with_parts(prims: Vec<Prim>, instances: Vec<Instance>, csgs: Vec<Csg>) -> Self {
         let bound = |p: &Prim| match p.shape {
             Shape::Instance(i) => instances[i as usize].bounds(),
             Shape::Csg(i) => csgs[i as usize].bounds(),
@@ -101,21 +101,8 @@ impl Accel {
         }
     }
 
-    /// The primitive at `index` of this accelerator.
-    pub fn prim(&self, index: u32) -> &Prim {
-        &self.prims[index as usize]
-    }
-
     pub fn prims(&self) -> &[Prim] {
         &self.prims
-    }
-
-    pub fn instances(&self) -> &[Instance] {
-        &self.instances
-    }
-
-    pub fn csgs(&self) -> &[Csg] {
-        &self.csgs
     }
 
     /// Bounds of the bounded primitives (empty if there are none).
@@ -124,7 +111,7 @@ impl Accel {
     }
 
     /// Bounds of everything, or `None` if any primitive is unbounded.
-    pub fn total_bounds(&self) -> Option<Aabb> {
+    pub(crate) fn total_bounds(&self) -> Option<Aabb> {
         (self.bounded == self.prims.len() && self.bounded > 0).then_some(self.bounds)
     }
 

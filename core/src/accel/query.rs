@@ -9,13 +9,13 @@ use crate::geometry::WatertightRay;
 use crate::math::{Interval, Ray};
 
 /// Nearest hit: shrink `tmax` to each hit found.
-pub struct Nearest<'a> {
-    pub accel: &'a Accel,
-    pub bvh: &'a WideBvh,
-    pub ray: &'a Ray,
-    pub wr: &'a WatertightRay,
-    pub range: Interval,
-    pub best: &'a mut Best,
+pub(crate) struct Nearest<'a> {
+    pub(crate) accel: &'a Accel,
+    pub(crate) bvh: &'a WideBvh,
+    pub(crate) ray: &'a Ray,
+    pub(crate) wr: &'a WatertightRay,
+    pub(crate) range: Interval,
+    pub(crate) best: &'a mut Best,
 }
 
 impl Visit for Nearest<'_> {
@@ -44,13 +44,13 @@ impl Visit for Nearest<'_> {
 }
 
 /// Any hit: stop (return −∞) at the first.
-pub struct Any<'a> {
-    pub accel: &'a Accel,
-    pub bvh: &'a WideBvh,
-    pub ray: &'a Ray,
-    pub wr: &'a WatertightRay,
-    pub range: Interval,
-    pub hit: bool,
+pub(crate) struct Any<'a> {
+    pub(crate) accel: &'a Accel,
+    pub(crate) bvh: &'a WideBvh,
+    pub(crate) ray: &'a Ray,
+    pub(crate) wr: &'a WatertightRay,
+    pub(crate) range: Interval,
+    pub(crate) hit: bool,
 }
 
 impl Visit for Any<'_> {

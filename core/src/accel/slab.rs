@@ -6,7 +6,7 @@ use crate::math::Ray;
 
 /// Per-ray constants of the slab test.
 #[derive(Debug, Clone, Copy)]
-pub struct TraversalRay {
+pub(crate) struct TraversalRay {
     org: [f32; 3],
     inv: [f32; 3],
     /// Row of `Node::bounds` holding each axis's entry (near) and exit (far) planes.
@@ -20,14 +20,14 @@ const TINY_SLOPE: f32 = 1.0 / 1_099_511_627_776.0;
 /// Exit distances (and the `tmax` a box's entry is compared with) are scaled up by this
 /// (≥ 1 + 2γ(3), pbrt-v4 §6.8.2) so that the rounding of `(plane − o) · (1/d)` never culls a box
 /// the ray touches.
-pub const FAR_SCALE: f32 = 1.0 + 4.0 * f32::EPSILON;
+pub(crate) const FAR_SCALE: f32 = 1.0 + 4.0 * f32::EPSILON;
 
 impl TraversalRay {
     /// A direction component below `2⁻⁴⁰ max|dᵢ|` gets the inverse `±2⁴⁰ / max|dᵢ|`: a drift
     /// far below the boxes' padding, and still finite (so `0 · (1/d)` is never NaN). Its sign
     /// follows `c < 0`, so `−0` counts as positive.
     #[inline]
-    pub fn new(ray: &Ray) -> Self {
+    pub(crate) fn new(ray: &Ray) -> Self {
         let d = ray.dir;
         let floor = (d.abs().max_element() * TINY_SLOPE).max(f32::MIN_POSITIVE);
         let inv = |c: f32| {
@@ -68,7 +68,7 @@ fn min(a: f32, b: f32) -> f32 {
 /// AVX pass; both do the portable version's operations lane by lane, so give the same bits.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-pub fn slab8<const AVX: bool>(
+pub(crate) fn slab8<const AVX: bool>(
     node: &Node,
     r: &TraversalRay,
     tmin: f32,
@@ -155,7 +155,7 @@ fn slab8_avx(node: &Node, r: &TraversalRay, tmin: f32, tmax: f32, entry: &mut [f
 /// Portable version of the slab test above.
 #[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
-pub fn slab8<const AVX: bool>(
+pub(crate) fn slab8<const AVX: bool>(
     node: &Node,
     r: &TraversalRay,
     tmin: f32,

@@ -3,7 +3,7 @@
 //! shrinking `tmax` has passed. The leaf callback decides what a leaf
 //! means (nearest hit, any hit, every hit) by the `tmax` it returns.
 
-pub use super::slab::TraversalRay;
+pub(crate) use super::slab::TraversalRay;
 use super::slab::{FAR_SCALE, slab8};
 use super::wide::{Child, Node, WIDTH, WideBvh};
 use std::mem::MaybeUninit;
@@ -72,7 +72,7 @@ impl Stack {
 
 /// What to do at a leaf: given the leaf and the current `tmax`, return the new `tmax` (smaller
 /// after a hit; below `tmin`, e.g. −∞, to stop).
-pub trait Visit {
+pub(crate) trait Visit {
     fn leaf(&mut self, leaf: Child, t_max: f32) -> f32;
 }
 
@@ -86,7 +86,7 @@ impl<F: FnMut(Child, f32) -> f32> Visit for F {
 /// Visit the leaves the ray may meet within `[tmin, tmax]`, nearest box first. `AVX` selects
 /// the 8-wide AVX slab test; it must be `true` only in code compiled for AVX2 (`dispatch`).
 #[inline(always)]
-pub fn traverse<const AVX: bool>(
+pub(crate) fn traverse<const AVX: bool>(
     bvh: &WideBvh,
     r: &TraversalRay,
     tmin: f32,

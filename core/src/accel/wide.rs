@@ -15,20 +15,20 @@ use crate::geometry::{LANES, Triangle, TrianglePacket};
 use obvhs::bvh2::Bvh2;
 
 /// Children per node.
-pub const WIDTH: usize = 8;
+pub(crate) const WIDTH: usize = 8;
 
 /// Tag of a child word that is a leaf (otherwise it is an internal node's index).
 const LEAF: u32 = 1 << 31;
 /// Tag (with [`LEAF`]) of a leaf stored as a triangle packet: the low bits index `packets`.
 const PACKET: u32 = 1 << 30;
 /// Most primitives in a leaf (obvhs's leaf collapse is asked for no more).
-pub const MAX_LEAF: u32 = 4;
+pub(crate) const MAX_LEAF: u32 = 4;
 /// The child word of an empty slot (its box is empty, so the slab test never reports it).
-pub const EMPTY: u32 = u32::MAX;
+pub(crate) const EMPTY: u32 = u32::MAX;
 
 /// What a child word refers to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Child {
+pub(crate) enum Child {
     Node(u32),
     /// `count` (1 to [`MAX_LEAF`]) consecutive primitives from `first`.
     Leaf {
@@ -41,7 +41,7 @@ pub enum Child {
 
 impl Child {
     #[inline(always)]
-    pub fn decode(word: u32) -> Child {
+    pub(crate) fn decode(word: u32) -> Child {
         if word & LEAF == 0 {
             Child::Node(word)
         } else if word & PACKET != 0 {
@@ -60,16 +60,16 @@ impl Child {
 /// child word per lane.
 #[derive(Debug, Clone)]
 #[repr(C, align(64))]
-pub struct Node {
-    pub bounds: [[f32; WIDTH]; 6],
-    pub child: [u32; WIDTH],
+pub(crate) struct Node {
+    pub(crate) bounds: [[f32; WIDTH]; 6],
+    pub(crate) child: [u32; WIDTH],
 }
 
 /// The flattened tree; `nodes[0]` is the root.
 #[derive(Debug, Clone)]
-pub struct WideBvh {
-    pub nodes: Vec<Node>,
-    pub packets: Vec<TrianglePacket>,
+pub(crate) struct WideBvh {
+    pub(crate) nodes: Vec<Node>,
+    pub(crate) packets: Vec<TrianglePacket>,
 }
 
 impl WideBvh {
@@ -78,7 +78,7 @@ impl WideBvh {
     /// the reordered list). Which BVH2 nodes become 8-wide nodes is chosen by [`Collapse`]
     /// (least total surface area of the wide nodes, so fuller nodes and fewer of them).
     /// `triangle(k)` is primitive `k`'s triangle, if it is one.
-    pub fn new(bvh2: &Bvh2, triangle: impl Fn(usize) -> Option<Triangle>) -> Self {
+    pub(crate) fn new(bvh2: &Bvh2, triangle: impl Fn(usize) -> Option<Triangle>) -> Self {
         assert!(
             bvh2.primitive_indices.len() < (1 << 27),
             "too many primitives for a leaf word"

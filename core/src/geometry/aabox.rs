@@ -6,16 +6,16 @@ use glam::DVec3;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AaBox {
-    pub min: DVec3,
-    pub max: DVec3,
+    pub(crate) min: DVec3,
+    pub(crate) max: DVec3,
 }
 
 /// Where a ray crosses a box's boundary: parameter and the face (axis, is-max-side).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BoxCrossing {
-    pub t: f64,
-    pub axis: usize,
-    pub max_side: bool,
+    pub(crate) t: f64,
+    pub(crate) axis: usize,
+    pub(crate) max_side: bool,
 }
 
 impl AaBox {
@@ -24,12 +24,12 @@ impl AaBox {
         AaBox { min, max }
     }
 
-    pub fn bounds(&self) -> Aabb {
+    pub(crate) fn bounds(&self) -> Aabb {
         Aabb::from_f64(self.min, self.max)
     }
 
     /// Entry and exit crossings of the line through the ray, or `None` if it misses.
-    pub fn crossings(&self, ray: &Ray) -> Option<(BoxCrossing, BoxCrossing)> {
+    pub(crate) fn crossings(&self, ray: &Ray) -> Option<(BoxCrossing, BoxCrossing)> {
         let o = ray.origin.as_dvec3();
         let d = ray.dir.as_dvec3();
         let mut enter = BoxCrossing {
@@ -85,7 +85,7 @@ impl AaBox {
     }
 
     /// The hit point with the face coordinate snapped exactly onto the face.
-    pub fn surface_point(&self, ray: &Ray, t: f32) -> SurfacePoint {
+    pub(crate) fn surface_point(&self, ray: &Ray, t: f32) -> SurfacePoint {
         let o = ray.origin.as_dvec3();
         let d = ray.dir.as_dvec3();
         let mut p = o + t as f64 * d;

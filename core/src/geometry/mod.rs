@@ -11,13 +11,13 @@ mod triangle;
 mod triangle_packet;
 
 pub use aabox::{AaBox, BoxCrossing};
-pub use moving_sphere::MovingSphere;
-pub use obvhs::aabb::Aabb;
+pub(crate) use moving_sphere::MovingSphere;
+pub(crate) use obvhs::aabb::Aabb;
 pub use parallelogram::Parallelogram;
 pub use plane::Plane;
 pub use sphere::Sphere;
 pub use triangle::{Triangle, TriangleHit, WatertightRay};
-pub use triangle_packet::{LANES, TrianglePacket};
+pub(crate) use triangle_packet::{LANES, TrianglePacket};
 
 use crate::math::gamma;
 use glam::{DVec3, Vec3A};
@@ -35,7 +35,7 @@ impl SurfacePoint {
     /// From a point computed in f64 that lies on the surface up to f64 rounding: the error is
     /// that of rounding to f32, bounded by `γ(2)·|p|` per axis (one rounding plus margin for the
     /// f64 noise), with a floor of the smallest normal f32 so no component is ever zero.
-    pub fn from_f64(p: DVec3, n: DVec3) -> Self {
+    pub(crate) fn from_f64(p: DVec3, n: DVec3) -> Self {
         let p32 = p.as_vec3a();
         let err = gamma(2) * p32.abs() + Vec3A::splat(f32::MIN_POSITIVE);
         SurfacePoint {
@@ -47,7 +47,7 @@ impl SurfacePoint {
 }
 
 /// An f64 box rounded outward to f32, so the f32 bound contains the f64 shape.
-pub fn aabb_from_f64(min: DVec3, max: DVec3) -> Aabb {
+pub(crate) fn aabb_from_f64(min: DVec3, max: DVec3) -> Aabb {
     let lo = min.as_vec3a();
     let hi = max.as_vec3a();
     let lo = Vec3A::new(lo.x.next_down(), lo.y.next_down(), lo.z.next_down());
@@ -56,7 +56,7 @@ pub fn aabb_from_f64(min: DVec3, max: DVec3) -> Aabb {
 }
 
 /// Extension to build obvhs boxes from f64 corners.
-pub trait AabbExt {
+pub(crate) trait AabbExt {
     fn from_f64(min: DVec3, max: DVec3) -> Aabb;
 }
 

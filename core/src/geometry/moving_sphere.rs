@@ -7,17 +7,17 @@ use glam::DVec3;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MovingSphere {
-    pub center0: DVec3,
-    pub center1: DVec3,
-    pub radius: f64,
+    pub(crate) center0: DVec3,
+    pub(crate) center1: DVec3,
+    pub(crate) radius: f64,
     /// The shutter `[t0, t1]`; with `t1 = t0` the sphere sits at `center0`.
-    pub shutter: [f32; 2],
+    pub(crate) shutter: [f32; 2],
 }
 
 impl MovingSphere {
     /// The sphere at time `t` (clamped to the shutter).
     #[inline]
-    pub fn at(&self, t: f32) -> Sphere {
+    pub(crate) fn at(&self, t: f32) -> Sphere {
         let [t0, t1] = self.shutter;
         let s = if t1 > t0 {
             ((t - t0) / (t1 - t0)).clamp(0.0, 1.0) as f64
@@ -29,7 +29,7 @@ impl MovingSphere {
 
     /// Bounds over the whole path: the union of the end spheres' boxes, which contains every
     /// intermediate sphere because the path is a segment and boxes are convex.
-    pub fn bounds(&self) -> Aabb {
+    pub(crate) fn bounds(&self) -> Aabb {
         let a = Sphere::new(self.center0, self.radius).bounds();
         if crate::mutant::active(crate::mutant::Mutant::MotionBoundsT0) {
             return a;
@@ -39,11 +39,11 @@ impl MovingSphere {
     }
 
     #[inline]
-    pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<f32> {
+    pub(crate) fn intersect(&self, ray: &Ray, range: Interval) -> Option<f32> {
         self.at(ray.time).intersect(ray, range)
     }
 
-    pub fn surface_point(&self, ray: &Ray, t: f32) -> SurfacePoint {
+    pub(crate) fn surface_point(&self, ray: &Ray, t: f32) -> SurfacePoint {
         self.at(ray.time).surface_point(ray, t)
     }
 }

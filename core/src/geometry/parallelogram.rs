@@ -6,9 +6,9 @@ use glam::DVec3;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Parallelogram {
-    pub corner: DVec3,
-    pub edge_a: DVec3,
-    pub edge_b: DVec3,
+    pub(crate) corner: DVec3,
+    pub(crate) edge_a: DVec3,
+    pub(crate) edge_b: DVec3,
     /// `a × b` (not normalised): its length is the area.
     cross: DVec3,
     normal: DVec3,
@@ -28,15 +28,15 @@ impl Parallelogram {
     }
 
     /// Unit normal `normalize(a × b)`.
-    pub fn normal(&self) -> DVec3 {
+    pub(crate) fn normal(&self) -> DVec3 {
         self.normal
     }
 
-    pub fn area(&self) -> f64 {
+    pub(crate) fn area(&self) -> f64 {
         self.cross.length()
     }
 
-    pub fn bounds(&self) -> Aabb {
+    pub(crate) fn bounds(&self) -> Aabb {
         let pts = [
             self.corner,
             self.corner + self.edge_a,
@@ -73,14 +73,14 @@ impl Parallelogram {
     }
 
     /// The point `c + α a + β b`, exactly on the plane up to f64 noise.
-    pub fn surface_point(&self, ray: &Ray, _t: f32) -> SurfacePoint {
+    pub(crate) fn surface_point(&self, ray: &Ray, _t: f32) -> SurfacePoint {
         let (_, a, b) = self.solve(ray).unwrap_or((0.0, 0.5, 0.5));
         let p = self.corner + a.clamp(0.0, 1.0) * self.edge_a + b.clamp(0.0, 1.0) * self.edge_b;
         SurfacePoint::from_f64(p, self.normal)
     }
 
     /// The point at coordinates `(ξ1, ξ2)` of the unit square.
-    pub fn point_at(&self, xi1: f64, xi2: f64) -> DVec3 {
+    pub(crate) fn point_at(&self, xi1: f64, xi2: f64) -> DVec3 {
         self.corner + xi1 * self.edge_a + xi2 * self.edge_b
     }
 }

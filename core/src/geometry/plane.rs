@@ -8,8 +8,8 @@ use glam::DVec3;
 /// behind the normal, `(p − point)·normal ≤ 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Plane {
-    pub point: DVec3,
-    pub normal: DVec3,
+    pub(crate) point: DVec3,
+    pub(crate) normal: DVec3,
 }
 
 impl Plane {
@@ -21,7 +21,7 @@ impl Plane {
     }
 
     /// `t = (point − o)·n / (d·n)`, in f64; `None` when parallel.
-    pub fn t_of(&self, ray: &Ray) -> Option<f64> {
+    pub(crate) fn t_of(&self, ray: &Ray) -> Option<f64> {
         let denom = ray.dir.as_dvec3().dot(self.normal);
         if denom == 0.0 {
             return None;
@@ -36,7 +36,7 @@ impl Plane {
     }
 
     /// Hit point projected back onto the plane in f64.
-    pub fn surface_point(&self, ray: &Ray, t: f32) -> SurfacePoint {
+    pub(crate) fn surface_point(&self, ray: &Ray, t: f32) -> SurfacePoint {
         let p = ray.origin.as_dvec3() + t as f64 * ray.dir.as_dvec3();
         let on = p - (p - self.point).dot(self.normal) * self.normal;
         SurfacePoint::from_f64(on, self.normal)

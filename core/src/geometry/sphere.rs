@@ -9,7 +9,7 @@ use glam::DVec3;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sphere {
     pub center: DVec3,
-    pub radius: f64,
+    pub(crate) radius: f64,
 }
 
 impl Sphere {
@@ -18,7 +18,7 @@ impl Sphere {
         Sphere { center, radius }
     }
 
-    pub fn bounds(&self) -> Aabb {
+    pub(crate) fn bounds(&self) -> Aabb {
         let r = DVec3::splat(self.radius);
         Aabb::from_f64(self.center - r, self.center + r)
     }
@@ -29,7 +29,7 @@ impl Sphere {
     /// `a (r² − |f − (b/a) d|²)`, which avoids the cancellation of `b² − a c` for distant
     /// origins, and the roots as `c/q` and `q/a` with `q = −(b + sign(b)√Δ)`, which avoids the
     /// cancellation of `−b ± √Δ` (Press et al., Numerical Recipes §5.6).
-    pub fn roots(&self, ray: &Ray) -> Option<(f64, f64)> {
+    pub(crate) fn roots(&self, ray: &Ray) -> Option<(f64, f64)> {
         #[cfg(feature = "mutants")]
         if crate::mutant::active(crate::mutant::Mutant::SphereNaive) {
             return crate::mutant::bodies::sphere_roots_naive(self.center, self.radius, ray);
@@ -71,7 +71,7 @@ impl Sphere {
     ///
     /// The point is re-projected onto the sphere in f64, so its only error is the final
     /// rounding to f32 (half an ulp per component) plus f64 noise; we bound it by `γ(2)·|p|`.
-    pub fn surface_point(&self, ray: &Ray, t: f32) -> SurfacePoint {
+    pub(crate) fn surface_point(&self, ray: &Ray, t: f32) -> SurfacePoint {
         let p = ray.origin.as_dvec3() + t as f64 * ray.dir.as_dvec3();
         let mut radial = p - self.center;
         if radial == DVec3::ZERO {

@@ -13,7 +13,7 @@ use glam::{DVec3, Vec3A};
 /// shear that maps the ray direction onto +z.
 #[derive(Debug, Clone, Copy)]
 pub struct WatertightRay {
-    pub origin: Vec3A,
+    pub(crate) origin: Vec3A,
     /// The direction, for the f64 re-check of a t that f32 cannot prove positive.
     dir: Vec3A,
     pub(super) kx: usize,
@@ -54,15 +54,15 @@ impl WatertightRay {
 /// A triangle with its vertices; `Copy` so leaves can hold it inline.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Triangle {
-    pub v: [Vec3A; 3],
+    pub(crate) v: [Vec3A; 3],
 }
 
 /// Parameter and barycentrics `(b1, b2)` of a hit: `p = (1 − b1 − b2) v0 + b1 v1 + b2 v2`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TriangleHit {
     pub t: f32,
-    pub b1: f32,
-    pub b2: f32,
+    pub(crate) b1: f32,
+    pub(crate) b2: f32,
 }
 
 #[inline(always)]
@@ -80,7 +80,7 @@ impl Triangle {
     }
 
     /// Unnormalised geometric normal `(v1 − v0) × (v2 − v0)`.
-    pub fn cross(&self) -> Vec3A {
+    pub(crate) fn cross(&self) -> Vec3A {
         (self.v[1] - self.v[0]).cross(self.v[2] - self.v[0])
     }
 
@@ -196,7 +196,7 @@ impl Triangle {
 
     /// Surface point by barycentric interpolation (not `o + t d`), with pbrt-v4's bound
     /// `γ(7)·Σ|bᵢ vᵢ|` on its error (eq. 6.25), and the unit geometric normal.
-    pub fn surface_point(&self, b1: f32, b2: f32) -> SurfacePoint {
+    pub(crate) fn surface_point(&self, b1: f32, b2: f32) -> SurfacePoint {
         let b0 = 1.0 - b1 - b2;
         let [v0, v1, v2] = self.v;
         let p = b0 * v0 + b1 * v1 + b2 * v2;
@@ -219,7 +219,7 @@ impl Triangle {
         }
     }
 
-    pub fn bounds(&self) -> super::Aabb {
+    pub(crate) fn bounds(&self) -> super::Aabb {
         let [a, b, c] = self.v;
         super::Aabb::new(a.min(b).min(c), a.max(b).max(c))
     }

@@ -17,22 +17,22 @@ use super::{Triangle, TriangleHit, WatertightRay};
 use glam::Vec3A;
 
 /// Lanes per packet.
-pub const LANES: usize = 4;
+pub(crate) const LANES: usize = 4;
 
 /// Up to four triangles: `v[vertex][axis][lane]`, and the accelerator index of lane 0 (lanes
 /// are consecutive primitives).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C, align(16))]
-pub struct TrianglePacket {
+pub(crate) struct TrianglePacket {
     v: [[[f32; LANES]; 3]; 3],
-    pub first: u32,
+    pub(crate) first: u32,
     /// Lanes in use, as a bit mask.
-    pub lanes: u32,
+    pub(crate) lanes: u32,
 }
 
 impl TrianglePacket {
     /// A packet of `tris` (1 to 4 triangles), primitives `first..first + tris.len()`.
-    pub fn new(tris: &[Triangle], first: u32) -> Self {
+    pub(crate) fn new(tris: &[Triangle], first: u32) -> Self {
         assert!((1..=LANES).contains(&tris.len()));
         let mut v = [[[0.0; LANES]; 3]; 3];
         for (vertex, rows) in v.iter_mut().enumerate() {
@@ -52,7 +52,7 @@ impl TrianglePacket {
 
     /// The triangle of `lane`, bit for bit as given to [`TrianglePacket::new`].
     #[inline(always)]
-    pub fn triangle(&self, lane: usize) -> Triangle {
+    pub(crate) fn triangle(&self, lane: usize) -> Triangle {
         let v = |i: usize| {
             let w = &self.v[i];
             Vec3A::new(w[0][lane], w[1][lane], w[2][lane])
@@ -63,7 +63,7 @@ impl TrianglePacket {
     /// The nearest exact hit with `t_min < t < t_max`: its lane and the hit. Lanes are tried
     /// in order, each against the nearest so far, as the scalar loop over the leaf does.
     #[inline(always)]
-    pub fn nearest(
+    pub(crate) fn nearest(
         &self,
         wr: &WatertightRay,
         t_min: f32,
@@ -74,7 +74,7 @@ impl TrianglePacket {
 
     /// Whether some triangle is hit with `t_min < t < t_max`.
     #[inline(always)]
-    pub fn any(&self, wr: &WatertightRay, t_min: f32, t_max: f32) -> bool {
+    pub(crate) fn any(&self, wr: &WatertightRay, t_min: f32, t_max: f32) -> bool {
         self.search::<true>(wr, t_min, t_max).is_some()
     }
 
@@ -108,7 +108,7 @@ impl TrianglePacket {
     /// SSE2, the same operations as the portable version below.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
-    pub fn candidates(&self, wr: &WatertightRay) -> u32 {
+    pub(crate) fn candidates(&self, wr: &WatertightRay) -> u32 {
         use std::arch::x86_64::*;
         // SAFETY: SSE2 is part of the x86-64 baseline; the packet is 16-byte aligned and each
         // `[f32; 4]` row is 16 bytes, so the loads are aligned and in bounds.
@@ -172,7 +172,7 @@ impl TrianglePacket {
     /// Bit mask of the lanes whose triangle the exact test may hit (a superset of them).
     #[cfg(not(target_arch = "x86_64"))]
     #[inline(always)]
-    pub fn candidates(&self, wr: &WatertightRay) -> u32 {
+    pub(crate) fn candidates(&self, wr: &WatertightRay) -> u32 {
         let (kx, ky, kz) = (wr.kx, wr.ky, wr.kz);
         let (ox, oy, oz) = (wr.origin[kx], wr.origin[ky], wr.origin[kz]);
         let mut px = [[0.0f32; LANES]; 3];

@@ -33,7 +33,7 @@ impl<'a> SampleCtx<'a> {
     }
 
     /// Sample `k` of dimension `d`.
-    pub fn get(&mut self, d: u32) -> Vec2 {
+    pub(crate) fn get(&mut self, d: u32) -> Vec2 {
         let i = d as usize;
         if self.sets.len() <= i {
             self.sets.resize(i + 1, None);
@@ -43,17 +43,17 @@ impl<'a> SampleCtx<'a> {
     }
 
     /// Dimension of area light `l` at bounce `depth`.
-    pub fn light_dim(&self, depth: u32, l: u32) -> u32 {
+    pub(crate) fn light_dim(&self, depth: u32, l: u32) -> u32 {
         dim::FIRST_FREE + depth * self.stride + l
     }
 
     /// Dimension of the glossy perturbation at bounce `depth`.
-    pub fn glossy_dim(&self, depth: u32) -> u32 {
+    pub(crate) fn glossy_dim(&self, depth: u32) -> u32 {
         dim::FIRST_FREE + depth * self.stride + self.stride - 2
     }
 
     /// Dimension of the stochastic reflect/refract choice at bounce `depth`.
-    pub fn split_dim(&self, depth: u32) -> u32 {
+    pub(crate) fn split_dim(&self, depth: u32) -> u32 {
         dim::FIRST_FREE + depth * self.stride + self.stride - 1
     }
 }

@@ -33,7 +33,7 @@ pub fn glossy_direction(r: Vec3A, n: Vec3A, blur: f32, xi: glam::Vec2) -> Option
 
 /// Radiance along rays of one scene.
 pub struct Integrator<'a> {
-    pub scene: &'a Scene,
+    pub(crate) scene: &'a Scene,
 }
 
 impl<'a> Integrator<'a> {

@@ -7,7 +7,7 @@ use glam::Vec3A;
 pub struct Frame {
     pub u: Vec3A,
     pub v: Vec3A,
-    pub w: Vec3A,
+    pub(crate) w: Vec3A,
 }
 
 impl Frame {

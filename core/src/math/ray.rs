@@ -6,10 +6,10 @@ use glam::Vec3A;
 /// transforms rays without renormalising, so t keeps its meaning across spaces (FCG 13.2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ray {
-    pub origin: Vec3A,
+    pub(crate) origin: Vec3A,
     pub dir: Vec3A,
     /// Time within the shutter, for moving geometry (FCG 13.4.5).
-    pub time: f32,
+    pub(crate) time: f32,
 }
 
 impl Ray {
@@ -42,7 +42,8 @@ pub struct Interval {
 }
 
 impl Interval {
-    pub const EMPTY: Interval = Interval {
+    #[cfg(test)]
+    pub(crate) const EMPTY: Interval = Interval {
         min: f32::INFINITY,
         max: f32::NEG_INFINITY,
     };
@@ -58,19 +59,21 @@ impl Interval {
         Interval::new(0.0, f32::INFINITY)
     }
 
+    #[cfg(test)]
     #[inline]
-    pub fn contains(&self, t: f32) -> bool {
+    pub(crate) fn contains(&self, t: f32) -> bool {
         self.min <= t && t <= self.max
     }
 
     /// Open on both ends: `min < t < max`. Hits exactly at an end are excluded.
     #[inline]
-    pub fn surrounds(&self, t: f32) -> bool {
+    pub(crate) fn surrounds(&self, t: f32) -> bool {
         self.min < t && t < self.max
     }
 
+    #[cfg(test)]
     #[inline]
-    pub fn is_empty(&self) -> bool {
+    pub(crate) fn is_empty(&self) -> bool {
         self.min > self.max
     }
 }

@@ -187,7 +187,7 @@ static ACTIVE: AtomicU8 = AtomicU8::new(0);
 /// so the `snell` binary, turns on) it is one relaxed load, the hook's whole cost; without it
 /// (the tracer built alone) it is the constant `false` and the hooks compile away.
 #[inline(always)]
-pub fn active(m: Mutant) -> bool {
+pub(crate) fn active(m: Mutant) -> bool {
     cfg!(feature = "mutants") && ACTIVE.load(Ordering::Relaxed) == m as u8
 }
 

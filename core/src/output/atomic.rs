@@ -13,8 +13,8 @@ use tempfile::NamedTempFile;
 /// A failed write: which file, and why.
 #[derive(Debug)]
 pub struct WriteError {
-    pub path: PathBuf,
-    pub source: io::Error,
+    pub(crate) path: PathBuf,
+    pub(crate) source: io::Error,
 }
 
 impl fmt::Display for WriteError {

@@ -75,7 +75,7 @@ pub fn stage_exr(
 }
 
 /// [`stage_exr`] of an image it may consume (no copy of the channels).
-pub fn stage_exr_owned(
+pub(crate) fn stage_exr_owned(
     staged: &mut Staged,
     path: &Path,
     img: ExrImage,

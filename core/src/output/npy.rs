@@ -19,9 +19,9 @@ const MAGIC: &[u8] = b"\x93NUMPY";
 /// A 2-D float32 array, row-major.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Array2 {
-    pub rows: usize,
-    pub cols: usize,
-    pub data: Vec<f32>,
+    pub(crate) rows: usize,
+    pub(crate) cols: usize,
+    pub(crate) data: Vec<f32>,
 }
 
 /// A parsed header dict.

@@ -20,10 +20,10 @@ use crate::mutant::{self, Mutant};
 
 /// Relative thickness below which a CSG interval is treated as rounding noise: about 170 f32
 /// ulps, far above the error of f32 hit points and far below any modelled feature.
-pub const CSG_TOLERANCE: f32 = 1e-5;
+pub(crate) const CSG_TOLERANCE: f32 = 1e-5;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum CsgNode {
+pub(crate) enum CsgNode {
     /// Operand `leaves[i]`.
     Leaf(u32),
     Op {
@@ -34,17 +34,17 @@ pub enum CsgNode {
 }
 
 #[derive(Debug)]
-pub struct Csg {
-    pub nodes: Vec<CsgNode>,
-    pub root: u32,
-    pub leaves: Vec<Accel>,
+pub(crate) struct Csg {
+    pub(crate) nodes: Vec<CsgNode>,
+    pub(crate) root: u32,
+    pub(crate) leaves: Vec<Accel>,
     bounds: Option<Aabb>,
     /// `CSG_TOLERANCE · scale` in length units.
     tol_len: f32,
 }
 
 impl Csg {
-    pub fn new(nodes: Vec<CsgNode>, root: u32, leaves: Vec<Accel>) -> Self {
+    pub(crate) fn new(nodes: Vec<CsgNode>, root: u32, leaves: Vec<Accel>) -> Self {
         let mut c = Csg {
             nodes,
             root,
@@ -95,7 +95,7 @@ impl Csg {
         }
     }
 
-    pub fn bounds(&self) -> Option<Aabb> {
+    pub(crate) fn bounds(&self) -> Option<Aabb> {
         self.bounds
     }
 
@@ -133,7 +133,7 @@ impl Csg {
 
     /// Nearest boundary of the solid with t strictly inside `range`; the path starts at the
     /// leaf index.
-    pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<Hit> {
+    pub(crate) fn intersect(&self, ray: &Ray, range: Interval) -> Option<Hit> {
         let spans = self.spans(self.root, ray, self.tol(ray));
         spans
             .iter()
@@ -143,7 +143,7 @@ impl Csg {
     }
 
     /// All boundary crossings of the result along the whole line (for nesting in other CSG).
-    pub fn crossings(&self, ray: &Ray, out: &mut Vec<(f32, bool, Hit)>) {
+    pub(crate) fn crossings(&self, ray: &Ray, out: &mut Vec<(f32, bool, Hit)>) {
         for s in self.spans(self.root, ray, self.tol(ray)) {
             if let Some(h) = s.b0 {
                 out.push((h.t, true, h));

@@ -11,10 +11,10 @@ pub const MAX_LEVELS: usize = 8;
 pub struct Hit {
     pub t: f32,
     /// Barycentrics of triangle hits (`p = (1 − b1 − b2) v0 + b1 v1 + b2 v2`).
-    pub b1: f32,
-    pub b2: f32,
+    pub(crate) b1: f32,
+    pub(crate) b2: f32,
     /// The normal is flipped: the surface belongs to the right operand of a CSG difference.
-    pub flip: bool,
+    pub(crate) flip: bool,
     len: u8,
     path: [u32; MAX_LEVELS],
 }
@@ -22,7 +22,7 @@ pub struct Hit {
 impl Hit {
     /// A hit on a leaf shape, with an empty path.
     #[inline]
-    pub fn leaf(t: f32, b1: f32, b2: f32) -> Self {
+    pub(crate) fn leaf(t: f32, b1: f32, b2: f32) -> Self {
         Hit {
             t,
             b1,
@@ -35,7 +35,7 @@ impl Hit {
 
     /// A hit on leaf primitive `index` of the top accelerator (path `[index]`).
     #[inline]
-    pub fn top(t: f32, b1: f32, b2: f32, index: u32) -> Self {
+    pub(crate) fn top(t: f32, b1: f32, b2: f32, index: u32) -> Self {
         let mut path = [0; MAX_LEVELS];
         path[0] = index;
         Hit {
@@ -50,7 +50,7 @@ impl Hit {
 
     /// The same hit seen one level up, through primitive `index`.
     #[inline]
-    pub fn prepend(mut self, index: u32) -> Self {
+    pub(crate) fn prepend(mut self, index: u32) -> Self {
         assert!(
             (self.len as usize) < MAX_LEVELS,
             "nesting deeper than MAX_LEVELS"
@@ -62,24 +62,24 @@ impl Hit {
     }
 
     #[inline]
-    pub fn flipped(mut self) -> Self {
+    pub(crate) fn flipped(mut self) -> Self {
         self.flip = !self.flip;
         self
     }
 
     /// The primitive index at `level` of the path.
     #[inline]
-    pub fn at(&self, level: usize) -> u32 {
+    pub(crate) fn at(&self, level: usize) -> u32 {
         self.path[..self.len as usize][level]
     }
 
     /// The top-level primitive.
     #[inline]
-    pub fn prim(&self) -> u32 {
+    pub(crate) fn prim(&self) -> u32 {
         self.at(0)
     }
 
-    pub fn path(&self) -> &[u32] {
+    pub(crate) fn path(&self) -> &[u32] {
         &self.path[..self.len as usize]
     }
 }

@@ -10,18 +10,18 @@ use glam::{DAffine3, DMat3, DVec3, Vec3A};
 use std::sync::Arc;
 
 #[derive(Debug, Clone)]
-pub struct Instance {
+pub(crate) struct Instance {
     /// The shared definition (one BVH, however many instances use it).
-    pub def: Arc<Accel>,
-    pub to_world: DAffine3,
-    pub to_object: DAffine3,
+    pub(crate) def: Arc<Accel>,
+    pub(crate) to_world: DAffine3,
+    pub(crate) to_object: DAffine3,
     /// `(M⁻¹)ᵀ`, the normal transform.
     normal: DMat3,
 }
 
 impl Instance {
     /// `m` must be invertible (validated when the scene is loaded).
-    pub fn new(def: Arc<Accel>, m: DAffine3) -> Self {
+    pub(crate) fn new(def: Arc<Accel>, m: DAffine3) -> Self {
         let inv = m.inverse();
         Instance {
             def,
@@ -33,7 +33,7 @@ impl Instance {
 
     /// World-space bounds: the transformed corners of the definition's bounds; `None` when
     /// the definition is unbounded.
-    pub fn bounds(&self) -> Option<Aabb> {
+    pub(crate) fn bounds(&self) -> Option<Aabb> {
         let b = self.def.total_bounds()?;
         let (lo, hi) = (b.min.as_dvec3(), b.max.as_dvec3());
         let mut wmin = DVec3::INFINITY;
@@ -53,7 +53,7 @@ impl Instance {
 
     /// The ray in object space: `M⁻¹a + t M⁻¹b`, direction not normalised.
     #[inline]
-    pub fn ray_to_object(&self, ray: &Ray) -> Ray {
+    pub(crate) fn ray_to_object(&self, ray: &Ray) -> Ray {
         let o = self.to_object.transform_point3(ray.origin.as_dvec3());
         let mut d = self.to_object.transform_vector3(ray.dir.as_dvec3());
         if mutant::active(Mutant::InstanceNormalizedDir) {
@@ -69,7 +69,7 @@ impl Instance {
     /// An object-space surface point in world space. The point is transformed in f64; its error
     /// bound is the object-space bound carried through `|M|`, plus the f32 rounding of the
     /// result (`γ(2)|p|`, covering the f64 arithmetic too).
-    pub fn surface_to_world(&self, sp: SurfacePoint) -> SurfacePoint {
+    pub(crate) fn surface_to_world(&self, sp: SurfacePoint) -> SurfacePoint {
         let p = self.to_world.transform_point3(sp.p.as_dvec3());
         let n = if mutant::active(Mutant::NormalByM) {
             self.to_world.matrix3 * sp.n.as_dvec3()

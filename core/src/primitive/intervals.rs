@@ -5,15 +5,15 @@
 
 /// An inside-interval `[t0, t1]` with the boundaries at its ends (`None` at an infinite end).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Span<T> {
-    pub t0: f32,
-    pub t1: f32,
-    pub b0: Option<T>,
-    pub b1: Option<T>,
+pub(crate) struct Span<T> {
+    pub(crate) t0: f32,
+    pub(crate) t1: f32,
+    pub(crate) b0: Option<T>,
+    pub(crate) b1: Option<T>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SetOp {
+pub(crate) enum SetOp {
     Union,
     Intersection,
     Difference,
@@ -34,7 +34,7 @@ impl SetOp {
 /// line. Crossings are sorted; a depth count (+1 entering, −1 leaving) marks the inside. A
 /// solid whose first crossing leaves (a half-space, or a ray starting inside an unbounded
 /// solid) starts inside at `t = −∞`. Overlapping parts of one solid merge.
-pub fn from_crossings<T: Copy>(crossings: &mut [(f32, bool, T)]) -> Vec<Span<T>> {
+pub(crate) fn from_crossings<T: Copy>(crossings: &mut [(f32, bool, T)]) -> Vec<Span<T>> {
     crossings.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)));
     // Depth before the first crossing: enough that it never goes negative.
     let mut depth: i32 = 0;
@@ -76,7 +76,7 @@ pub fn from_crossings<T: Copy>(crossings: &mut [(f32, bool, T)]) -> Vec<Span<T>>
 /// `a op b` by a sweep over both lists' ends. At equal t, starts are processed before ends, so
 /// touching intervals merge under union; the zero-length intervals that ties can leave are
 /// removed by [`drop_thin`].
-pub fn combine<T: Copy>(op: SetOp, a: &[Span<T>], b: &[Span<T>]) -> Vec<Span<T>> {
+pub(crate) fn combine<T: Copy>(op: SetOp, a: &[Span<T>], b: &[Span<T>]) -> Vec<Span<T>> {
     // (t, is_end, from_a, boundary)
     let mut ev: Vec<(f32, bool, bool, Option<T>)> = Vec::with_capacity(2 * (a.len() + b.len()));
     for (list, from_a) in [(a, true), (b, false)] {
@@ -115,7 +115,7 @@ pub fn combine<T: Copy>(op: SetOp, a: &[Span<T>], b: &[Span<T>]) -> Vec<Span<T>>
 /// Remove intervals no longer than `tol` (in t units). This is the CSG precision rule: abutting
 /// or coincident operands leave slivers of rounding-error width that would otherwise show as
 /// speckle; see `Csg` for how `tol` is tied to the scene's scale.
-pub fn drop_thin<T>(spans: Vec<Span<T>>, tol: f32) -> Vec<Span<T>> {
+pub(crate) fn drop_thin<T>(spans: Vec<Span<T>>, tol: f32) -> Vec<Span<T>> {
     spans.into_iter().filter(|s| s.t1 - s.t0 > tol).collect()
 }
 
@@ -123,7 +123,7 @@ pub fn drop_thin<T>(spans: Vec<Span<T>>, tol: f32) -> Vec<Span<T>> {
 /// precision rule. Abutting operands of a union (a shared face computed by two different
 /// routines) otherwise leave a crack of rounding width, and a ray starting inside the union
 /// stops at the shared face.
-pub fn close_gaps<T>(spans: Vec<Span<T>>, tol: f32) -> Vec<Span<T>> {
+pub(crate) fn close_gaps<T>(spans: Vec<Span<T>>, tol: f32) -> Vec<Span<T>> {
     let mut out: Vec<Span<T>> = Vec::with_capacity(spans.len());
     for s in spans {
         match out.last_mut() {

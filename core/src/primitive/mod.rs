@@ -8,10 +8,10 @@
 mod csg;
 mod hit;
 mod instance;
-pub mod intervals;
+pub(crate) mod intervals;
 mod prim;
 
-pub use csg::{CSG_TOLERANCE, Csg, CsgNode};
+pub(crate) use csg::{Csg, CsgNode};
 pub use hit::{Hit, MAX_LEVELS};
-pub use instance::Instance;
+pub(crate) use instance::Instance;
 pub use prim::{Prim, Shape};

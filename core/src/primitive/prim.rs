@@ -72,7 +72,7 @@ impl Shape {
 
     /// Every crossing of a leaf solid's boundary along the whole line `o + t d`, as
     /// `(t, entering)`. Triangles are handled by the accelerator (they need a shifted origin).
-    pub fn leaf_crossings(&self, ray: &Ray, out: &mut Vec<(f32, bool, Hit)>) {
+    pub(crate) fn leaf_crossings(&self, ray: &Ray, out: &mut Vec<(f32, bool, Hit)>) {
         let mut pair = |t0: f64, t1: f64| {
             if t1 > t0 {
                 out.push((t0 as f32, true, Hit::leaf(t0 as f32, 0.0, 0.0)));
@@ -118,7 +118,7 @@ impl Shape {
         }
     }
 
-    pub fn surface_point(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
+    pub(crate) fn surface_point(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
         match self {
             Shape::Triangle(t) => t.surface_point(hit.b1, hit.b2),
             Shape::Sphere(s) => s.surface_point(ray, hit.t),

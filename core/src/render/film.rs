@@ -15,7 +15,7 @@ pub struct Film {
 
 impl Film {
     /// A black film, or an error saying how much memory it needed if that cannot be had.
-    pub fn try_new(width: u32, height: u32) -> Result<Self, String> {
+    pub(crate) fn try_new(width: u32, height: u32) -> Result<Self, String> {
         let n = width as usize * height as usize;
         let zeros = || {
             let mut v: Vec<DVec3> = Vec::new();
@@ -35,10 +35,6 @@ impl Film {
             var_of_mean: zeros()?,
             non_finite: 0,
         })
-    }
-
-    pub fn pixel(&self, i: u32, j: u32) -> DVec3 {
-        self.mean[(j * self.width + i) as usize]
     }
 
     /// Mean over all pixels and channels.

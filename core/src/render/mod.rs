@@ -19,7 +19,7 @@ use rayon::prelude::*;
 
 /// Rows per band of [`render_banded`]: enough rows to keep every core busy, few enough that a
 /// band of an 8192-wide image is 32 MiB of statistics.
-pub const BAND_ROWS: u32 = 64;
+pub(crate) const BAND_ROWS: u32 = 64;
 
 /// Render `scene` with its settings into an f64 film. `on_row` is called once per finished row
 /// (any thread). Panics if the film cannot be allocated (use [`try_render`] for user input).
@@ -29,7 +29,7 @@ pub fn render(scene: &Scene, on_row: &(dyn Fn() + Sync)) -> Film {
 
 /// [`render`], with a failed allocation of the film reported as an error saying how much it
 /// needed.
-pub fn try_render(scene: &Scene, on_row: &(dyn Fn() + Sync)) -> Result<Film, String> {
+pub(crate) fn try_render(scene: &Scene, on_row: &(dyn Fn() + Sync)) -> Result<Film, String> {
     let s = scene.settings;
     let mut film = Film::try_new(s.width, s.height)?;
     render_banded(scene, on_row, |first_row, band| {
@@ -45,7 +45,7 @@ pub fn try_render(scene: &Scene, on_row: &(dyn Fn() + Sync)) -> Result<Film, Str
 
 /// Render `scene` band by band: `consume(first_row, pixels)` receives each band of up to
 /// [`BAND_ROWS`] rows (row-major), in order from the top, on the calling thread.
-pub fn render_banded(
+pub(crate) fn render_banded(
     scene: &Scene,
     on_row: &(dyn Fn() + Sync),
     mut consume: impl FnMut(u32, &[PixelStats]),
@@ -81,7 +81,7 @@ pub fn render_banded(
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct PixelStats {
     pub mean: DVec3,
-    pub var_of_mean: DVec3,
+    pub(crate) var_of_mean: DVec3,
     pub non_finite: u32,
 }
 

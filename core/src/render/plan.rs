@@ -9,15 +9,15 @@ use std::fmt;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Plan {
     /// Thin-lens rays with a lens sample set.
-    pub lens: bool,
+    pub(crate) lens: bool,
     /// Time samples (a shutter with t1 > t0).
-    pub time: bool,
+    pub(crate) time: bool,
     /// Light sample sets (area lights with distribution shadows).
-    pub area_light_sets: u32,
+    pub(crate) area_light_sets: u32,
     /// Glossy perturbation sets.
-    pub glossy: bool,
+    pub(crate) glossy: bool,
     /// Dielectric reflect/refract choices (stochastic split).
-    pub stochastic_split: bool,
+    pub(crate) stochastic_split: bool,
 }
 
 impl Plan {

@@ -17,7 +17,7 @@ use glam::Vec2;
 /// Dimension numbers: each kind of random decision draws from its own stream.
 pub mod dim {
     /// Position within the pixel.
-    pub const PIXEL: u32 = 0;
+    pub(crate) const PIXEL: u32 = 0;
     /// Point on the lens.
     pub const LENS: u32 = 1;
     /// Time within the shutter.

@@ -36,7 +36,7 @@ impl SampleRng {
     }
 
     /// Uniform integer in `0..n` (Lemire's nearly divisionless method, unbiased).
-    pub fn below(&mut self, n: u32) -> u32 {
+    pub(crate) fn below(&mut self, n: u32) -> u32 {
         assert!(n > 0);
         loop {
             let m = self.0.next_u32() as u64 * n as u64;

@@ -11,10 +11,10 @@ use glam::Vec3;
 #[derive(Debug)]
 pub struct Scene {
     pub accel: Accel,
-    pub materials: Vec<Material>,
+    pub(crate) materials: Vec<Material>,
     pub material_names: Vec<String>,
     pub lights: Vec<Light>,
-    pub background: Vec3,
+    pub(crate) background: Vec3,
     pub camera: Camera,
     /// The render settings, after command-line overrides.
     pub settings: Settings,

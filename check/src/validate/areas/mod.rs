@@ -5,26 +5,26 @@
 
 pub mod antialiasing;
 pub mod beer;
-pub mod bvh;
-pub mod convergence;
-pub mod csg;
+pub(crate) mod bvh;
+pub(crate) mod convergence;
+pub(crate) mod csg;
 pub mod depth_of_field;
-pub mod fresnel;
+pub(crate) mod fresnel;
 pub mod glossy;
 pub mod instancing;
-pub mod mirror;
+pub(crate) mod mirror;
 pub mod motion_blur;
-pub mod refraction;
+pub(crate) mod refraction;
 pub mod soft_shadows;
-pub mod stability;
+pub(crate) mod stability;
 
 use super::suite::CaseDef;
 
 /// An area: its name and the function listing its cases.
-pub type Area = (&'static str, fn() -> Vec<CaseDef>);
+pub(crate) type Area = (&'static str, fn() -> Vec<CaseDef>);
 
 /// Every area with its cases, in report order.
-pub const AREAS: [Area; 14] = [
+pub(crate) const AREAS: [Area; 14] = [
     ("fresnel", fresnel::cases),
     ("beer", beer::cases),
     ("refraction", refraction::cases),

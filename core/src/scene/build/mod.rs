@@ -14,7 +14,7 @@ mod lights;
 mod materials;
 mod mesh;
 mod objects;
-pub mod transform;
+pub(crate) mod transform;
 
 pub(crate) use checks::settings as check_settings;
 pub use checks::{

@@ -22,11 +22,11 @@ const SOLID_RULE: &str =
 
 /// The built geometry of a scene: its accelerator and what `Scene` reports about it.
 pub(super) struct Geometry {
-    pub accel: Accel,
+    pub(crate) accel: Accel,
     /// Triangles stored, each shared definition in use counted once.
-    pub triangles: usize,
+    pub(crate) triangles: usize,
     /// Shared definitions in use (reachable from `objects`).
-    pub definitions: usize,
+    pub(crate) definitions: usize,
 }
 
 /// Checks and builds every shape (in the file's order, each once) and every object.

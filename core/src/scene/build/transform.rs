@@ -6,10 +6,10 @@
 use crate::scene::format::{Scale, TransformStep};
 
 /// A 4×4 matrix, row-major (`m[row][col]`), acting on column vectors.
-pub type Mat4 = [[f64; 4]; 4];
+pub(crate) type Mat4 = [[f64; 4]; 4];
 
 /// The identity matrix.
-pub const IDENTITY: Mat4 = [
+pub(crate) const IDENTITY: Mat4 = [
     [1.0, 0.0, 0.0, 0.0],
     [0.0, 1.0, 0.0, 0.0],
     [0.0, 0.0, 1.0, 0.0],
@@ -21,14 +21,14 @@ pub const IDENTITY: Mat4 = [
 /// `rotate` turns by the right-hand rule about its axis (normalised here; positive degrees turn
 /// x toward y about +z), with Rodrigues' formula; multiples of 90° are exact. A zero rotation
 /// axis gives non-finite entries — `validate` rejects such steps before anything composes them.
-pub fn compose(steps: &[TransformStep]) -> Mat4 {
+pub(crate) fn compose(steps: &[TransformStep]) -> Mat4 {
     steps
         .iter()
         .fold(IDENTITY, |m, step| mul(&step_matrix(step), &m))
 }
 
 /// The matrix of one step.
-pub fn step_matrix(step: &TransformStep) -> Mat4 {
+pub(crate) fn step_matrix(step: &TransformStep) -> Mat4 {
     match step {
         TransformStep::Scale(Scale::Uniform(s)) => diagonal([*s; 3]),
         TransformStep::Scale(Scale::PerAxis(s)) => diagonal(*s),
@@ -45,7 +45,7 @@ pub fn step_matrix(step: &TransformStep) -> Mat4 {
 }
 
 /// Rotation by `degrees` about `axis` (right-hand rule), by Rodrigues' formula.
-pub fn rotation(axis: [f64; 3], degrees: f64) -> Mat4 {
+pub(crate) fn rotation(axis: [f64; 3], degrees: f64) -> Mat4 {
     // Scale before normalising so huge or tiny axes neither overflow nor underflow.
     let big = axis.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     let a = axis.map(|x| x / big);
@@ -85,7 +85,7 @@ fn diagonal(d: [f64; 3]) -> Mat4 {
 }
 
 /// The matrix product `a b` (apply `b`, then `a`).
-pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
+pub(crate) fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     let mut m = [[0.0; 4]; 4];
     for (i, row) in m.iter_mut().enumerate() {
         for (j, out) in row.iter_mut().enumerate() {
@@ -96,7 +96,8 @@ pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
 }
 
 /// Applies `m` to the point `p` (w = 1), ignoring the bottom row (affine matrices only).
-pub fn apply_point(m: &Mat4, p: [f64; 3]) -> [f64; 3] {
+#[cfg(test)]
+pub(crate) fn apply_point(m: &Mat4, p: [f64; 3]) -> [f64; 3] {
     std::array::from_fn(|i| m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3])
 }
 
@@ -104,7 +105,7 @@ pub fn apply_point(m: &Mat4, p: [f64; 3]) -> [f64; 3] {
 /// `|det| / (|c0| |c1| |c2|)` over its columns `c_k`, in `[0, 1]` (Hadamard's inequality).
 /// It is 1 for any rotation or axis-aligned scale, and 0 when a column is zero or the columns are
 /// linearly dependent. Non-finite entries give NaN.
-pub fn hadamard_ratio(m: &Mat4) -> f64 {
+pub(crate) fn hadamard_ratio(m: &Mat4) -> f64 {
     let mut cols = [[0.0; 3]; 3];
     for (k, col) in cols.iter_mut().enumerate() {
         let c = [m[0][k], m[1][k], m[2][k]];

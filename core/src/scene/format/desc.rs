@@ -20,16 +20,16 @@ pub struct SceneDesc {
     pub camera: CameraDesc,
     /// Radiance of rays that escape the scene.
     #[serde(default)]
-    pub background: V3,
+    pub(crate) background: V3,
     #[serde(default)]
     pub materials: BTreeMap<String, MaterialDesc>,
     #[serde(default)]
     pub lights: Vec<LightDesc>,
     /// Named definitions drawn only through instances.
     #[serde(default)]
-    pub shapes: BTreeMap<String, ObjectDesc>,
+    pub(crate) shapes: BTreeMap<String, ObjectDesc>,
     #[serde(default)]
-    pub objects: Vec<ObjectDesc>,
+    pub(crate) objects: Vec<ObjectDesc>,
 }
 
 /// Render settings (the file's `render` object, after command-line overrides the settings a
@@ -70,7 +70,7 @@ pub enum SamplerKind {
 
 impl SamplerKind {
     /// Whether the sampler needs a square sample count.
-    pub fn is_stratified(self) -> bool {
+    pub(crate) fn is_stratified(self) -> bool {
         matches!(self, SamplerKind::Regular | SamplerKind::Jittered)
     }
 
@@ -96,19 +96,19 @@ pub enum Projection {
 #[serde(deny_unknown_fields)]
 pub struct CameraDesc {
     #[serde(default)]
-    pub projection: Projection,
-    pub eye: V3,
-    pub look_at: V3,
+    pub(crate) projection: Projection,
+    pub(crate) eye: V3,
+    pub(crate) look_at: V3,
     #[serde(default = "default_up")]
-    pub up: V3,
+    pub(crate) up: V3,
     /// Vertical field of view in degrees (perspective).
     #[serde(default = "default_vfov")]
-    pub vfov: f64,
+    pub(crate) vfov: f64,
     /// Height of the view in world units (orthographic).
     #[serde(default = "default_height")]
-    pub height: f64,
+    pub(crate) height: f64,
     #[serde(default)]
-    pub lens: Option<LensDesc>,
+    pub(crate) lens: Option<LensDesc>,
     /// Shutter interval `[t0, t1]`.
     #[serde(default)]
     pub shutter: Option<[f64; 2]>,
@@ -137,10 +137,10 @@ pub enum LensShape {
 #[serde(deny_unknown_fields)]
 pub struct LensDesc {
     #[serde(default)]
-    pub shape: LensShape,
+    pub(crate) shape: LensShape,
     /// Side of the square, or diameter of the disk.
-    pub size: f64,
-    pub focus_distance: f64,
+    pub(crate) size: f64,
+    pub(crate) focus_distance: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
@@ -305,6 +305,6 @@ pub enum Scale {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Rotation {
-    pub axis: V3,
-    pub degrees: f64,
+    pub(crate) axis: V3,
+    pub(crate) degrees: f64,
 }

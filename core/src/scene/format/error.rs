@@ -18,7 +18,7 @@ pub struct SceneError {
 
 impl SceneError {
     /// An error at `path` with no file or position yet.
-    pub fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
+    pub(crate) fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
         SceneError {
             file: None,
             path: path.into(),
@@ -28,7 +28,7 @@ impl SceneError {
     }
 
     /// Attach the file name.
-    pub fn in_file(mut self, file: impl Into<String>) -> Self {
+    pub(crate) fn in_file(mut self, file: impl Into<String>) -> Self {
         self.file = Some(file.into());
         self
     }

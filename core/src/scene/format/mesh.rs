@@ -14,12 +14,12 @@ pub struct MeshData {
 
 /// Largest OBJ file read (256 MiB, as for scene files): an endless or huge file (`/dev/zero`)
 /// is refused after reading at most this much, before anything is parsed.
-pub const MAX_OBJ_FILE_BYTES: u64 = 256 << 20;
+pub(crate) const MAX_OBJ_FILE_BYTES: u64 = 256 << 20;
 
 /// Most triangles one OBJ file may hold (2^24, after triangulating polygons), counted before the
 /// parser allocates: the limit `snell intersect` needs (its triangle indices are exact in
 /// float32), and the most a rendered scene takes from one file.
-pub const MAX_OBJ_TRIANGLES: usize = 1 << 24;
+pub(crate) const MAX_OBJ_TRIANGLES: usize = 1 << 24;
 
 /// Load every model of an OBJ file into one triangle list (polygons are triangulated).
 /// `place` is the JSON path named in errors, which name the file, the line where one is at

@@ -25,7 +25,7 @@ const EDGE_ANGLE: f64 = 0.4142;
 /// World height of the orthographic view (so world units per pixel = this / image side).
 const VIEW: f64 = 2.0;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("antialiasing.edge.random", Kind::Null, |c| {
             edge(c, "random", 0.0)
@@ -47,14 +47,14 @@ pub fn cases() -> Vec<CaseDef> {
 }
 
 /// The edge scene and the exact coverage of each pixel the edge crosses.
-pub struct EdgeSetup {
-    pub scene: Scene,
+pub(crate) struct EdgeSetup {
+    pub(crate) scene: Scene,
     /// `(i, j, coverage)` for every pixel with `0 < coverage < 1`.
-    pub pixels: Vec<(u32, u32, f64)>,
+    pub(crate) pixels: Vec<(u32, u32, f64)>,
 }
 
 /// The slanted-edge scene with `spp` samples of `sampler`.
-pub fn edge_setup(sampler: &str, spp: u32, seed: u64) -> EdgeSetup {
+pub(crate) fn edge_setup(sampler: &str, spp: u32, seed: u64) -> EdgeSetup {
     let n = [EDGE_ANGLE.cos(), EDGE_ANGLE.sin()];
     let c = 0.0137; // offset of the line n·(x, y) = c from the view's centre
     let e = [-n[1], n[0]];
@@ -95,7 +95,7 @@ pub fn edge_setup(sampler: &str, spp: u32, seed: u64) -> EdgeSetup {
 }
 
 /// Render the listed pixels (grey means), in parallel, in order.
-pub fn render_list(scene: &Scene, list: &[(u32, u32, f64)]) -> Vec<f64> {
+pub(crate) fn render_list(scene: &Scene, list: &[(u32, u32, f64)]) -> Vec<f64> {
     let px = Pixels::new(scene);
     list.par_iter()
         .map(|&(i, j, _)| px.pixel(i, j).mean.x)
@@ -104,7 +104,7 @@ pub fn render_list(scene: &Scene, list: &[(u32, u32, f64)]) -> Vec<f64> {
 
 /// Pooled z-test of `estimate − oracle` over pixels (independent streams, so the spread
 /// between pixels estimates the variance of their mean).
-pub fn pooled(est: &[f64], oracle: &[f64], scale: f64, alpha: f64) -> Case {
+pub(crate) fn pooled(est: &[f64], oracle: &[f64], scale: f64, alpha: f64) -> Case {
     let d: Vec<f64> = est.iter().zip(oracle).map(|(e, o)| e - o * scale).collect();
     let (md, se) = stat::mean_se(&d);
     let mo = oracle.iter().sum::<f64>() / oracle.len() as f64 * scale;
@@ -135,7 +135,7 @@ pub fn disk(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
 
 /// [`pooled`] over the partly covered pixels of every replicate of `pose` (`what` names them
 /// in the note). `perturb` scales the oracle.
-pub fn pooled_replicates(pose: &Posed, perturb: f64, alpha: f64, what: &str) -> Case {
+pub(crate) fn pooled_replicates(pose: &Posed, perturb: f64, alpha: f64, what: &str) -> Case {
     let rep = replicates(pose);
     let (n, spp) = (rep.estimate.len(), pose.spp);
     pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, alpha)
@@ -145,7 +145,7 @@ pub fn pooled_replicates(pose: &Posed, perturb: f64, alpha: f64, what: &str) -> 
 }
 
 /// The disk case's scenes (one per replicate) and exact image.
-pub fn disk_pose(ctx: &Ctx, sampler: &str) -> Posed {
+pub(crate) fn disk_pose(ctx: &Ctx, sampler: &str) -> Posed {
     let spp = ctx.pick(64, 256);
     let reps = ctx.pick(4u64, 16);
     let px_world = VIEW / DISK_IMAGE as f64;

@@ -20,9 +20,9 @@ const L_BEHIND: f64 = 1.0;
 const L_FRONT: f64 = 0.5;
 /// Absolute radiance error allowed for the deterministic split: f32 `powf` and products along
 /// at most eight interactions, each a few ulps of values below 1.
-pub const TOL_RADIANCE: f64 = 1e-5;
+pub(crate) const TOL_RADIANCE: f64 = 1e-5;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("beer.slab.deterministic", Kind::Deterministic, |_| {
             deterministic()
@@ -51,7 +51,7 @@ fn scene(split: &str, max_depth: u32, size: u32, seed: u64) -> Scene {
 }
 
 /// The oracle per channel for `max_depth`.
-pub fn oracle(max_depth: u32) -> [f64; 3] {
+pub(crate) fn oracle(max_depth: u32) -> [f64; 3] {
     let r = fresnel::r0(IOR);
     ATTENUATION.map(|a| beer::slab_radiance(r, a, THICKNESS, L_BEHIND, L_FRONT, max_depth))
 }

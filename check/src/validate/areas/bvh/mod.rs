@@ -12,7 +12,7 @@ use snell_core::math::{Interval, Ray};
 use snell_core::primitive::{Prim, Shape};
 use snell_core::sampling::SampleRng;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![CaseDef::new(
         "bvh.brute_force.random_rays",
         Kind::Deterministic,

@@ -10,10 +10,10 @@ use crate::validate::stat;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 
 /// Theoretical slopes of log RMSE against log spp.
-pub const SLOPE_RANDOM: f64 = -0.5;
-pub const SLOPE_JITTERED: f64 = -0.75;
+pub(crate) const SLOPE_RANDOM: f64 = -0.5;
+pub(crate) const SLOPE_JITTERED: f64 = -0.75;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("convergence.edge.random", Kind::Null, |c| {
             slope(c, "random", SLOPE_RANDOM, SLOPE_JITTERED)
@@ -35,7 +35,7 @@ fn counts(ctx: &Ctx) -> Vec<u32> {
 
 /// RMSE over the edge pixels for each count, the OLS slope of log RMSE on log N, and the
 /// verdict. The slope's p-value is that of `(slope − theory)/se` under t with n − 2 df.
-pub fn slope(ctx: &Ctx, sampler: &str, theory: f64, rival: f64) -> Case {
+pub(crate) fn slope(ctx: &Ctx, sampler: &str, theory: f64, rival: f64) -> Case {
     let ns = counts(ctx);
     let mut points = Vec::new();
     let mut total = 0u64;

@@ -15,12 +15,12 @@ use snell_oracle::csg::{IntervalSet, Op};
 const BOX: ([f64; 3], [f64; 3]) = ([-1.0, -0.7, -0.9], [0.8, 1.0, 1.1]);
 const SPHERE: ([f64; 3], f64) = ([0.5, 0.6, 0.3], 0.9);
 /// Relative t error allowed (f64 sphere and box routines rounded to f32).
-pub const TOL_T: f64 = 1e-5;
+pub(crate) const TOL_T: f64 = 1e-5;
 /// Rays whose operand boundaries lie within this relative distance of each other are
 /// ambiguous at f32 precision and skipped.
 const AMBIGUOUS: f64 = 1e-4;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![CaseDef::new(
         "csg.box_sphere.random_rays",
         Kind::Deterministic,

@@ -15,13 +15,13 @@ use snell_oracle::antialias::Rect;
 use snell_oracle::dof::{LensShape, RasterCamera, ThinLens};
 
 /// Image side in pixels.
-pub const SIZE: u32 = 64;
+pub(crate) const SIZE: u32 = 64;
 const VFOV: f64 = 40.0;
 const APERTURE: f64 = 1.5;
 const FOCUS: f64 = 3.0;
 const DEPTH: f64 = 5.0;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("depth_of_field.edge.disk", Kind::Null, |c| {
             edge(c, "disk", 0.0)
@@ -42,7 +42,7 @@ pub fn cases() -> Vec<CaseDef> {
 /// is vertical: x = 0 at depth 5, so a pixel's expectation depends on its column; image-plane
 /// normal m = (1, 0), line m·q = 0, covered side u ≥ 0), and the columns the blur reaches
 /// (profile strictly inside (0, 1)).
-pub fn edge_profile(shape: &str) -> (Vec<f64>, Vec<u32>) {
+pub(crate) fn edge_profile(shape: &str) -> (Vec<f64>, Vec<u32>) {
     let lens = ThinLens {
         shape: if shape == "disk" {
             LensShape::Disk
@@ -68,7 +68,7 @@ pub fn edge_profile(shape: &str) -> (Vec<f64>, Vec<u32>) {
 }
 
 /// This area's scene: the emitting half-plane `x ≥ 0` behind a `shape` thin lens, jittered.
-pub fn edge_scene(shape: &str, spp: u32, seed: u64) -> Scene {
+pub(crate) fn edge_scene(shape: &str, spp: u32, seed: u64) -> Scene {
     let big = 100.0;
     build(json!({
         "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",

@@ -14,11 +14,11 @@ use snell_oracle::fresnel;
 
 /// f32 reflectance error allowed: the cosine carries a few ulps (~2e-7) of rounding, which
 /// Schlick's `(1 − c)^5` amplifies by at most 5, plus a few ulps of the result.
-pub const TOL_REFLECTANCE: f64 = 2e-6;
+pub(crate) const TOL_REFLECTANCE: f64 = 2e-6;
 /// The light seen by reflected rays is this far above the surface (and 1000× wider).
 const LIGHT_HEIGHT: f64 = 10.0;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("fresnel.schlick.deterministic", Kind::Deterministic, |_| {
             deterministic("schlick", &[1.5], true)
@@ -85,7 +85,7 @@ fn scene_leaving(fresnel: &str, ior: f64, theta_deg: f64) -> Scene {
 }
 
 /// The oracle reflectance for model `fresnel`.
-pub fn oracle_r(fresnel: &str, cos: f64, ior: f64, entering: bool) -> f64 {
+pub(crate) fn oracle_r(fresnel: &str, cos: f64, ior: f64, entering: bool) -> f64 {
     match fresnel {
         "schlick" => fresnel::schlick_dielectric(cos, ior, entering),
         _ => fresnel::fresnel_dielectric(cos, ior, entering),
@@ -143,7 +143,7 @@ fn deterministic(model: &str, iors: &[f64], entering: bool) -> Case {
 
 /// Stochastic split: each of `size²` one-sample pixels reflects with probability R; the count
 /// of reflections is Binomial(size², R). `perturb` scales the oracle (power checks only).
-pub fn stochastic(ctx: &Ctx, model: &str, ior: f64, theta: f64, perturb: f64) -> Case {
+pub(crate) fn stochastic(ctx: &Ctx, model: &str, ior: f64, theta: f64, perturb: f64) -> Case {
     let size = ctx.pick(512u32, 1024);
     let sc = scene(model, "stochastic", ior, theta, size, ctx.seed);
     let film = crate::validate::scenes::render_all(&sc);

@@ -17,7 +17,7 @@ use snell_oracle::quadrature::V3;
 const REFLECTANCE: f64 = 0.9;
 const BACKGROUND: f64 = 2.0;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("glossy.background.blur0_8", Kind::Null, |c| {
             glossy(c, 0.8, 80.0, 0.0)

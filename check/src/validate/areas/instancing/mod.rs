@@ -19,9 +19,9 @@ const SIZE: u32 = 96;
 const VIEW: f64 = 2.0;
 /// Relative error allowed in t and in `1 − n·n_oracle`: f32 transforms of the ray (M⁻¹, a few
 /// ulps per entry) and of the normal ((M⁻¹)ᵀ), times the conditioning of the scale (≤ 3 here).
-pub const TOL_HIT: f64 = 2e-5;
+pub(crate) const TOL_HIT: f64 = 2e-5;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("instancing.ellipse.silhouette", Kind::Null, |c| {
             silhouette(c, 0.0)
@@ -40,7 +40,7 @@ pub fn silhouette(ctx: &Ctx, perturb: f64) -> Case {
 }
 
 /// The silhouette case's scenes (one per replicate) and exact image.
-pub fn silhouette_pose(ctx: &Ctx) -> Posed {
+pub(crate) fn silhouette_pose(ctx: &Ctx) -> Posed {
     let spp = ctx.pick(64, 256);
     let reps = ctx.pick(3u64, 12);
     let px = VIEW / SIZE as f64;

@@ -20,9 +20,9 @@ const RADIANCE: f64 = 2.0;
 /// Relative tolerance: `ρ` and `L` are stored in f32 (relative rounding 2⁻²⁴ each) and
 /// multiplied in f32, so a correct tracer is within a few ulps (≈ 1e-7); every bug of interest
 /// (reflectance applied twice, not at all, a bounce lost) is off by ≥ 10 %.
-pub const MIRROR_REL_TOL: f64 = 1e-5;
+pub(crate) const MIRROR_REL_TOL: f64 = 1e-5;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("mirror.reflectance.exact", Kind::Deterministic, |_| {
             one_bounce()

@@ -18,7 +18,7 @@ use snell_oracle::quadrature::{GaussLegendre, integrate_panels};
 const SIZE: u32 = 64;
 const VIEW: f64 = 2.0;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("motion_blur.sphere.coverage", Kind::Null, |c| {
             coverage(c, 0.0)
@@ -41,7 +41,7 @@ pub fn coverage(ctx: &Ctx, perturb: f64) -> Case {
 }
 
 /// The moving sphere's scenes (one per replicate) and exact image.
-pub fn coverage_pose(ctx: &Ctx) -> Posed {
+pub(crate) fn coverage_pose(ctx: &Ctx) -> Posed {
     let spp = ctx.pick(64, 256);
     let reps = ctx.pick(2u64, 8);
     let px = VIEW / SIZE as f64;

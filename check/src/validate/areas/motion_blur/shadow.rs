@@ -32,7 +32,7 @@ const TIMES: u32 = 64;
 const EDGE_MARGIN: f64 = 1e-3;
 /// Relative tolerance on the lit value: f32 shading of an exact f64 expression (~1e-7); a bug
 /// of interest is off by 100 % (lit where it must be dark or the reverse).
-pub const SHADOW_REL_TOL: f64 = 1e-5;
+pub(crate) const SHADOW_REL_TOL: f64 = 1e-5;
 
 /// Receiver points on the floor (`y = 0`): the last one's shadow ray passes beside the sphere's
 /// path and is never blocked.

@@ -21,12 +21,12 @@ const INTENSITY: f64 = 3.0;
 const ALBEDO: f64 = 0.8;
 /// Radiance error allowed, relative to the brightest pixel: f32 directions (~1e-7 rad) moved
 /// ~4 units to the wall and through up to four interactions.
-pub const TOL_REL: f64 = 2e-5;
+pub(crate) const TOL_REL: f64 = 2e-5;
 /// Interactions with `|cos| <` this, or within this of the critical angle's `sin² = 1`, make a
 /// pixel ill-conditioned.
 const GRAZING: f64 = 0.08;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![CaseDef::new(
         "refraction.sphere.f64_trace",
         Kind::Deterministic,

@@ -41,9 +41,9 @@ const OCC_A: [f64; 3] = [0.4, 0.0, 0.0];
 const OCC_B: [f64; 3] = [0.0, 0.0, 6.0];
 /// The grid approximation must be off by at least this fraction of the peak radiance somewhere
 /// in the penumbra (a 2 × 2 grid is off by ~25%; a correct estimator by 0 in expectation).
-pub const GRID_BIAS_MIN: f64 = 0.05;
+pub(crate) const GRID_BIAS_MIN: f64 = 0.05;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("soft_shadows.unoccluded.pooled", Kind::Null, |c| {
             pooled(c, false, 0.0)
@@ -90,7 +90,7 @@ fn v3(a: [f64; 3]) -> V3 {
 
 /// The light's edges: the unit square, or the parallelogram sheared along `a`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Edges {
+pub(crate) enum Edges {
     Rectangle,
     Sheared,
 }
@@ -105,7 +105,7 @@ impl Edges {
 }
 
 /// The scene with the square light; `shadow` is `distribution` or `grid` (with `grid_n`).
-pub fn scene(occluded: bool, shadow: &str, grid_n: u32, spp: u32, seed: u64) -> Scene {
+pub(crate) fn scene(occluded: bool, shadow: &str, grid_n: u32, spp: u32, seed: u64) -> Scene {
     scene_edges(Edges::Rectangle, occluded, shadow, grid_n, spp, seed)
 }
 
@@ -146,7 +146,7 @@ fn scene_edges(
 }
 
 /// Exact radiance leaving the floor at `p` toward any direction, under the square light.
-pub fn oracle(p: V3, occluded: bool) -> f64 {
+pub(crate) fn oracle(p: V3, occluded: bool) -> f64 {
     oracle_edges(Edges::Rectangle, p, occluded)
 }
 

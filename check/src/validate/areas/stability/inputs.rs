@@ -11,7 +11,7 @@ use serde_json::{Value, json};
 use snell_core::math::{Interval, Ray};
 use snell_core::scene::Scene;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("stability.csg.coincident", Kind::Deterministic, |c| {
             csg_coincident(c.seed)

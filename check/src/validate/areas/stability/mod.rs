@@ -7,12 +7,12 @@
 //! - [`scale`]: the same scene at scales 1e-3 … 1e4 renders the same image, and no render path
 //!   produces a NaN or infinite sample.
 
-pub mod inputs;
-pub mod scale;
-pub mod stress;
+pub(crate) mod inputs;
+pub(crate) mod scale;
+pub(crate) mod stress;
 
 use crate::validate::suite::CaseDef;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     [stress::cases(), inputs::cases(), scale::cases()].concat()
 }

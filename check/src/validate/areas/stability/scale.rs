@@ -11,9 +11,9 @@ const SCALES: [f64; 5] = [1e-3, 1e-1, 1e2, 1e3, 1e4];
 /// Mean absolute pixel difference allowed against the unit-scale image, relative to its mean:
 /// only silhouette and shadow-edge pixels may differ (f32 rounding moves the sub-pixel sample
 /// positions' classification), a few in ten thousand.
-pub const TOL_SCALE: f64 = 5e-4;
+pub(crate) const TOL_SCALE: f64 = 5e-4;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("stability.scale_invariance", Kind::Deterministic, scale),
         CaseDef::new("stability.no_nan", Kind::Deterministic, no_nan),

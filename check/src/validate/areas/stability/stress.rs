@@ -24,7 +24,7 @@ const TOL_R: f64 = 2e-6;
 /// f32 unit roundoff.
 const U: f64 = f32::EPSILON as f64 / 2.0;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("stability.tir.critical", Kind::Deterministic, |_| tir()),
         CaseDef::new("stability.fresnel.grazing", Kind::Deterministic, |_| {
@@ -177,20 +177,20 @@ fn grazing_fresnel() -> Case {
 }
 
 /// Tiny deterministic generator for ray sets (SplitMix64 → [0, 1)).
-pub struct Gen(u64);
+pub(crate) struct Gen(u64);
 
 impl Gen {
-    pub fn new(seed: u64) -> Self {
+    pub(crate) fn new(seed: u64) -> Self {
         Gen(seed)
     }
-    pub fn next_f64(&mut self) -> f64 {
+    pub(crate) fn next_f64(&mut self) -> f64 {
         self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
         z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
         ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
     }
-    pub fn range(&mut self, a: f64, b: f64) -> f64 {
+    pub(crate) fn range(&mut self, a: f64, b: f64) -> f64 {
         a + (b - a) * self.next_f64()
     }
 }
@@ -340,7 +340,7 @@ fn scales(ctx: &Ctx) -> Vec<(f64, bool)> {
 
 /// Diffuse, glass and mirror spheres on a floor under an area light, at scale `s`, moved
 /// `offset · s` away from the origin when `far`; random sampler (see [`scale_pooled`]).
-pub fn scene_at(s: f64, far: bool, size: u32, spp: u32, seed: u64) -> Value {
+pub(crate) fn scene_at(s: f64, far: bool, size: u32, spp: u32, seed: u64) -> Value {
     let off = if far { [30.0, -20.0, 10.0] } else { [0.0; 3] };
     let p = |v: [f64; 3]| {
         [
