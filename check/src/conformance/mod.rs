@@ -13,6 +13,7 @@ pub(crate) mod cases;
 pub mod check;
 pub mod export;
 pub(crate) mod manifest;
+pub(crate) mod profile;
 pub mod run;
 pub mod translate_mitsuba;
 

@@ -35,7 +35,7 @@ pub struct Case {
     pub(crate) oracle: f64,
     pub estimate: f64,
     pub stderr: f64,
-    pub(crate) test: String,
+    pub test: String,
     pub statistic: f64,
     pub p_value: f64,
     pub alpha: f64,
@@ -50,23 +50,7 @@ pub struct Case {
     pub(crate) panels: Vec<Panel>,
 }
 
-/// A log–log plot: measured points and fitted lines.
-#[derive(Debug, Clone, Default)]
-pub(crate) struct Plot {
-    pub(crate) title: String,
-    pub(crate) x_label: String,
-    pub(crate) y_label: String,
-    pub(crate) series: Vec<Series>,
-}
-
-#[derive(Debug, Clone)]
-pub(crate) struct Series {
-    pub(crate) name: String,
-    /// `(x, y)`, both positive.
-    pub(crate) points: Vec<(f64, f64)>,
-    /// `log y = intercept + slope · log x` (natural logs).
-    pub(crate) fit: Option<(f64, f64)>,
-}
+pub(crate) use crate::plot::{Plot, Series};
 
 /// Three grey images of one size: the render, the oracle, and (drawn from them) the difference.
 #[derive(Debug, Clone)]

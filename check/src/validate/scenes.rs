@@ -130,7 +130,7 @@ pub(crate) struct Replicates {
 /// `scenes[r]`, a `size × size` image whose expected red channel is `want` (row-major); the
 /// test uses the pixels [`partly_covered`] by the oracle.
 #[derive(Debug, Clone)]
-pub(crate) struct Posed {
+pub struct Posed {
     pub(crate) spp: u32,
     pub(crate) size: u32,
     pub(crate) want: Vec<f64>,

@@ -6,7 +6,7 @@ use glam::Vec3A;
 /// transforms rays without renormalising, so t keeps its meaning across spaces (FCG 13.2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ray {
-    pub(crate) origin: Vec3A,
+    pub origin: Vec3A,
     pub dir: Vec3A,
     /// Time within the shutter, for moving geometry (FCG 13.4.5).
     pub(crate) time: f32,

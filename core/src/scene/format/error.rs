@@ -28,7 +28,7 @@ impl SceneError {
     }
 
     /// Attach the file name.
-    pub(crate) fn in_file(mut self, file: impl Into<String>) -> Self {
+    pub fn in_file(mut self, file: impl Into<String>) -> Self {
         self.file = Some(file.into());
         self
     }
