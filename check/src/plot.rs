@@ -8,32 +8,32 @@ use std::fmt::Write as _;
 
 /// A log–log plot: measured points and fitted lines.
 #[derive(Debug, Clone, Default)]
-pub struct Plot {
-    pub title: String,
-    pub x_label: String,
-    pub y_label: String,
-    pub series: Vec<Series>,
+pub(crate) struct Plot {
+    pub(crate) title: String,
+    pub(crate) x_label: String,
+    pub(crate) y_label: String,
+    pub(crate) series: Vec<Series>,
 }
 
 #[derive(Debug, Clone)]
-pub struct Series {
-    pub name: String,
+pub(crate) struct Series {
+    pub(crate) name: String,
     /// `(x, y)`, both positive.
-    pub points: Vec<(f64, f64)>,
+    pub(crate) points: Vec<(f64, f64)>,
     /// `log y = intercept + slope · log x` (natural logs).
-    pub fit: Option<(f64, f64)>,
+    pub(crate) fit: Option<(f64, f64)>,
     /// Join the points with a line (a measured curve rather than a scatter).
-    pub joined: bool,
+    pub(crate) joined: bool,
 }
 
 /// A log–log SVG plot (an `<svg>` element, [`WIDTH`] × [`HEIGHT`]) with decade grid lines,
 /// points, fitted lines and, for joined series, the polyline through the points.
-pub fn svg_plot(p: &Plot) -> String {
+pub(crate) fn svg_plot(p: &Plot) -> String {
     svg_at(p, None)
 }
 
 /// Plots side by side in one standalone SVG document.
-pub fn svg_row(plots: &[Plot]) -> String {
+pub(crate) fn svg_row(plots: &[Plot]) -> String {
     let mut s = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{HEIGHT}\">\n",
         WIDTH * plots.len() as f64
@@ -47,8 +47,8 @@ pub fn svg_row(plots: &[Plot]) -> String {
 }
 
 /// Width and height of one plot.
-pub const WIDTH: f64 = 420.0;
-pub const HEIGHT: f64 = 300.0;
+pub(crate) const WIDTH: f64 = 420.0;
+pub(crate) const HEIGHT: f64 = 300.0;
 
 /// One plot; `x` places it inside an enclosing SVG (nested `<svg x=…>`).
 fn svg_at(p: &Plot, x: Option<f64>) -> String {

@@ -31,17 +31,17 @@ pub struct RenderBenchOptions {
 /// One scene at one thread count.
 #[derive(Debug, Clone, Serialize)]
 pub struct RenderBenchRow {
-    pub scene: String,
-    pub width: u32,
-    pub height: u32,
-    pub spp: u32,
-    pub threads: usize,
-    pub runs: u32,
+    pub(crate) scene: String,
+    pub(crate) width: u32,
+    pub(crate) height: u32,
+    pub(crate) spp: u32,
+    pub(crate) threads: usize,
+    pub(crate) runs: u32,
     /// Seconds of the fastest and the slowest run (the render alone: no loading or writing).
-    pub best_s: f64,
-    pub worst_s: f64,
+    pub(crate) best_s: f64,
+    pub(crate) worst_s: f64,
     /// Samples (pixels × spp) per second of the fastest run, in millions.
-    pub msamples_per_s: f64,
+    pub(crate) msamples_per_s: f64,
 }
 
 /// The JSON report.
@@ -53,7 +53,7 @@ struct Report<'a> {
 
 /// The race scenes, then every fixture scene, relative to the working directory (the
 /// repository's root), each list sorted by name.
-pub fn default_scenes() -> Result<Vec<PathBuf>, CliError> {
+pub(crate) fn default_scenes() -> Result<Vec<PathBuf>, CliError> {
     let mut all = Vec::new();
     for (dir, prefix) in [("benchmarks/scenes", "race_"), ("fixtures/scenes", "")] {
         let entries = std::fs::read_dir(dir).map_err(|e| {
@@ -160,7 +160,7 @@ pub fn run(a: RenderBenchOptions) -> Result<Vec<RenderBenchRow>, CliError> {
 }
 
 /// The rows as a text table: one line per scene and thread count.
-pub fn table(rows: &[RenderBenchRow]) -> String {
+pub(crate) fn table(rows: &[RenderBenchRow]) -> String {
     let mut out = format!(
         "{:<20} {:>9} {:>5} {:>7} {:>10} {:>10} {:>11}\n",
         "scene", "pixels", "spp", "threads", "best s", "worst s", "Msamples/s"

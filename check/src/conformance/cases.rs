@@ -8,7 +8,7 @@ use crate::validate::suite::{Ctx, Kind, Profile, case_seed, in_profile};
 use super::manifest::Format;
 
 /// Conventions every exported case relies on.
-pub const COMMON: &[&str] = &[
+pub(crate) const COMMON: &[&str] = &[
     "pixel (i, j) covers raster [i, i+1] x [j, j+1], row 0 at the top; a pixel's value is the \
      plain mean of its samples (box filter of radius 1/2 pixel: a sample counts in its own \
      pixel only)",
@@ -33,7 +33,7 @@ const BLACK: &str = "the background is black";
 
 /// The statistical test a case's renders get (the test of the `snell validate` case).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Test {
+pub(crate) enum Test {
     /// Mean of `render − expected` over the masked pixels, standard error from their spread.
     PooledZ,
     /// The same over pixels of one constant expected value (`snell validate`'s `z`).
@@ -43,7 +43,7 @@ pub enum Test {
 }
 
 impl Test {
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Test::PooledZ => test::POOLED_Z,
             Test::Z => test::Z,
@@ -51,7 +51,7 @@ impl Test {
         }
     }
 
-    pub fn parse(s: &str) -> Option<Test> {
+    pub(crate) fn parse(s: &str) -> Option<Test> {
         [Test::PooledZ, Test::Z, Test::Binomial]
             .into_iter()
             .find(|t| t.name() == s)
@@ -60,7 +60,7 @@ impl Test {
 
 /// Which pixels a case tests.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Mask {
+pub(crate) enum Mask {
     /// Pixels whose expected value is strictly inside (0, 1) (a silhouette's edge).
     PartlyCovered,
     /// Every pixel.
@@ -68,31 +68,31 @@ pub enum Mask {
 }
 
 /// The channel a case's test reads: `R`, or `grey` = (R + G + B) / 3.
-pub const RED: &str = "R";
-pub const GREY: &str = "grey";
+pub(crate) const RED: &str = "R";
+pub(crate) const GREY: &str = "grey";
 
 /// A case the exporter poses as images.
 #[derive(Clone)]
-pub struct Exportable {
-    pub id: &'static str,
-    pub pose: fn(&Ctx) -> Posed,
-    pub test: Test,
-    pub mask: Mask,
+pub(crate) struct Exportable {
+    pub(crate) id: &'static str,
+    pub(crate) pose: fn(&Ctx) -> Posed,
+    pub(crate) test: Test,
+    pub(crate) mask: Mask,
     /// [`RED`] or [`GREY`].
-    pub channel: &'static str,
+    pub(crate) channel: &'static str,
     /// Whether the edge-profile test ([`super::profile`]) also runs (cases whose expected
     /// values vary across the tested pixels).
-    pub profile: bool,
+    pub(crate) profile: bool,
     /// Every ray meets the case's dielectrics at normal incidence (Schlick is exact there).
-    pub normal_incidence: bool,
+    pub(crate) normal_incidence: bool,
     /// Conventions beyond [`COMMON`].
-    pub conventions: Vec<&'static str>,
+    pub(crate) conventions: Vec<&'static str>,
     /// `None` when Mitsuba 3 can express the case, else why not.
-    pub mitsuba_cannot: Option<&'static str>,
+    pub(crate) mitsuba_cannot: Option<&'static str>,
 }
 
 /// Every exportable case, in report order.
-pub fn exportable() -> Vec<Exportable> {
+pub(crate) fn exportable() -> Vec<Exportable> {
     let silhouette = |id, pose, conventions: &[&'static str], mitsuba_cannot| Exportable {
         id,
         pose,
@@ -215,7 +215,7 @@ const FRESNEL_PLANE: &str = "a dielectric half-space below the plane y = 0 (noth
      probability R) and 0 when it refracts";
 
 /// Why a case of the suite that is not in [`exportable`] is not exported.
-pub fn not_posed_reason(id: &str, kind: Kind) -> &'static str {
+pub(crate) fn not_posed_reason(id: &str, kind: Kind) -> &'static str {
     if kind == Kind::Deterministic {
         return "a deterministic check of values computed inside the tracer (formula, hit or \
                 sample-set values), not an image a renderer produces";
@@ -248,7 +248,7 @@ pub fn not_posed_reason(id: &str, kind: Kind) -> &'static str {
 }
 
 /// The context `snell validate` gives case `id` at suite seed `seed`.
-pub fn ctx(profile: Profile, seed: u64, id: &str, alpha: f64) -> Ctx {
+pub(crate) fn ctx(profile: Profile, seed: u64, id: &str, alpha: f64) -> Ctx {
     Ctx {
         profile,
         seed: case_seed(seed, id),
@@ -258,7 +258,7 @@ pub fn ctx(profile: Profile, seed: u64, id: &str, alpha: f64) -> Ctx {
 
 /// The exportable cases of `profile` that `format` can express, and every other case of the
 /// profile with the reason it is not exported.
-pub fn plan(profile: Profile, format: Format) -> (Vec<Exportable>, Vec<(String, String)>) {
+pub(crate) fn plan(profile: Profile, format: Format) -> (Vec<Exportable>, Vec<(String, String)>) {
     let all = exportable();
     let (mut yes, mut no) = (Vec::new(), Vec::new());
     for d in in_profile(profile) {

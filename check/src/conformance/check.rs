@@ -18,7 +18,7 @@ use std::time::Instant;
 
 /// Read an EXR whose size must be `w × h`, checking the header before reading the pixels (so
 /// a hostile file cannot make us allocate more than the manifest's bounded image).
-pub fn read_sized(path: &Path, w: u32, h: u32) -> Result<ExrImage, Error> {
+pub(crate) fn read_sized(path: &Path, w: u32, h: u32) -> Result<ExrImage, Error> {
     let bad = |m: String| Error::Input(format!("{}: {m}", path.display()));
     let meta = exr::meta::MetaData::read_from_file(path, false).map_err(|e| bad(e.to_string()))?;
     let header = meta
@@ -82,10 +82,10 @@ fn variance_channel<'a>(img: &'a ExrImage, name: &str) -> Option<&'a [f32]> {
 
 /// A one-sample pixel of a binomial case must be 0 or 1 (the reflected radiance is exactly 1,
 /// the refracted exactly 0) up to this much f32 rounding of the renderer's weights.
-pub const BINARY_TOL: f64 = 1e-3;
+pub(crate) const BINARY_TOL: f64 = 1e-3;
 
 /// Judge one case's renders: its own test, then its profile test if it has one.
-pub fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Vec<Case>, Error> {
+pub(crate) fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Vec<Case>, Error> {
     let t = Instant::now();
     let epath = dir.join(&c.expected);
     let exp = read_sized(&epath, c.width, c.height)?;

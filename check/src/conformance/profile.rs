@@ -19,17 +19,17 @@ use crate::validate::stat;
 use snell_oracle::stats::{chi2_sf, normal_upper_quantile};
 
 /// The report's test name.
-pub const PROFILE_CHI2: &str = "profile_chi2";
+pub(crate) const PROFILE_CHI2: &str = "profile_chi2";
 
 /// Bins by expected value. A blur moves the two halves of an edge's profile in opposite
 /// directions; four equal-count bins separate them (and the two tails from the middle) while
 /// keeping ≥ 170 pixels per bin in the smallest exported case (the ellipse: 230 edge pixels
 /// × 3 replicates), so each bin's t has ≥ 169 degrees of freedom.
-pub const PROFILE_BINS: usize = 4;
+pub(crate) const PROFILE_BINS: usize = 4;
 
 /// Fewest pixels per bin for the test to run at all (below this a bin's variance estimate is
 /// too rough for the χ² combination to be worth reporting).
-pub const MIN_PER_BIN: usize = 20;
+pub(crate) const MIN_PER_BIN: usize = 20;
 
 /// The normal score of one bin's residuals: `sign(t) · Φ⁻¹(1 − p/2)` for the two-sided
 /// Student-t p of `t = mean / se` with `n − 1` degrees of freedom.
@@ -49,7 +49,7 @@ fn bin_z(d: &[f64]) -> f64 {
 
 /// The profile test over the residuals `d[k] = render − expected` of pixels whose expected
 /// values are `want[k]`, at level `alpha`.
-pub fn profile_test(d: &[f64], want: &[f64], alpha: f64) -> Case {
+pub(crate) fn profile_test(d: &[f64], want: &[f64], alpha: f64) -> Case {
     assert_eq!(d.len(), want.len());
     let mut order: Vec<usize> = (0..d.len()).collect();
     // Equal-count bins by expected value; ties keep pixel order, so the bins are deterministic.

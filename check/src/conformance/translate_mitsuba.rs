@@ -46,7 +46,7 @@ pub enum Mistranslation {
 }
 
 /// Every mistranslation, in the order the docs list them.
-pub const MISTRANSLATIONS: [Mistranslation; 4] = [
+pub(crate) const MISTRANSLATIONS: [Mistranslation; 4] = [
     Mistranslation::Gaussian,
     Mistranslation::Dimmer,
     Mistranslation::Ior,
@@ -58,7 +58,7 @@ impl Mistranslation {
         MISTRANSLATIONS.into_iter().find(|m| m.name() == s)
     }
 
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Mistranslation::Gaussian => "gaussian",
             Mistranslation::Dimmer => "dimmer",
@@ -70,20 +70,20 @@ impl Mistranslation {
 
 /// How to translate.
 #[derive(Debug, Clone, Copy, Default)]
-pub struct Options {
+pub(crate) struct Options {
     /// A deliberate mistranslation (power checks only).
-    pub wrong: Option<Mistranslation>,
+    pub(crate) wrong: Option<Mistranslation>,
     /// The case guarantees every ray meets its dielectrics at normal incidence, where
     /// Schlick's approximation is exact (`R0 = ((n − 1)/(n + 1))²`): Schlick materials are
     /// then translated as exact Fresnel.
-    pub normal_incidence: bool,
+    pub(crate) normal_incidence: bool,
 }
 
 /// Half the side of the rectangle standing for an infinite plane.
-pub const PLANE_HALF_SIDE: f64 = 1e4;
+pub(crate) const PLANE_HALF_SIDE: f64 = 1e4;
 
 /// Mitsuba's seeds are 32-bit: the scene's seed reduced below 2³¹.
-pub fn mitsuba_seed(seed: u64) -> u64 {
+pub(crate) fn mitsuba_seed(seed: u64) -> u64 {
     seed % (1 << 31)
 }
 
@@ -309,7 +309,7 @@ impl Ctx<'_> {
 }
 
 /// The Mitsuba 3 XML of one exported snell scene.
-pub fn to_mitsuba(desc: &Value, opts: &Options) -> Result<String, String> {
+pub(crate) fn to_mitsuba(desc: &Value, opts: &Options) -> Result<String, String> {
     let wrong = opts.wrong;
     let r = &desc["render"];
     let cam = &desc["camera"];

@@ -167,7 +167,7 @@ fn png_bytes(w: u32, h: u32, rgb: Vec<u8>) -> Vec<u8> {
 }
 
 /// Standard base64 (RFC 4648 §4) with padding.
-pub fn base64(data: &[u8]) -> String {
+pub(crate) fn base64(data: &[u8]) -> String {
     const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut s = String::with_capacity(data.len().div_ceil(3) * 4);
     for c in data.chunks(3) {

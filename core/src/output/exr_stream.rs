@@ -36,9 +36,9 @@ fn headers(width: usize, height: usize, names: &[&str]) -> Headers {
 /// channels were named, `rows × width` f32 values, row-major.
 #[derive(Debug)]
 pub(crate) struct Band<'a> {
-    pub first_row: usize,
-    pub rows: usize,
-    pub planes: &'a [Vec<f32>],
+    pub(crate) first_row: usize,
+    pub(crate) rows: usize,
+    pub(crate) planes: &'a [Vec<f32>],
 }
 
 /// Stage an EXR of f32 channels `names` whose rows `produce` delivers band by band, in order

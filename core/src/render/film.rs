@@ -37,10 +37,6 @@ impl Film {
         })
     }
 
-    pub fn pixel(&self, i: u32, j: u32) -> DVec3 {
-        self.mean[(j * self.width + i) as usize]
-    }
-
     /// Mean over all pixels and channels.
     pub fn average(&self) -> f64 {
         let s: f64 = self.mean.iter().map(|p| p.x + p.y + p.z).sum();

@@ -48,7 +48,7 @@ pub struct PixelSampler {
 
 impl PixelSampler {
     /// Number of batches.
-    pub fn batches(&self) -> u32 {
+    pub(crate) fn batches(&self) -> u32 {
         self.spp / self.batch.max(1)
     }
 

@@ -18,7 +18,7 @@ pub struct SceneError {
 
 impl SceneError {
     /// An error at `path` with no file or position yet.
-    pub fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
+    pub(crate) fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
         SceneError {
             file: None,
             path: path.into(),

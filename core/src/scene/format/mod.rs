@@ -9,7 +9,7 @@
 
 mod desc;
 mod error;
-pub mod limits;
+pub(crate) mod limits;
 mod load;
 pub mod mesh;
 #[cfg(feature = "schema")]

@@ -38,7 +38,7 @@ pub fn scene_schema() -> serde_json::Value {
 /// Bounds every `number` that has no bound of its own to [−MAX_MAGNITUDE, MAX_MAGNITUDE], as
 /// the loader does (`scene::build::checks::num`).
 #[derive(Debug, Clone, Copy)]
-pub struct BoundNumbers;
+pub(crate) struct BoundNumbers;
 
 impl Transform for BoundNumbers {
     fn transform(&mut self, schema: &mut Schema) {

@@ -20,7 +20,7 @@ pub const TOL_T: f64 = 1e-5;
 /// ambiguous at f32 precision and skipped.
 const AMBIGUOUS: f64 = 1e-4;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![CaseDef::new(
         "csg.box_sphere.random_rays",
         Kind::Deterministic,

@@ -14,11 +14,11 @@ use snell_oracle::fresnel;
 
 /// f32 reflectance error allowed: the cosine carries a few ulps (~2e-7) of rounding, which
 /// Schlick's `(1 − c)^5` amplifies by at most 5, plus a few ulps of the result.
-pub const TOL_REFLECTANCE: f64 = 2e-6;
+pub(crate) const TOL_REFLECTANCE: f64 = 2e-6;
 /// The light seen by reflected rays is this far above the surface (and 1000× wider).
 const LIGHT_HEIGHT: f64 = 10.0;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("fresnel.schlick.deterministic", Kind::Deterministic, |_| {
             deterministic("schlick", &[1.5], true)
@@ -95,7 +95,7 @@ fn scene_leaving(fresnel: &str, ior: f64, theta_deg: f64) -> Scene {
 }
 
 /// The oracle reflectance for model `fresnel`.
-pub fn oracle_r(fresnel: &str, cos: f64, ior: f64, entering: bool) -> f64 {
+pub(crate) fn oracle_r(fresnel: &str, cos: f64, ior: f64, entering: bool) -> f64 {
     match fresnel {
         "schlick" => fresnel::schlick_dielectric(cos, ior, entering),
         _ => fresnel::fresnel_dielectric(cos, ior, entering),
@@ -153,7 +153,7 @@ fn deterministic(model: &str, iors: &[f64], entering: bool) -> Case {
 
 /// Stochastic split: each of `size²` one-sample pixels reflects with probability R; the count
 /// of reflections is Binomial(size², R). `perturb` scales the oracle (power checks only).
-pub fn stochastic(ctx: &Ctx, model: &str, ior: f64, theta: f64, perturb: f64) -> Case {
+pub(crate) fn stochastic(ctx: &Ctx, model: &str, ior: f64, theta: f64, perturb: f64) -> Case {
     let pose = stochastic_pose(ctx, model, ior, theta);
     let film = crate::validate::scenes::render_all(&build(pose.scenes[0].clone()));
     let k = film.mean.iter().filter(|p| p.x > 0.5).count() as u64;
@@ -165,7 +165,7 @@ pub fn stochastic(ctx: &Ctx, model: &str, ior: f64, theta: f64, perturb: f64) ->
 /// The stochastic case posed as an image (what `snell conformance export` writes): one
 /// replicate of `size²` one-sample pixels, each expected to be R (every pixel is 1 with
 /// probability R, else 0).
-pub fn stochastic_pose(ctx: &Ctx, model: &str, ior: f64, theta: f64) -> Posed {
+pub(crate) fn stochastic_pose(ctx: &Ctx, model: &str, ior: f64, theta: f64) -> Posed {
     let size = ctx.pick(512u32, 1024);
     let r = oracle_r(model, theta.to_radians().cos(), ior, true);
     Posed {

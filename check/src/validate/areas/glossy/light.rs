@@ -33,16 +33,16 @@ const SPP: u32 = 16;
 
 /// A light as a parallelogram of the perturbation plane: `(s0, t0)`, edge `a`, edge `b`.
 #[derive(Clone, Copy, Debug)]
-pub struct Placement {
-    pub name: &'static str,
-    pub p0: P2,
-    pub a: P2,
-    pub b: P2,
+pub(crate) struct Placement {
+    pub(crate) name: &'static str,
+    pub(crate) p0: P2,
+    pub(crate) a: P2,
+    pub(crate) b: P2,
 }
 
 /// A rectangle over one corner of the square (`s < −0.05`, `t < 0.1`, past the square's edges
 /// on the side where the light stays well above the plane).
-pub const CORNER: Placement = Placement {
+pub(crate) const CORNER: Placement = Placement {
     name: "corner",
     p0: [-0.5, -0.45],
     a: [0.45, 0.0],
@@ -50,7 +50,7 @@ pub const CORNER: Placement = Placement {
 };
 
 /// A sheared, rotated parallelogram cutting the square off-centre.
-pub const SHEARED: Placement = Placement {
+pub(crate) const SHEARED: Placement = Placement {
     name: "sheared",
     p0: [-0.05, -0.3],
     a: [0.35, 0.1],
@@ -65,7 +65,7 @@ fn geometry() -> (V3, V3, V3) {
     (V3::new(0.3, -0.2, 0.0), d, V3::new(0.0, 0.0, 1.0))
 }
 
-pub fn under_light(ctx: &Ctx, place: Placement) -> Case {
+pub(crate) fn under_light(ctx: &Ctx, place: Placement) -> Case {
     let streams = ctx.pick(4096u64, 16384);
     let (p, d, n) = geometry();
     let r = d - n * (2.0 * d.dot(n));

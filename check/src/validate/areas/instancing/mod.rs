@@ -21,7 +21,7 @@ const VIEW: f64 = 2.0;
 /// ulps per entry) and of the normal ((M⁻¹)ᵀ), times the conditioning of the scale (≤ 3 here).
 pub const TOL_HIT: f64 = 2e-5;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("instancing.ellipse.silhouette", Kind::Null, |c| {
             silhouette(c, 0.0)
@@ -40,7 +40,7 @@ pub fn silhouette(ctx: &Ctx, perturb: f64) -> Case {
 }
 
 /// The silhouette case's scenes (one per replicate) and exact image.
-pub fn silhouette_pose(ctx: &Ctx) -> Posed {
+pub(crate) fn silhouette_pose(ctx: &Ctx) -> Posed {
     let spp = ctx.pick(64, 256);
     let reps = ctx.pick(3u64, 12);
     let px = VIEW / SIZE as f64;

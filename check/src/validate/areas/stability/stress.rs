@@ -24,7 +24,7 @@ const TOL_R: f64 = 2e-6;
 /// f32 unit roundoff.
 const U: f64 = f32::EPSILON as f64 / 2.0;
 
-pub fn cases() -> Vec<CaseDef> {
+pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("stability.tir.critical", Kind::Deterministic, |_| tir()),
         CaseDef::new("stability.fresnel.grazing", Kind::Deterministic, |_| {
@@ -324,7 +324,7 @@ fn scales(ctx: &Ctx) -> Vec<(f64, bool)> {
 
 /// Diffuse, glass and mirror spheres on a floor under an area light, at scale `s`, moved
 /// `offset · s` away from the origin when `far`; random sampler (see [`scale_pooled`]).
-pub fn scene_at(s: f64, far: bool, size: u32, spp: u32, seed: u64) -> Value {
+pub(crate) fn scene_at(s: f64, far: bool, size: u32, spp: u32, seed: u64) -> Value {
     let off = if far { [30.0, -20.0, 10.0] } else { [0.0; 3] };
     let p = |v: [f64; 3]| {
         [
