@@ -45,13 +45,13 @@ pub enum Command {
     Diff(diff::DiffArgs),
     /// Write (generate) or re-check (check) the reference renders in fixtures/.
     Fixtures(fixtures::FixturesArgs),
-    /// Join the shards of a calibration (`validate --calibrate --shard I/N --json`) into one report.
+    /// Join shards (`validate --calibrate` or `fixtures check`, `--shard I/N --json`) into one report.
     Merge(merge::MergeArgs),
     /// Batch ray queries against a mesh (.npy in and out), for cross-checks against Embree.
     Intersect(intersect::IntersectArgs),
     /// The oracle suite for any renderer: export scenes and exact images, check renders, run.
     Conformance(conformance::ConformanceArgs),
-    /// Print the JSON Schema of the scene file (for editors: docs/scene-format.md#editors).
+    /// Print the JSON Schema of the scene file (for editors: docs/scene-format.md#editors-and-the-json-schema).
     Schema,
 }
 

@@ -33,8 +33,8 @@ pub struct ValidateArgs {
     /// Print the cases (id, area, test kind, α share) of the profile and `--only`, and exit.
     #[arg(long)]
     pub list: bool,
-    /// Worker threads (default: all cores). Results are identical for every count.
-    #[arg(long)]
+    /// Worker threads, 1..=1024 (default: all cores). Results are identical for every count.
+    #[arg(long, value_parser = super::threads_parser())]
     pub threads: Option<usize>,
     /// Write the report as JSON (docs/report-schema.md).
     #[arg(long)]

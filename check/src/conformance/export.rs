@@ -7,7 +7,7 @@ use super::profile::PROFILE_BINS;
 use super::translate_mitsuba::{self, Mistranslation, mitsuba_seed, to_mitsuba};
 use crate::Error;
 use crate::validate::budget::{FAMILY_ALPHA, sidak};
-use crate::validate::scenes::partly_covered;
+use crate::validate::scenes::{as_file, partly_covered};
 use crate::validate::suite::Profile;
 use snell_core::output::{ExrImage, write_atomically, write_exr};
 use std::path::Path;
@@ -75,7 +75,7 @@ pub fn export(
         for (r, v) in pose.scenes.iter().enumerate() {
             let name = format!("scenes/{}/r{r}.{}", e.id, opts.format.extension());
             let text = match opts.format {
-                Format::Snell => serde_json::to_string_pretty(v).expect("JSON value"),
+                Format::Snell => serde_json::to_string_pretty(&as_file(v)).expect("JSON value"),
                 Format::Mitsuba => to_mitsuba(
                     v,
                     &translate_mitsuba::Options {

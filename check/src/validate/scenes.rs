@@ -39,6 +39,19 @@ pub(crate) fn build(v: Value) -> Scene {
     scene
 }
 
+/// The scene file of a suite scene as another renderer (or `snell render`) gets it: the JSON
+/// with the one batch [`build`] gives the suite's renders written out (`render.batch` = its
+/// spp, where the scene names no batch), so a render of the file is the render the suite makes.
+pub(crate) fn as_file(v: &Value) -> Value {
+    let desc: SceneDesc = parse_and_validate(&v.to_string())
+        .unwrap_or_else(|e| panic!("suite scene is invalid: {e}"));
+    let mut v = v.clone();
+    if desc.render.batch.is_none() {
+        v["render"]["batch"] = desc.render.spp.into();
+    }
+    v
+}
+
 /// A parallelogram light as JSON (two-sided, distribution shadows).
 pub(crate) fn light(corner: [f64; 3], a: [f64; 3], b: [f64; 3], radiance: f64) -> Value {
     serde_json::json!({"type": "parallelogram", "corner": corner, "edge_a": a, "edge_b": b,

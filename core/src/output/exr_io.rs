@@ -1,6 +1,6 @@
 //! OpenEXR through the `exr` crate. Channels `R`, `G`, `B` hold linear radiance (f32,
 //! unclamped); with `--variance`, `variance.R`, `variance.G`, `variance.B` hold the per-pixel
-//! variance of the mean (sample variance / n).
+//! variance of the mean (from the pixel's batch means: docs/conventions.md#variance-of-the-mean).
 
 use super::{Staged, WriteError};
 use crate::render::Film;

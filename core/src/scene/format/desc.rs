@@ -57,10 +57,13 @@ pub struct Settings {
     pub seed: u64,
     #[cfg_attr(feature = "schema", schemars(range(max = super::limits::MAX_DEPTH)))]
     pub max_depth: u32,
-    /// Samples per independent batch (`None`: [`Settings::auto_batch`]). A pixel's `spp`
-    /// samples are `spp / batch` independent batches, each a complete stratified set in every
-    /// sample dimension; the variance of the pixel mean is estimated from the batch means,
-    /// which is honest for stratified sampling (docs/conventions.md#variance-of-the-mean).
+    /// Samples per independent batch: divides `spp`, a square for `regular` and `jittered`
+    /// (absent: 4 for the stratified samplers when `spp` is a multiple of 4 and at least 16,
+    /// else 1). A pixel's `spp` samples are `spp / batch` independent batches, each a complete
+    /// stratified set in every sample dimension; the variance of the pixel mean is estimated
+    /// from the batch means, which is honest for stratified sampling
+    /// (docs/conventions.md#variance-of-the-mean).
+    #[cfg_attr(feature = "schema", schemars(range(min = 1, max = super::limits::MAX_SPP)))]
     pub batch: Option<u32>,
 }
 

@@ -65,6 +65,16 @@ pub(crate) fn coverage_pose(ctx: &Ctx) -> Posed {
             1.0 - shutter_average(Rect::pixel(i, j), c0, c1, r)
         })
         .collect();
+    // Eight spheres behind the camera, never hit, so the BVH is more than one leaf and the
+    // moving sphere's own box is tested (a one-leaf tree is visited without its boxes, and
+    // `motion-bounds-t0` would have nothing to break).
+    let mut objects = vec![json!({"type": "moving_sphere", "center0": world(c0),
+                                  "center1": world(c1), "radius": r * px, "material": "black"})];
+    for k in 0..8 {
+        let a = k as f64 * std::f64::consts::FRAC_PI_4;
+        objects.push(json!({"type": "sphere", "center": [40.0 * a.cos(), 40.0 * a.sin(), 60.0],
+                            "radius": 1.0, "material": "black"}));
+    }
     let scenes = (0..reps)
         .map(|rep| {
             json!({
@@ -74,8 +84,7 @@ pub(crate) fn coverage_pose(ctx: &Ctx) -> Posed {
                        "height": VIEW, "shutter": [0.0, 1.0]},
             "background": [1, 1, 1],
             "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
-            "objects": [{"type": "moving_sphere", "center0": world(c0), "center1": world(c1),
-                         "radius": r * px, "material": "black"}]
+            "objects": objects
             })
         })
         .collect();
