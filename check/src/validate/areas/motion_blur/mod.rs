@@ -72,8 +72,10 @@ pub(crate) fn coverage_pose(ctx: &Ctx) -> Posed {
                                   "center1": world(c1), "radius": r * px, "material": "black"})];
     for k in 0..8 {
         let a = k as f64 * std::f64::consts::FRAC_PI_4;
-        objects.push(json!({"type": "sphere", "center": [40.0 * a.cos(), 40.0 * a.sin(), 60.0],
-                            "radius": 1.0, "material": "black"}));
+        objects.push(
+            json!({"type": "sphere", "center": [40.0 * a.cos(), 40.0 * a.sin(), 60.0],
+                            "radius": 1.0, "material": "black"}),
+        );
     }
     let scenes = (0..reps)
         .map(|rep| {
