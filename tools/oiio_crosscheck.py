@@ -227,6 +227,12 @@ def variance_probe(snell, path, spec, px, tmp: Path, t: Tally, label: str) -> No
     d = test.astype(np.float64) - rgb.astype(np.float64)
     v = np.maximum(var.astype(np.float64), 0.0)
     live = v > 0
+    if not live.any():
+        # A deterministic render (regular sampler, no random dimension): every variance is 0,
+        # so there is no z to compare; snell must count no values either.
+        t.check(s["values"] == 0,
+                f"{label}: variance all zero as OpenImageIO reads it; snell counts {s['values']} values")
+        return
     z = d[live] / np.sqrt(v[live])
     chi2 = float((z * z).mean())
     zmax = float(np.abs(z).max())
