@@ -6,7 +6,7 @@
 use super::{CliError, provenance};
 use clap::Args;
 use snell_check::merge::{calibration_html, merge};
-use snell_core::output::write_atomically;
+use snell_core::output::{Staged, WriteError, refuse_overwrite};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -27,12 +27,17 @@ pub struct MergeArgs {
 }
 
 pub fn run(a: MergeArgs) -> Result<(), CliError> {
-    if a.parts.contains(&a.output) {
-        return Err(CliError::Input(format!(
-            "-o {}: would replace one of the parts",
-            a.output.display()
-        )));
-    }
+    let inputs: Vec<(&str, &std::path::Path)> =
+        a.parts.iter().map(|p| ("PART", p.as_path())).collect();
+    let outputs: Vec<(&str, &std::path::Path)> = [
+        ("-o", Some(a.output.as_path())),
+        ("--junit", a.junit.as_deref()),
+        ("--html", a.html.as_deref()),
+    ]
+    .into_iter()
+    .filter_map(|(t, p)| p.map(|p| (t, p)))
+    .collect();
+    refuse_overwrite(&inputs, &outputs).map_err(CliError::Input)?;
     if is_fixtures_report(&a.parts[0]) {
         if a.html.is_some() {
             return Err(CliError::Input(
@@ -46,20 +51,26 @@ pub fn run(a: MergeArgs) -> Result<(), CliError> {
     let r = merge(&a.parts, provenance())?;
     let c = r.calibration.as_ref().expect("merge computes the findings");
     print!("{}", c.table());
-    snell_check::json::write_json(&a.output, &r)?;
+    // The joined JSON, JUnit and HTML reports land together or not at all.
+    let written = |e: WriteError| CliError::Input(e.to_string());
+    let mut staged = Staged::new();
+    let text = serde_json::to_string_pretty(&r)
+        .map_err(|e| CliError::Input(format!("cannot encode JSON: {e}")))?;
+    staged.stage_bytes(&a.output, text.as_bytes()).map_err(written)?;
     if let Some(p) = &a.junit {
-        snell_check::junit::write(
-            p,
+        let xml = snell_check::junit::to_xml(
             "snell validate --calibrate",
             &r.provenance,
             &c.junit_cases(),
-        )?;
+        );
+        staged.stage_bytes(p, xml.as_bytes()).map_err(written)?;
     }
     if let Some(p) = &a.html {
-        let page = calibration_html(&r);
-        write_atomically(p, |w| std::io::Write::write_all(w, page.as_bytes()))
-            .map_err(|e| CliError::Input(format!("cannot write {}: {e}", p.display())))?;
+        staged
+            .stage_bytes(p, calibration_html(&r).as_bytes())
+            .map_err(written)?;
     }
+    staged.commit().map_err(written)?;
     Ok(())
 }
 

@@ -92,6 +92,11 @@ pub fn run_cmd(args: ValidateArgs) -> Result<(), CliError> {
             "--seeds must be at least 1 (the false-alarm rate of 0 runs is undefined)".into(),
         ));
     }
+    if args.calibrate && args.shard.is_some() && args.html.is_some() {
+        return Err(CliError::Input(
+            "--html: a shard has no calibration to draw; give --html to `snell merge`".into(),
+        ));
+    }
     let pool = snell_check::fixtures::pool(args.threads)?;
     pool.install(|| run_in_pool(args))
 }
@@ -237,22 +242,29 @@ fn calibrate_cmd(args: &ValidateArgs, opts: &Options) -> Result<(), CliError> {
             args.seeds
         ),
     }
+    // The JSON, JUnit and HTML reports land together or not at all.
+    let written = |e: WriteError| CliError::Input(e.to_string());
+    let mut staged = Staged::new();
     if let Some(p) = &args.junit {
-        snell_check::junit::write(
-            p,
-            "snell validate --calibrate",
-            &prov,
-            &findings.junit_cases(),
-        )?;
+        let xml =
+            snell_check::junit::to_xml("snell validate --calibrate", &prov, &findings.junit_cases());
+        staged.stage_bytes(p, xml.as_bytes()).map_err(written)?;
     }
+    let report = CalibrationReport {
+        provenance: prov,
+        calibration: args.shard.is_none().then_some(findings),
+        runs,
+    };
     if let Some(p) = &args.json {
-        let report = CalibrationReport {
-            provenance: prov,
-            calibration: args.shard.is_none().then_some(findings),
-            runs,
-        };
-        snell_check::json::write_json(p, &report)?;
+        let text = serde_json::to_string_pretty(&report)
+            .map_err(|e| CliError::Input(format!("cannot encode JSON: {e}")))?;
+        staged.stage_bytes(p, text.as_bytes()).map_err(written)?;
     }
+    if let Some(p) = &args.html {
+        let page = snell_check::merge::calibration_html(&report);
+        staged.stage_bytes(p, page.as_bytes()).map_err(written)?;
+    }
+    staged.commit().map_err(written)?;
     Ok(())
 }
 
