@@ -201,6 +201,50 @@ fn validate_list_and_bad_shards_and_merges_are_errors_naming_them() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("not-a-part.json"));
     assert!(!tmp("merged.json").exists());
+    // An output naming a part is refused before anything is read, and the part is kept.
+    let out = snell()
+        .arg("merge")
+        .arg(&bad)
+        .arg("-o")
+        .arg(tmp("merged.json"))
+        .arg("--junit")
+        .arg(&bad)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("refusing to overwrite an input"));
+    assert_eq!(std::fs::read_to_string(&bad).unwrap(), "{}");
+    // A shard has no calibration page to draw.
+    let out = snell()
+        .args(["validate", "--calibrate", "--seeds", "2", "--shard", "1/2", "--html"])
+        .arg(tmp("shard.html"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("snell merge"));
+    assert!(!tmp("shard.html").exists());
+}
+
+#[test]
+fn calibration_reports_land_together_and_the_page_is_drawn() {
+    let (json, junit, html) = (tmp("cal.json"), tmp("cal.xml"), tmp("cal.html"));
+    let out = snell()
+        .args(["validate", "--calibrate", "--seeds", "2", "--only", "fresnel.schlick.*", "-q"])
+        .arg("--json")
+        .arg(&json)
+        .arg("--junit")
+        .arg(&junit)
+        .arg("--html")
+        .arg(&html)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(page.contains("snell validate --calibrate"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(v["calibration"].is_object());
+    assert!(std::fs::read_to_string(&junit).unwrap().contains("<testsuite"));
 }
 
 #[test]
