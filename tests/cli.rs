@@ -216,7 +216,15 @@ fn validate_list_and_bad_shards_and_merges_are_errors_naming_them() {
     assert_eq!(std::fs::read_to_string(&bad).unwrap(), "{}");
     // A shard has no calibration page to draw.
     let out = snell()
-        .args(["validate", "--calibrate", "--seeds", "2", "--shard", "1/2", "--html"])
+        .args([
+            "validate",
+            "--calibrate",
+            "--seeds",
+            "2",
+            "--shard",
+            "1/2",
+            "--html",
+        ])
         .arg(tmp("shard.html"))
         .output()
         .unwrap();
@@ -229,7 +237,15 @@ fn validate_list_and_bad_shards_and_merges_are_errors_naming_them() {
 fn calibration_reports_land_together_and_the_page_is_drawn() {
     let (json, junit, html) = (tmp("cal.json"), tmp("cal.xml"), tmp("cal.html"));
     let out = snell()
-        .args(["validate", "--calibrate", "--seeds", "2", "--only", "fresnel.schlick.*", "-q"])
+        .args([
+            "validate",
+            "--calibrate",
+            "--seeds",
+            "2",
+            "--only",
+            "fresnel.schlick.*",
+            "-q",
+        ])
         .arg("--json")
         .arg(&json)
         .arg("--junit")
@@ -238,13 +254,21 @@ fn calibration_reports_land_together_and_the_page_is_drawn() {
         .arg(&html)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let page = std::fs::read_to_string(&html).unwrap();
     assert!(page.contains("snell validate --calibrate"));
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert!(v["calibration"].is_object());
-    assert!(std::fs::read_to_string(&junit).unwrap().contains("<testsuite"));
+    assert!(
+        std::fs::read_to_string(&junit)
+            .unwrap()
+            .contains("<testsuite")
+    );
 }
 
 #[test]

@@ -56,7 +56,9 @@ pub fn run(a: MergeArgs) -> Result<(), CliError> {
     let mut staged = Staged::new();
     let text = serde_json::to_string_pretty(&r)
         .map_err(|e| CliError::Input(format!("cannot encode JSON: {e}")))?;
-    staged.stage_bytes(&a.output, text.as_bytes()).map_err(written)?;
+    staged
+        .stage_bytes(&a.output, text.as_bytes())
+        .map_err(written)?;
     if let Some(p) = &a.junit {
         let xml = snell_check::junit::to_xml(
             "snell validate --calibrate",

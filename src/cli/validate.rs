@@ -246,8 +246,11 @@ fn calibrate_cmd(args: &ValidateArgs, opts: &Options) -> Result<(), CliError> {
     let written = |e: WriteError| CliError::Input(e.to_string());
     let mut staged = Staged::new();
     if let Some(p) = &args.junit {
-        let xml =
-            snell_check::junit::to_xml("snell validate --calibrate", &prov, &findings.junit_cases());
+        let xml = snell_check::junit::to_xml(
+            "snell validate --calibrate",
+            &prov,
+            &findings.junit_cases(),
+        );
         staged.stage_bytes(p, xml.as_bytes()).map_err(written)?;
     }
     let report = CalibrationReport {
