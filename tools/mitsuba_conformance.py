@@ -9,7 +9,7 @@ manifest's seed is the scene's, reduced below 2**31). The variant is `scalar_rgb
 `llvm_*` variants need libLLVM >= 16 (Dr.Jit's LLVM backend aborts on 14): the script uses
 DRJIT_LIBLLVM_PATH when it is set, else the newest libLLVM-16..20 it finds in the system's
 library directories or in target/llvm/ (where tools/fetch_libllvm.sh unpacks Debian's
-libllvm16 without installing it), and exits with status 2 and the way to get one when there is
+libllvm19 without installing it), and exits with status 2 and the way to get one when there is
 none. Every scene convention this relies on is documented in
 check/src/conformance/translate_mitsuba.rs and docs/conformance.md.
 
@@ -61,7 +61,7 @@ def main() -> int:
         lib = find_libllvm()
         if lib is None:
             print(f"mitsuba_conformance: variant {a.variant} needs libLLVM {LLVM_MIN}..{LLVM_MAX} "
-                  "and none was found; install Debian's libllvm16 (apt-get install libllvm16), "
+                  "and none was found; install Debian's libllvm19 (apt-get install libllvm19), "
                   "or unpack it without installing (bash tools/fetch_libllvm.sh), or set "
                   "DRJIT_LIBLLVM_PATH to a libLLVM.so of version >= 16", file=sys.stderr)
             return 2

@@ -79,13 +79,13 @@ mkdir -p "$conf"
 target/release/snell conformance export "$conf/mitsuba" --format mitsuba --quiet >/dev/null
 target/release/snell conformance run "$conf/mitsuba" --renderer mitsuba:scalar_rgb \
     --python "$peers/bin/python" --quiet
-# llvm_ad_rgb needs libLLVM >= 16: Debian's libllvm16, unpacked into target/llvm (no install).
+# llvm_ad_rgb needs libLLVM >= 16 (19 on CPUs without AVX-512): Debian's libllvm19, unpacked into target/llvm (no install).
 if bash tools/fetch_libllvm.sh >/dev/null; then
     target/release/snell conformance run "$conf/mitsuba" --renderer mitsuba:llvm_ad_rgb \
         --python "$peers/bin/python" --renders "$conf/mitsuba/llvm" --quiet >/dev/null
     echo "llvm_ad_rgb: every case passed"
 else
-    echo "llvm_ad_rgb: not run (libllvm16 could not be fetched: see docs/conformance.md)"
+    echo "llvm_ad_rgb: not run (libllvm19 could not be fetched: see docs/conformance.md)"
 fi
 # Each mistranslation must fail (exit 1) with exactly the cases that pose what it breaks.
 mistranslation() {
