@@ -413,3 +413,56 @@ fn bench_render_refuses_bad_scenes_and_input_outputs_before_any_work() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("refusing to overwrite an input"));
 }
+
+#[test]
+fn conformance_reports_land_together_with_junit_and_the_commit() {
+    let dir = tmp("conf-junit");
+    let _ = std::fs::remove_dir_all(&dir);
+    let st = snell()
+        .args(["conformance", "export"])
+        .arg(&dir)
+        .args(["--format", "snell", "--quiet"])
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    // An output naming the manifest is refused before anything is rendered.
+    let manifest = dir.join("manifest.json");
+    let before = std::fs::read(&manifest).unwrap();
+    let st = snell()
+        .args(["conformance", "run"])
+        .arg(&dir)
+        .args(["--renderer", "snell", "--quiet", "--junit"])
+        .arg(&manifest)
+        .output()
+        .unwrap();
+    assert_eq!(st.status.code(), Some(2));
+    assert_eq!(std::fs::read(&manifest).unwrap(), before);
+    let (json, junit) = (tmp("conf.json"), tmp("conf.xml"));
+    let st = snell()
+        .args(["conformance", "run"])
+        .arg(&dir)
+        .args(["--renderer", "snell", "--quiet", "--json"])
+        .arg(&json)
+        .arg("--junit")
+        .arg(&junit)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let cases = v["cases"].as_array().unwrap().len();
+    let xml = std::fs::read_to_string(&junit).unwrap();
+    assert_eq!(xml.matches("<testcase").count(), cases);
+    assert_eq!(
+        v["provenance"]["git_commit"],
+        serde_json::json!(env!("SNELL_GIT_COMMIT"))
+    );
+}

@@ -1,7 +1,7 @@
 //! `snell conformance export|check|run`: the oracle suite judging any renderer
 //! (docs/conformance.md).
 
-use super::{CliError, progress_bar};
+use super::{CliError, progress_bar, provenance};
 use clap::{Args, Subcommand};
 use snell_check::conformance::check::check;
 use snell_check::conformance::export::{ExportOptions, export};
@@ -9,8 +9,9 @@ use snell_check::conformance::run::{Renderer, parse_renderer, render_all};
 use snell_check::conformance::translate_mitsuba::Mistranslation;
 use snell_check::conformance::{Format, Manifest};
 use snell_check::validate::Profile;
-use snell_check::validate::html::write_html;
+use snell_check::validate::html::page;
 use snell_core::mutant::Mutant;
+use snell_core::output::{Staged, WriteError, refuse_overwrite};
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Args)]
@@ -83,6 +84,9 @@ pub struct ReportArgs {
     /// Write the HTML page.
     #[arg(long)]
     pub html: Option<PathBuf>,
+    /// Write a JUnit XML report (one testcase per case) for CI systems.
+    #[arg(long)]
+    pub junit: Option<PathBuf>,
 }
 
 fn parse_format(s: &str) -> Result<Format, String> {
@@ -170,17 +174,46 @@ fn summary(dir: &Path, m: &Manifest) {
 }
 
 fn judge(dir: &Path, renders: &Path, out: &ReportArgs) -> Result<(), CliError> {
-    let report = check(dir, renders)?;
-    print!("{}", report.table());
-    let io = |what: &str, p: &PathBuf, e: &dyn std::fmt::Display| {
-        CliError::Input(format!("cannot write {what} {}: {e}", p.display()))
+    let outputs: Vec<(&str, &Path)> = [
+        ("--json", &out.json),
+        ("--html", &out.html),
+        ("--junit", &out.junit),
+    ]
+    .into_iter()
+    .filter_map(|(t, p)| p.as_deref().map(|p| (t, p)))
+    .collect();
+    refuse_overwrite(&[("manifest", &dir.join("manifest.json"))], &outputs)
+        .map_err(CliError::Input)?;
+    let mut report = check(dir, renders)?;
+    // The export's profile and seed, and this binary's version, commit and command line.
+    report.provenance = snell_check::provenance::Provenance {
+        profile: report.provenance.profile.take(),
+        seed: report.provenance.seed,
+        ..provenance()
     };
+    print!("{}", report.table());
+    // The JSON report, the HTML page and the JUnit report land together or not at all.
+    let written = |e: WriteError| CliError::Input(e.to_string());
+    let mut staged = Staged::new();
     if let Some(p) = &out.json {
-        report.write_json(p).map_err(|e| io("JSON report", p, &e))?;
+        staged
+            .stage_bytes(p, report.to_json().as_bytes())
+            .map_err(written)?;
     }
     if let Some(p) = &out.html {
-        write_html(&report, p).map_err(|e| io("HTML page", p, &e))?;
+        staged
+            .stage_bytes(p, page(&report).as_bytes())
+            .map_err(written)?;
     }
+    if let Some(p) = &out.junit {
+        let xml = snell_check::junit::to_xml(
+            "snell conformance check",
+            &report.provenance,
+            &report.junit_cases(),
+        );
+        staged.stage_bytes(p, xml.as_bytes()).map_err(written)?;
+    }
+    staged.commit().map_err(written)?;
     if report.all_passed() {
         Ok(())
     } else {
