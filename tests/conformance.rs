@@ -80,6 +80,7 @@ fn snell_passes_through_conformance_with_validates_statistics_and_a_mutant_fails
         "beer.slab.stochastic",
         "fresnel.exact.stochastic",
         "instancing.ellipse.silhouette",
+        "soft_shadows.penumbra.image",
     ] {
         assert!(ids.contains(&id), "{id} not exported: {ids:?}");
     }
@@ -139,6 +140,12 @@ fn snell_passes_through_conformance_with_validates_statistics_and_a_mutant_fails
     for (mutant, want) in [
         ("motion-bounds-t0", &["motion_blur.sphere.coverage"][..]),
         ("beer-entering", &["beer.slab.stochastic"][..]),
+        // Area radiance read as exitance in direct lighting: only the penumbra's diffuse floor
+        // is lit directly (the other cases see their lights along reflected or refracted rays).
+        (
+            "light-radiance-over-pi",
+            &["soft_shadows.penumbra.image"][..],
+        ),
     ] {
         let renders = dir.join(mutant);
         let (code, report) = run(

@@ -1,6 +1,6 @@
 //! Which cases of the suite are posed as images, how, and what each format can express.
 
-use crate::validate::areas::{antialiasing, beer, fresnel, instancing, motion_blur};
+use crate::validate::areas::{antialiasing, beer, fresnel, instancing, motion_blur, soft_shadows};
 use crate::validate::case::test;
 use crate::validate::scenes::Posed;
 use crate::validate::suite::{Ctx, Kind, Profile, case_seed, in_profile};
@@ -30,6 +30,21 @@ const VACUUM: &str = "outside the dielectric is vacuum: exterior index of refrac
 const DEPTH: &str = "max_depth counts interactions: the camera ray's first hit is level 0, and a ray spawned \
      at level max_depth contributes nothing; no Russian roulette";
 const BLACK: &str = "the background is black";
+/// Conventions of the penumbra case.
+const PENUMBRA: &[&str] = &[
+    "a diffuse surface reflects albedo/π of the irradiance and is lit directly only (light \
+     reaching it from a light, not reflected by another surface); with max_depth 1 the camera \
+     ray's hit is the only lit point",
+    "a one-sided parallelogram light of radiance 3 emitting from the side of edge_a × edge_b \
+     (straight down here), its edges not perpendicular (edge_b leans towards edge_a); the \
+     camera never sees it",
+    "the camera sits below the occluder (a parallelogram in a plane parallel to the light) \
+     and sees only the diffuse floor (albedo 0.8) in its shadow; the occluder only blocks \
+     light (it is seen by no camera ray and nothing reflected from it reaches the floor)",
+    "jittered (stratified) pixel samples, spp a perfect square",
+    "the test reads the penumbra: pixels whose expected value differs by more than 1e-5 from \
+     both 0 (the umbra) and the same pixel's value without the occluder (the mask channel)",
+];
 
 /// The statistical test a case's renders get (the test of the `snell validate` case).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -65,6 +80,9 @@ pub(crate) enum Mask {
     PartlyCovered,
     /// Every pixel.
     All,
+    /// Pixels whose expected value is strictly between the umbra's (0) and their fully lit
+    /// value (a shadow's penumbra: `scenes::in_penumbra`).
+    Penumbra,
 }
 
 /// The channel a case's test reads: `R`, or `grey` = (R + G + B) / 3.
@@ -195,6 +213,17 @@ pub(crate) fn exportable() -> Vec<Exportable> {
             ],
             None,
         ),
+        Exportable {
+            id: "soft_shadows.penumbra.image",
+            pose: soft_shadows::penumbra_pose,
+            test: Test::PooledZ,
+            mask: Mask::Penumbra,
+            channel: RED,
+            profile: false,
+            normal_incidence: false,
+            conventions: [&[DEPTH, BLACK][..], PENUMBRA].concat(),
+            mitsuba_cannot: None,
+        },
         silhouette(
             "motion_blur.sphere.coverage",
             motion_blur::coverage_pose,
@@ -222,9 +251,9 @@ pub(crate) fn not_posed_reason(id: &str, kind: Kind) -> &'static str {
     }
     match id.split('.').next().unwrap_or(id) {
         "soft_shadows" => {
-            "not posed as an image yet: the case estimates a light's visibility along fixed \
-             rays from chosen receiver points (the integrator along a ray); as an image each \
-             pixel needs the irradiance integrated over its footprint"
+            "not posed as an image (soft_shadows.penumbra.image is): the case estimates a \
+             light's visibility along fixed rays from chosen receiver points (the integrator \
+             along a ray)"
         }
         "depth_of_field" => {
             "not posed as an image yet: the case reads chosen pixels of a perspective thin-lens \

@@ -7,7 +7,7 @@ use super::profile::PROFILE_BINS;
 use super::translate_mitsuba::{self, Mistranslation, mitsuba_seed, to_mitsuba};
 use crate::Error;
 use crate::validate::budget::{FAMILY_ALPHA, sidak};
-use crate::validate::scenes::{as_file, partly_covered};
+use crate::validate::scenes::{as_file, partly_covered, penumbra_pixels};
 use crate::validate::suite::Profile;
 use snell_core::output::{ExrImage, write_atomically, write_exr};
 use std::path::Path;
@@ -99,6 +99,7 @@ pub fn export(
         let expected = format!("expected/{}.exr", e.id);
         mkdir(&dir.join("expected"))?;
         let size = pose.size as usize;
+        let penumbra = (e.mask == Mask::Penumbra).then(|| penumbra_pixels(&pose));
         let img = ExrImage {
             width: size,
             height: size,
@@ -111,9 +112,14 @@ pub fn export(
                     MASK.into(),
                     pose.want
                         .iter()
-                        .map(|&w| match e.mask {
-                            Mask::PartlyCovered if !partly_covered(w) => 0.0,
-                            _ => 1.0,
+                        .enumerate()
+                        .map(|(k, &w)| {
+                            let tested = match e.mask {
+                                Mask::PartlyCovered => partly_covered(w),
+                                Mask::All => true,
+                                Mask::Penumbra => penumbra.as_ref().expect("penumbra mask")[k],
+                            };
+                            f32::from(u8::from(tested))
                         })
                         .collect(),
                 ),

@@ -26,6 +26,13 @@
 //!   Schlick). Either split of snell is an unbiased estimate of what Mitsuba's sampled lobe
 //!   estimates. Beer attenuation `a` per unit distance is an absorbing interior medium
 //!   (`homogeneous`, σt = −ln a, albedo 0) under the `volpath` integrator.
+//! - Diffuse: snell's `diffuse` (albedo/π) is lit directly only, from the side the ray
+//!   arrives; Mitsuba's is one-sided: `twosided` + `diffuse`. Mitsuba's `path` at `max_depth`
+//!   2 is direct lighting of the camera ray's hit only, which is snell's diffuse at any
+//!   `max_depth` when the camera ray's hit is the only lit point: a scene with a lit diffuse
+//!   material is translated at snell `max_depth` 1 only (where the +1 rule gives 2).
+//! - Parallelogram objects: a `rectangle` on the same corner and edges (any angle between
+//!   them: the `to_world` columns are the half edges).
 //! - Planes are infinite in snell: a `rectangle` 2·10⁴ wide centred on the plane's point
 //!   (the exported scenes have nothing beyond that). Boxes are `cube`s scaled and translated.
 
@@ -194,6 +201,15 @@ impl Ctx<'_> {
                         .into(),
                 )
             }
+            Some("diffuse") => {
+                // snell's diffuse is lit from whichever side the ray arrives (the normal faces
+                // the ray); Mitsuba's `diffuse` is one-sided, so it is wrapped in `twosided`.
+                let a = vec3(&m["albedo"], "albedo")?;
+                Ok(format!(
+                    r#"<bsdf type="twosided"><bsdf type="diffuse">{}</bsdf></bsdf>"#,
+                    rgb("reflectance", a)
+                ))
+            }
             Some("dielectric") => {
                 if m["fresnel"] != "exact" && !self.normal_incidence {
                     return Err(format!(
@@ -226,8 +242,8 @@ impl Ctx<'_> {
                 Ok(x)
             }
             _ => Err(format!(
-                "material {name}: only dielectrics (exact Fresnel) and mirrors of reflectance 0 \
-                 are translated"
+                "material {name}: only diffuse, dielectrics (exact Fresnel) and mirrors of \
+                 reflectance 0 are translated"
             )),
         }
     }
@@ -285,6 +301,17 @@ impl Ctx<'_> {
                     self.material(&o["material"])?
                 ))
             }
+            Some("parallelogram") => {
+                let c = vec3(&o["corner"], "corner")?;
+                let a = vec3(&o["edge_a"], "edge_a")?;
+                let b = vec3(&o["edge_b"], "edge_b")?;
+                let n = unit(cross(a, b), "parallelogram normal")?;
+                Ok(format!(
+                    r#"<shape type="rectangle">{}{}</shape>"#,
+                    rectangle(c, a, b, n),
+                    self.material(&o["material"])?
+                ))
+            }
             Some("box") => {
                 let lo = vec3(&o["min"], "min")?;
                 let hi = vec3(&o["max"], "max")?;
@@ -322,6 +349,37 @@ pub(crate) fn to_mitsuba(desc: &Value, opts: &Options) -> Result<String, String>
     }
     if cam.get("shutter").is_some() {
         return Err("camera shutter: Mitsuba 3 has no motion blur of shapes".into());
+    }
+    let lit_diffuse = desc["materials"]
+        .as_object()
+        .into_iter()
+        .flatten()
+        .any(|(_, m)| {
+            m["type"] == "diffuse" && vec3(&m["albedo"], "albedo").is_ok_and(|a| a != [0.0; 3])
+        });
+    // Any material that spawns rays (other than a black mirror) could reach a diffuse point
+    // at level ≥ 1, which snell lights and Mitsuba's `path` at max_depth 2 does not.
+    let spawning = desc["materials"]
+        .as_object()
+        .into_iter()
+        .flatten()
+        .any(|(_, m)| {
+            m["type"] != "diffuse"
+                && !(m["type"] == "mirror"
+                    && vec3(&m["reflectance"], "reflectance").is_ok_and(|r| r == [0.0; 3]))
+        });
+    if lit_diffuse && (depth != 1.0 || spawning) {
+        return Err(format!(
+            "a diffuse material at max_depth {depth}{}: snell lights a diffuse point directly \
+             at every level and never reflects light between diffuse surfaces; Mitsuba's `path` \
+             agrees only when the camera ray's hit is the only lit point, at max_depth 2 \
+             (snell's 1, with no reflecting or refracting material)",
+            if spawning {
+                " with a reflecting material"
+            } else {
+                ""
+            }
+        ));
     }
     let eye = vec3(&cam["eye"], "eye")?;
     let at = vec3(&cam["look_at"], "look_at")?;
@@ -544,6 +602,66 @@ mod tests {
         assert!(
             d.contains(r#"<rgb name="radiance" value="0.99, 0.99, 0.99"/>"#),
             "{d}"
+        );
+    }
+
+    fn penumbra() -> Value {
+        json!({
+            "render": {"width": 8, "height": 8, "spp": 4, "sampler": "jittered", "seed": 1,
+                       "max_depth": 1},
+            "camera": {"projection": "orthographic", "eye": [0, 0.5, 0], "look_at": [0, 0, 0],
+                       "up": [0, 0, -1], "height": 2.0},
+            "background": [0, 0, 0],
+            "materials": {"floor": {"type": "diffuse", "albedo": [0.8, 0.8, 0.8]}},
+            "lights": [{"type": "parallelogram", "corner": [-0.5, 2, -0.5],
+                        "edge_a": [1, 0, 0], "edge_b": [0.6, 0, 1], "radiance": [3, 3, 3]}],
+            "objects": [
+                {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"},
+                {"type": "parallelogram", "corner": [-0.1, 0.6, -0.3], "edge_a": [0.7, 0, 0.1],
+                 "edge_b": [0.1, 0, 0.5], "material": "floor"}
+            ]
+        })
+    }
+
+    #[test]
+    fn a_sheared_one_sided_light_diffuse_floor_and_occluder_are_translated() {
+        let x = to_mitsuba(&penumbra(), &Options::default()).unwrap();
+        assert!(x.contains(r#"name="max_depth" value="2""#), "{x}");
+        assert!(x.contains(
+            r#"<bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="0.8, 0.8, 0.8"/></bsdf></bsdf>"#
+        ));
+        // The light faces down (a × b = −y): the columns are the half edges a/2 and the
+        // sheared b/2 (not perpendicular), then the normal, then the centre (0.3, 2, 0).
+        let light = "0.5 0.3 0 0.30000000000000004 0 0 -1 2 0 0.5 0 0 0 0 0 1";
+        assert!(x.contains(light), "{x}");
+        // The occluder: a rectangle on its own sheared edges, normal a × b = −y.
+        assert!(
+            x.contains("0.35 0.05 0 0.29999999999999993 0 0 -1 0.6 0.05 0.25 0 0 0 0 0 1"),
+            "{x}"
+        );
+        // Flipped: the normal +y, the edges swapped to keep the frame right-handed.
+        let f = to_mitsuba(&penumbra(), &wrong(Mistranslation::Flipped)).unwrap();
+        assert!(
+            f.contains("0.3 0.5 0 0.30000000000000004 0 0 1 2 0.5 0 0 0 0 0 0 1"),
+            "{f}"
+        );
+    }
+
+    #[test]
+    fn a_diffuse_scene_is_refused_where_mitsubas_depth_would_differ() {
+        let mut v = penumbra();
+        v["render"]["max_depth"] = json!(0);
+        assert!(
+            to_mitsuba(&v, &Options::default())
+                .unwrap_err()
+                .contains("max_depth 0")
+        );
+        let mut v = penumbra();
+        v["materials"]["chrome"] = json!({"type": "mirror", "reflectance": [0.9, 0.9, 0.9]});
+        assert!(
+            to_mitsuba(&v, &Options::default())
+                .unwrap_err()
+                .contains("reflecting")
         );
     }
 

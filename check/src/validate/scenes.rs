@@ -137,9 +137,10 @@ pub(crate) fn grey(v: DVec3) -> f64 {
     (v.x + v.y + v.z) / 3.0
 }
 
-/// The partly covered pixels of `reps` independent renders of one square image.
+/// The tested pixels of `reps` independent renders of one square image.
 pub(crate) struct Replicates {
-    /// Red channel of every pixel whose oracle value is strictly inside (0, 1), all replicates.
+    /// Red channel of every tested pixel (e.g. oracle value strictly inside (0, 1)), all
+    /// replicates.
     pub(crate) estimate: Vec<f64>,
     /// The oracle values of those pixels, in the same order.
     pub(crate) oracle: Vec<f64>,
@@ -149,14 +150,41 @@ pub(crate) struct Replicates {
 
 /// A case posed as images (what `snell conformance export` writes out): replicate `r` renders
 /// `scenes[r]`, a `size × size` image whose expected red channel is `want` (row-major); the
-/// test uses the pixels [`partly_covered`] by the oracle.
+/// test uses the pixels [`partly_covered`] by the oracle, or for a shadow case the pixels
+/// [`penumbra_pixels`] of `want` and `lit`.
 #[derive(Debug, Clone)]
 pub struct Posed {
     pub(crate) spp: u32,
     pub(crate) size: u32,
     pub(crate) want: Vec<f64>,
+    /// A shadow case's expected image without its occluder (each pixel's fully lit value).
+    pub(crate) lit: Option<Vec<f64>>,
     pub(crate) scenes: Vec<Value>,
     pub(crate) title: String,
+}
+
+/// A penumbra pixel's expected value differs from the umbra's (0) and from its own fully lit
+/// value by more than this (radiance units): far above the oracle's quadrature error
+/// (< 10⁻⁶ here) and the f32 rounding of the exported EXR (~3·10⁻⁸ at radiance 0.5), so the
+/// mask a reader rebuilds from the EXR is the suite's.
+pub(crate) const PENUMBRA_EPS: f64 = 1e-5;
+
+/// Whether a pixel of expected value `w` and fully lit value `lit` is in the penumbra.
+pub(crate) fn in_penumbra(w: f64, lit: f64) -> bool {
+    w > PENUMBRA_EPS && w < lit - PENUMBRA_EPS
+}
+
+/// The pixels of `pose` in the penumbra (`pose.lit` must be set).
+pub(crate) fn penumbra_pixels(pose: &Posed) -> Vec<bool> {
+    let lit = pose
+        .lit
+        .as_ref()
+        .expect("a shadow case has its fully lit image");
+    pose.want
+        .iter()
+        .zip(lit)
+        .map(|(&w, &l)| in_penumbra(w, l))
+        .collect()
 }
 
 /// Whether an oracle value is strictly inside (0, 1): the pixels the coverage tests use.
@@ -167,8 +195,15 @@ pub(crate) fn partly_covered(w: f64) -> bool {
 /// Render every replicate of `pose` (typically a sub-seed apart) and collect the pixels the
 /// oracle image has partly covered.
 pub(crate) fn replicates(pose: &Posed) -> Replicates {
+    let keep: Vec<bool> = pose.want.iter().map(|&w| partly_covered(w)).collect();
+    replicates_where(pose, &keep)
+}
+
+/// Render every replicate of `pose` and collect the pixels `k` with `keep[k]`.
+pub(crate) fn replicates_where(pose: &Posed, keep: &[bool]) -> Replicates {
     let size = pose.size;
     assert!(!pose.scenes.is_empty() && pose.want.len() == (size * size) as usize);
+    assert_eq!(keep.len(), pose.want.len());
     let (mut estimate, mut oracle, mut first) = (Vec::new(), Vec::new(), None);
     for v in &pose.scenes {
         let img: Vec<f64> = render_all(&build(v.clone()))
@@ -177,7 +212,7 @@ pub(crate) fn replicates(pose: &Posed) -> Replicates {
             .map(|p| p.x)
             .collect();
         for (k, &w) in pose.want.iter().enumerate() {
-            if partly_covered(w) {
+            if keep[k] {
                 estimate.push(img[k]);
                 oracle.push(w);
             }

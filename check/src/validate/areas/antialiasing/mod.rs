@@ -178,6 +178,7 @@ pub(crate) fn disk_pose(ctx: &Ctx, sampler: &str) -> Posed {
         spp,
         size: DISK_IMAGE,
         want,
+        lit: None,
         scenes,
         title: format!("disk silhouette, {sampler} {spp} spp"),
     }

@@ -108,6 +108,7 @@ pub fn stochastic_pose(ctx: &Ctx) -> Posed {
         spp: 1,
         size,
         want: vec![(o[0] + o[1] + o[2]) / 3.0; (size * size) as usize],
+        lit: None,
         scenes: vec![scene_json("stochastic", 8, size, ctx.seed)],
         title: "Beer slab, max_depth 8, one sample per pixel".into(),
     }

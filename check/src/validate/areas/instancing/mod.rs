@@ -83,6 +83,7 @@ pub(crate) fn silhouette_pose(ctx: &Ctx) -> Posed {
         spp,
         size: SIZE,
         want,
+        lit: None,
         scenes,
         title: "instanced ellipsoid silhouette".to_string(),
     }

@@ -94,6 +94,7 @@ pub(crate) fn coverage_pose(ctx: &Ctx) -> Posed {
         spp,
         size: SIZE,
         want,
+        lit: None,
         scenes,
         title: format!("moving sphere, jittered {spp} spp"),
     }

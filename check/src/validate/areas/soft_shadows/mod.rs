@@ -12,8 +12,13 @@
 //! `a` and `b`'s perpendicular part moves the light by 0.3 in x, which changes the irradiance
 //! of points on either side of it by tens of per cent in opposite directions (the per-point
 //! case sees that even where a pooled mean might partly cancel).
+//!
+//! `penumbra.image` (module `image`) poses the sheared light's penumbra as a box-filtered image
+//! of the floor seen by an orthographic camera, the exact per-pixel values integrated from the
+//! same oracle; `snell conformance` exports it to other renderers.
 
 mod decorrelation;
+mod image;
 mod sides;
 
 use crate::validate::case::{Case, Panel, test};
@@ -43,6 +48,8 @@ const OCC_B: [f64; 3] = [0.0, 0.0, 6.0];
 /// in the penumbra (a 2 × 2 grid is off by ~25%; a correct estimator by 0 in expectation).
 pub(crate) const GRID_BIAS_MIN: f64 = 0.05;
 
+pub(crate) use image::penumbra_pose;
+
 pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
         CaseDef::new("soft_shadows.unoccluded.pooled", Kind::Null, |c| {
@@ -62,6 +69,9 @@ pub(crate) fn cases() -> Vec<CaseDef> {
         }),
         CaseDef::new("soft_shadows.sheared.per_point", Kind::Null, |c| {
             per_point_edges(c, Edges::Sheared, true, 0.0)
+        }),
+        CaseDef::new("soft_shadows.penumbra.image", Kind::Null, |c| {
+            image::penumbra_image(c, 0.0)
         }),
         CaseDef::new(
             "soft_shadows.one_sided.behind",
