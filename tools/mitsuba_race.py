@@ -127,14 +127,19 @@ def load_scene(file: str) -> dict:
 
 def find_libllvm() -> tuple[str | None, int]:
     """(path, major version) of the libLLVM Dr.Jit will load: DRJIT_LIBLLVM_PATH, else the
-    newest shared libLLVM under /usr/lib; (None, 0) if there is none."""
+    newest shared libLLVM under /usr/lib or target/llvm (tools/fetch_libllvm.sh); (None, 0) if
+    there is none."""
     def major(p: str) -> int:
-        m = re.search(r"libLLVM[-.]?(\d+)", os.path.basename(p)) or re.search(r"llvm-(\d+)", p)
+        m = (re.search(r"libLLVM(?:-|\.so\.)(\d+)", os.path.basename(p))
+             or re.search(r"llvm-(\d+)", p))
         return int(m.group(1)) if m else 0
     env = os.environ.get("DRJIT_LIBLLVM_PATH")
     if env:
         return env, major(env)
-    found = glob.glob("/usr/lib/llvm-*/lib/libLLVM*.so*") + glob.glob("/usr/lib/*/libLLVM*.so*")
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "target", "llvm", "root",
+                        "usr", "lib", "*", "libLLVM*.so*")
+    found = (glob.glob("/usr/lib/llvm-*/lib/libLLVM*.so*") + glob.glob("/usr/lib/*/libLLVM*.so*")
+             + glob.glob(here))
     found = [p for p in found if major(p) > 0]
     if not found:
         return None, 0
@@ -474,7 +479,8 @@ def main() -> int:
     else:
         print(f"libLLVM: {llvm_path or 'none found'} (version {llvm_major or '?'}): llvm_ad_rgb "
               f"needs ≥ {MIN_LLVM} and is skipped. On Debian 12: apt-get install libllvm19 (or "
-              "libllvm16), or point DRJIT_LIBLLVM_PATH at a libLLVM.so ≥ 16.")
+              "bash tools/fetch_libllvm.sh), or point DRJIT_LIBLLVM_PATH at a libLLVM.so ≥ 16 (19 on a "
+              "CPU without AVX-512).")
         variants.remove("llvm_ad_rgb")
     mts = Mitsuba()
     print(f"Mitsuba {mts.version}, variants {', '.join(variants)}; threads {thread_counts}; "
