@@ -30,6 +30,11 @@ L as Mitsuba's `area` emitter radiance (one-sided, the side of snell's `a × b`)
 exactly 1. Samplers: snell `jittered` against Mitsuba `stratified` (snell's light dimensions are
 jittered too). snell's glass is raced with both dielectric splits (its default deterministic
 split, which traces both rays, and the stochastic one, which picks one as Mitsuba does).
+Batches: snell's default `render.batch` splits a pixel's samples into independent stratified
+batches (2×2 from 16 spp up) so that its variance channel is honest, which gives up most of
+the stratification at high spp; Mitsuba's `stratified` sampler stratifies all of a pixel's
+samples and estimates no variance. Every scene is raced both ways: snell's default, and
+`"batch" = spp` ("one batch": one stratified set per pixel, Mitsuba's design).
 
 Threads: `--threads 1` / `drjit.set_thread_count(1)`, and all cores on both sides. Time, two
 clocks: wall time — snell's own render time (`snell render` prints samples/s; seconds =
@@ -106,13 +111,24 @@ VARIANTS = ["scalar_rgb", "llvm_ad_rgb"]
 MIN_LLVM = 16
 
 SCENES_DIR = ROOT / "benchmarks" / "scenes"
-# name → (scene file, ground truth, [(snell sampler, Mitsuba sampler, snell dielectric split)]).
+# name → (scene file, ground truth, [(snell sampler, Mitsuba sampler, snell options)]); the
+# options are `SPLIT` (the dielectric split "stochastic") and `ONE_BATCH` ("batch" = spp).
+SPLIT, ONE_BATCH = "stochastic split", "one batch"
 RACES = {
-    "soft_shadow": ("race_soft_shadow.json", "oracle", [("jittered", "stratified", None)]),
-    "glass": ("race_glass.json", "shared", [("jittered", "stratified", None),
-                                             ("jittered", "stratified", "stochastic")]),
-    "mesh": ("race_mesh.json", "shared", [("jittered", "stratified", None)]),
+    "soft_shadow": ("race_soft_shadow.json", "oracle", [("jittered", "stratified", ()),
+                                                          ("jittered", "stratified", (ONE_BATCH,))]),
+    "glass": ("race_glass.json", "shared", [("jittered", "stratified", ()),
+                                             ("jittered", "stratified", (ONE_BATCH,)),
+                                             ("jittered", "stratified", (SPLIT,)),
+                                             ("jittered", "stratified", (SPLIT, ONE_BATCH))]),
+    "mesh": ("race_mesh.json", "shared", [("jittered", "stratified", ()),
+                                           ("jittered", "stratified", (ONE_BATCH,))]),
 }
+
+
+def snell_label(sampler: str, options: tuple) -> str:
+    """The row label of a snell variant: its sampler and options."""
+    return ", ".join((sampler,) + tuple(options))
 
 
 def load_scene(file: str) -> dict:
@@ -292,13 +308,15 @@ def snell_overhead(exe: str, desc: dict, tmp: Path) -> float:
 
 
 def snell_render(exe: str, desc: dict, tmp: Path, sampler: str, spp: int, seed: int,
-                 threads: int, split: str | None = None) -> tuple[np.ndarray, float, float]:
+                 threads: int, options: tuple = ()) -> tuple[np.ndarray, float, float]:
     """(image, render seconds from snell's samples/s, child CPU seconds)."""
     d = copy.deepcopy(desc)
-    if split:
+    if SPLIT in options:
         for m in d["materials"].values():
             if m["type"] == "dielectric":
-                m["split"] = split
+                m["split"] = "stochastic"
+    if ONE_BATCH in options:
+        d["render"]["batch"] = spp
     scene = tmp / "scene.json"
     scene.write_text(json.dumps(d))
     out = tmp / "out.exr"
@@ -514,13 +532,12 @@ def main() -> int:
             print(f"{name}: snell's fixed CPU overhead {overhead:.4f} s (subtracted)")
             for threads in thread_counts:
                 jobs = []
-                for s_sampler, _, split in pairs:
-                    jobs.append(("snell", s_sampler + (f", {split} split" if split else ""),
-                                 s_sampler, split))
+                for s_sampler, _, options in pairs:
+                    jobs.append(("snell", snell_label(s_sampler, options), s_sampler, options))
                 for m_sampler in dict.fromkeys(m for _, m, _ in pairs):
                     for v in variants:
                         jobs.append(("mitsuba", f"{v} {m_sampler}", (v, m_sampler), None))
-                for engine, label, how, split in jobs:
+                for engine, label, how, options in jobs:
                     key = (name, threads, engine, label)
                     points[key] = []
                     for spp in spps:
@@ -528,7 +545,7 @@ def main() -> int:
                         for rep in range(repeats + 1):
                             if engine == "snell":
                                 img, secs, cpu = snell_render(exe, desc, tmp, how, spp, rep,
-                                                              threads, split)
+                                                              threads, options)
                                 cpu, jit = max(cpu - overhead, 1e-4), 0.0
                             else:
                                 img, secs, cpu, jit = mts.render(how[0], desc, how[1], spp, rep,
@@ -556,8 +573,8 @@ def main() -> int:
     table = []
     for name, (_, _, pairs) in races.items():
         for threads in thread_counts:
-            for s_sampler, m_sampler, split in pairs:
-                s_label = s_sampler + (f", {split} split" if split else "")
+            for s_sampler, m_sampler, options in pairs:
+                s_label = snell_label(s_sampler, options)
                 for v in variants:
                     m_label = f"{v} {m_sampler}"
                     entry = {"scene": name, "threads": threads, "snell": s_label, "mitsuba": m_label}
