@@ -8,7 +8,9 @@ use snell_check::conformance::export::{ExportOptions, export};
 use snell_check::conformance::run::{Renderer, parse_renderer, render_all};
 use snell_check::conformance::translate_mitsuba::Mistranslation;
 use snell_check::conformance::{Format, Manifest};
+use snell_check::shard::Shard;
 use snell_check::validate::Profile;
+use snell_check::validate::Report;
 use snell_check::validate::html::page;
 use snell_core::mutant::Mutant;
 use snell_core::output::{Staged, WriteError, refuse_overwrite};
@@ -47,6 +49,10 @@ pub enum Sub {
         /// Directory holding the renders.
         #[arg(long)]
         renders: PathBuf,
+        /// Only shard I of N of the cases (every N-th, in manifest order), each at its α in
+        /// the whole export; join the parts' --json files with `snell merge`.
+        #[arg(long, value_parser = Shard::parse)]
+        shard: Option<Shard>,
         #[command(flatten)]
         out: ReportArgs,
     },
@@ -69,6 +75,10 @@ pub enum Sub {
         /// The Mitsuba renderer script.
         #[arg(long, default_value = "tools/mitsuba_conformance.py")]
         mitsuba_script: String,
+        /// Only render and check shard I of N of the cases (every N-th, in manifest order),
+        /// each at its α in the whole export; join the parts' --json files with `snell merge`.
+        #[arg(long, value_parser = Shard::parse)]
+        shard: Option<Shard>,
         #[arg(short, long)]
         quiet: bool,
         #[command(flatten)]
@@ -129,7 +139,12 @@ pub fn run(a: ConformanceArgs) -> Result<(), CliError> {
             summary(&dir, &m);
             Ok(())
         }
-        Sub::Check { dir, renders, out } => judge(&dir, &renders, &out),
+        Sub::Check {
+            dir,
+            renders,
+            shard,
+            out,
+        } => judge(&dir, &renders, &out, shard, None, None),
         Sub::Run {
             dir,
             renderer,
@@ -137,13 +152,14 @@ pub fn run(a: ConformanceArgs) -> Result<(), CliError> {
             mutant,
             python,
             mitsuba_script,
+            shard,
             quiet,
             out,
         } => {
             let mut r =
                 parse_renderer(&renderer, &python, &mitsuba_script).map_err(CliError::Input)?;
-            if let Some(name) = mutant {
-                let m = Mutant::parse(&name)
+            if let Some(name) = &mutant {
+                let m = Mutant::parse(name)
                     .ok_or_else(|| CliError::Input(format!("unknown mutant {name:?}")))?;
                 match &mut r {
                     Renderer::Snell { mutant } => *mutant = Some(m),
@@ -151,8 +167,9 @@ pub fn run(a: ConformanceArgs) -> Result<(), CliError> {
                 }
             }
             let renders = renders.unwrap_or_else(|| dir.join("renders"));
-            render_all(&dir, &renders, &r, quiet)?;
-            judge(&dir, &renders, &out)
+            render_all(&dir, &renders, &r, shard, quiet)?;
+            let name = Some(r.name());
+            judge(&dir, &renders, &out, shard, name, mutant)
         }
     }
 }
@@ -173,7 +190,16 @@ fn summary(dir: &Path, m: &Manifest) {
     }
 }
 
-fn judge(dir: &Path, renders: &Path, out: &ReportArgs) -> Result<(), CliError> {
+/// Check the renders (of `shard`'s cases), then print and write the report. `renderer` and
+/// `mutant` are what rendered them, when this process did.
+fn judge(
+    dir: &Path,
+    renders: &Path,
+    out: &ReportArgs,
+    shard: Option<Shard>,
+    renderer: Option<String>,
+    mutant: Option<String>,
+) -> Result<(), CliError> {
     let outputs: Vec<(&str, &Path)> = [
         ("--json", &out.json),
         ("--html", &out.html),
@@ -184,13 +210,27 @@ fn judge(dir: &Path, renders: &Path, out: &ReportArgs) -> Result<(), CliError> {
     .collect();
     refuse_overwrite(&[("manifest", &dir.join("manifest.json"))], &outputs)
         .map_err(CliError::Input)?;
-    let mut report = check(dir, renders)?;
+    let mut report = check(dir, renders, shard, renderer)?;
     // The export's profile and seed, and this binary's version, commit and command line.
     report.provenance = snell_check::provenance::Provenance {
         profile: report.provenance.profile.take(),
         seed: report.provenance.seed,
+        shard: report.provenance.shard.take(),
+        mutant,
         ..provenance()
     };
+    if let Some(s) = shard {
+        eprintln!(
+            "shard {s}: {} of the export's tests; join the parts' --json files with `snell merge`",
+            report.summary.total
+        );
+    }
+    finish(&report, out)
+}
+
+/// Print a (possibly merged) conformance report's table, write its JSON, HTML and JUnit
+/// reports (together or not at all), and exit as its verdicts say.
+pub(crate) fn finish(report: &Report, out: &ReportArgs) -> Result<(), CliError> {
     print!("{}", report.table());
     // The JSON report, the HTML page and the JUnit report land together or not at all.
     let written = |e: WriteError| CliError::Input(e.to_string());
@@ -202,7 +242,7 @@ fn judge(dir: &Path, renders: &Path, out: &ReportArgs) -> Result<(), CliError> {
     }
     if let Some(p) = &out.html {
         staged
-            .stage_bytes(p, page(&report).as_bytes())
+            .stage_bytes(p, page(report).as_bytes())
             .map_err(written)?;
     }
     if let Some(p) = &out.junit {

@@ -1,7 +1,9 @@
 //! `snell merge PART.json… -o ALL.json [--junit FILE] [--html FILE]`: join the shards of a
-//! calibration (`validate --calibrate --shard I/N --json PART.json`) or of a fixtures check
-//! (`fixtures check --shard I/N --json PART.json`) into exactly what one unsharded run
-//! reports. A missing, duplicated or foreign part is an error naming it (exit 2).
+//! calibration (`validate --calibrate --shard I/N --json PART.json`), of a fixtures check
+//! (`fixtures check --shard I/N --json PART.json`) or of a conformance run or check
+//! (`conformance run|check --shard I/N --json PART.json`) into exactly what one unsharded run
+//! reports. A missing, duplicated or foreign part, or parts of different commands, are an
+//! error naming the part (exit 2).
 
 use super::{CliError, provenance};
 use clap::Args;
@@ -11,8 +13,8 @@ use std::path::PathBuf;
 
 #[derive(Debug, Args)]
 pub struct MergeArgs {
-    /// The parts: every shard's `--json` file (all calibrations or all fixtures checks), each
-    /// shard once, in any order.
+    /// The parts: every shard's `--json` file (all calibrations, all fixtures checks or all
+    /// conformance reports), each shard once, in any order.
     #[arg(required = true)]
     pub parts: Vec<PathBuf>,
     /// The joined JSON report.
@@ -38,16 +40,31 @@ pub fn run(a: MergeArgs) -> Result<(), CliError> {
     .filter_map(|(t, p)| p.map(|p| (t, p)))
     .collect();
     refuse_overwrite(&inputs, &outputs).map_err(CliError::Input)?;
-    if is_fixtures_report(&a.parts[0]) {
-        if a.html.is_some() {
-            return Err(CliError::Input(
-                "--html: a fixtures check has no HTML report (use --junit)".into(),
-            ));
+    match kind_of_all(&a.parts)? {
+        Kind::Fixtures => {
+            if a.html.is_some() {
+                return Err(CliError::Input(
+                    "--html: a fixtures check has no HTML report (use --junit)".into(),
+                ));
+            }
+            let r = snell_check::fixtures::check::merge(&a.parts, provenance())?;
+            snell_check::fixtures::check::finish_merged(&r, &a.output, a.junit.as_deref())
         }
-        let r = snell_check::fixtures::check::merge(&a.parts, provenance())?;
-        snell_check::fixtures::check::finish_merged(&r, &a.output, a.junit.as_deref())?;
-        return Ok(());
+        Kind::Conformance => {
+            let r = snell_check::conformance::part::merge(&a.parts, provenance())?;
+            let out = super::conformance::ReportArgs {
+                json: Some(a.output),
+                html: a.html,
+                junit: a.junit,
+            };
+            super::conformance::finish(&r, &out)
+        }
+        Kind::Calibration | Kind::Unknown => calibration(a),
     }
+}
+
+/// Merge calibration parts: print the table, write the reports.
+fn calibration(a: MergeArgs) -> Result<(), CliError> {
     let r = merge(&a.parts, provenance())?;
     let c = r.calibration.as_ref().expect("merge computes the findings");
     print!("{}", c.table());
@@ -76,10 +93,64 @@ pub fn run(a: MergeArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Whether a part is a `fixtures check --json` report (it has `rows`), not a calibration's.
-fn is_fixtures_report(p: &std::path::Path) -> bool {
-    std::fs::read(p)
-        .ok()
-        .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok())
-        .is_some_and(|v| v.get("rows").is_some())
+/// The kind of report a part is, by its top-level fields.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    /// `fixtures check --json` (it has `rows`).
+    Fixtures,
+    /// `conformance run|check --json` (it has `conformance`).
+    Conformance,
+    /// `validate --calibrate --json` (it has `runs`).
+    Calibration,
+    /// None of these (or unreadable): its merge names the part and what it is not.
+    Unknown,
+}
+
+impl Kind {
+    fn of(p: &std::path::Path) -> Kind {
+        let v = std::fs::read(p)
+            .ok()
+            .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok());
+        let has = |k: &str| v.as_ref().is_some_and(|v| v.get(k).is_some());
+        if has("rows") {
+            Kind::Fixtures
+        } else if has("conformance") {
+            Kind::Conformance
+        } else if has("runs") {
+            Kind::Calibration
+        } else {
+            Kind::Unknown
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Kind::Fixtures => "a fixtures check report",
+            Kind::Conformance => "a conformance report",
+            Kind::Calibration => "a calibration report",
+            Kind::Unknown => "no report snell merges",
+        }
+    }
+}
+
+/// The one kind of every part (taken from the first it recognises), or an error naming the
+/// first part of another kind: parts of different commands do not merge.
+fn kind_of_all(parts: &[PathBuf]) -> Result<Kind, CliError> {
+    let kinds: Vec<Kind> = parts.iter().map(|p| Kind::of(p)).collect();
+    let Some(&first) = kinds.iter().find(|k| **k != Kind::Unknown) else {
+        return Ok(Kind::Unknown);
+    };
+    let at = kinds.iter().position(|k| *k == first).expect("found");
+    for (p, k) in parts.iter().zip(&kinds) {
+        if *k != first && *k != Kind::Unknown {
+            return Err(CliError::Input(format!(
+                "{}: {}, but {} is {}: parts of different commands do not merge",
+                p.display(),
+                k.name(),
+                parts[at].display(),
+                first.name()
+            )));
+        }
+    }
+    Ok(first)
 }

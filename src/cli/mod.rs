@@ -45,7 +45,7 @@ pub enum Command {
     Diff(diff::DiffArgs),
     /// Write (generate) or re-check (check) the reference renders in fixtures/.
     Fixtures(fixtures::FixturesArgs),
-    /// Join shards (`validate --calibrate` or `fixtures check`, `--shard I/N --json`) into one report.
+    /// Join shards (`validate --calibrate`, `fixtures check` or `conformance run|check`, `--shard I/N --json`) into one report.
     Merge(merge::MergeArgs),
     /// Batch ray queries against a mesh (.npy in and out), for cross-checks against Embree.
     Intersect(intersect::IntersectArgs),

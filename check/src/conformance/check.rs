@@ -6,11 +6,13 @@
 use super::cases::{GREY, Test};
 use super::export::{EXPECTED, MASK};
 use super::manifest::{CaseEntry, Manifest};
+use super::part::{ConformanceRun, infinities, summary};
 use super::profile::profile_test;
 use crate::Error;
+use crate::shard::Shard;
 use crate::validate::areas::antialiasing::pooled;
 use crate::validate::case::{Case, test};
-use crate::validate::report::{Report, Summary};
+use crate::validate::report::Report;
 use crate::validate::stat;
 use snell_core::output::{ExrImage, read_exr};
 use std::path::Path;
@@ -185,37 +187,48 @@ pub(crate) fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Ve
     Ok(out)
 }
 
-/// Judge every case of the manifest in `dir` against the renders in `renders`.
-pub fn check(dir: &Path, renders: &Path) -> Result<Report, Error> {
+/// Judge every case of the manifest in `dir` (those of `shard` only, if given) against the
+/// renders in `renders`; `renderer` names who rendered them, if known. Each case is judged at
+/// the α the manifest gives it, whatever the shard.
+pub fn check(
+    dir: &Path,
+    renders: &Path,
+    shard: Option<Shard>,
+    renderer: Option<String>,
+) -> Result<Report, Error> {
     let start = Instant::now();
-    let m = Manifest::read(dir).map_err(Error::Input)?;
-    let cases = m
-        .cases
-        .iter()
+    let (m, manifest_sha256) = Manifest::read_hashed(dir).map_err(Error::Input)?;
+    let mine: Vec<&CaseEntry> = match shard {
+        Some(s) => s.slice(m.cases.iter().collect()),
+        None => m.cases.iter().collect(),
+    };
+    let cases = mine
+        .into_iter()
         .map(|c| check_case(dir, renders, c))
         .collect::<Result<Vec<_>, _>>()?
         .into_iter()
         .flatten()
         .collect::<Vec<_>>();
-    let passed = cases.iter().filter(|c| c.pass).count();
     let mut provenance =
         crate::provenance::Provenance::of_this_process(env!("CARGO_PKG_VERSION"), "unknown");
     provenance.profile = Some(m.profile.clone());
     provenance.seed = Some(m.seed);
+    provenance.shard = shard.map(|s| s.to_string());
     Ok(Report {
         provenance,
         snell_version: env!("CARGO_PKG_VERSION").to_string(),
         profile: m.profile.clone(),
         seed: m.seed,
         duration_s: start.elapsed().as_secs_f64(),
-        summary: Summary {
-            total: cases.len(),
-            passed,
-            failed: cases.len() - passed,
-            family_alpha: m.family_alpha,
-            // Šidák over the exported tests of the manifest (cases and their profile tests).
-            budget: "exported".to_string(),
-        },
+        summary: summary(&cases, m.family_alpha),
+        conformance: Some(ConformanceRun {
+            manifest_sha256,
+            format: m.format,
+            renderer,
+            tests: m.tests(),
+            shard,
+            infinite: infinities(&cases),
+        }),
         cases,
     })
 }

@@ -101,9 +101,16 @@ pub struct Manifest {
 impl Manifest {
     /// Read and validate `DIR/manifest.json`; every error names the file and the place.
     pub(crate) fn read(dir: &Path) -> Result<Manifest, String> {
+        Ok(Manifest::read_hashed(dir)?.0)
+    }
+
+    /// [`Manifest::read`], with the SHA-256 (lower-case hex) of the bytes read: the export's
+    /// identity in a report, so that `snell merge` joins only shards of one export.
+    pub(crate) fn read_hashed(dir: &Path) -> Result<(Manifest, String), String> {
         let path = dir.join("manifest.json");
         let text = std::fs::read_to_string(&path)
             .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+        let hash = crate::fixtures::provenance::sha256_hex(text.as_bytes());
         let m: Manifest = serde_json::from_str(&text)
             .map_err(|e| format!("{}: not a conformance manifest: {e}", path.display()))?;
         if m.version != VERSION {
@@ -155,7 +162,20 @@ impl Manifest {
                 }
             }
         }
-        Ok(m)
+        Ok((m, hash))
+    }
+
+    /// The report ids each case yields, in manifest order: its own and, when it has a profile
+    /// test, `ID.profile`. `--shard` slices this list by case.
+    pub(crate) fn tests(&self) -> Vec<Vec<String>> {
+        self.cases
+            .iter()
+            .map(|c| {
+                std::iter::once(c.id.clone())
+                    .chain(c.profile.as_ref().map(|_| format!("{}.profile", c.id)))
+                    .collect()
+            })
+            .collect()
     }
 }
 

@@ -7,12 +7,13 @@
 //! every case that is *not* exported, with the reason. [`check`] reads a renderer's EXRs and
 //! applies the same test as `snell validate` under one family α; [`run`] renders every scene
 //! (snell in process, Mitsuba through `tools/mitsuba_conformance.py`, or any command
-//! template) and then checks.
+//! template) and then checks. Both take `--shard I/N`; [`part`] joins the shards' reports.
 
 pub(crate) mod cases;
 pub mod check;
 pub mod export;
 pub(crate) mod manifest;
+pub mod part;
 pub(crate) mod profile;
 pub mod run;
 pub mod translate_mitsuba;

@@ -3,6 +3,7 @@
 use super::manifest::{Format, Manifest};
 use crate::Error;
 use crate::progress::progress_bar;
+use crate::shard::Shard;
 use snell_core::mutant::{self, Mutant};
 use snell_core::output::write_film;
 use snell_core::render::render;
@@ -56,6 +57,18 @@ pub fn parse_renderer(s: &str, python: &str, script: &str) -> Result<Renderer, S
         "renderer {s:?}: expected snell, mitsuba[:VARIANT] or a command template containing \
          {{scene}} and {{out}} (and optionally {{spp}} {{seed}})"
     ))
+}
+
+impl Renderer {
+    /// The renderer as a report names it: `snell`, `mitsuba:VARIANT` or the template (an
+    /// injected mutant is the report's `provenance.mutant`, not part of the name).
+    pub fn name(&self) -> String {
+        match self {
+            Renderer::Snell { .. } => "snell".into(),
+            Renderer::Mitsuba { variant, .. } => format!("mitsuba:{variant}"),
+            Renderer::Template(t) => t.clone(),
+        }
+    }
 }
 
 /// A single-quoted shell word.
@@ -129,10 +142,21 @@ fn render_one(
     Ok(())
 }
 
-/// Render every replicate of the export in `dir` into `renders`.
-pub fn render_all(dir: &Path, renders: &Path, r: &Renderer, quiet: bool) -> Result<(), Error> {
+/// Render every replicate of the export in `dir` (of `shard`'s cases only, if given) into
+/// `renders`.
+pub fn render_all(
+    dir: &Path,
+    renders: &Path,
+    r: &Renderer,
+    shard: Option<Shard>,
+    quiet: bool,
+) -> Result<(), Error> {
     let m = Manifest::read(dir).map_err(Error::Input)?;
-    let total: usize = m.cases.iter().map(|c| c.replicates.len()).sum();
+    let cases = match shard {
+        Some(s) => s.slice(m.cases.iter().collect()),
+        None => m.cases.iter().collect(),
+    };
+    let total: usize = cases.iter().map(|c| c.replicates.len()).sum();
     let pb = progress_bar(total as u64, quiet, "conformance render");
     let lines = !quiet && !std::io::stderr().is_terminal();
     let (start, mut last) = (Instant::now(), Instant::now());
@@ -142,7 +166,7 @@ pub fn render_all(dir: &Path, renders: &Path, r: &Renderer, quiet: bool) -> Resu
     };
     let mut result = Ok(());
     let mut done = 0usize;
-    'all: for c in &m.cases {
+    'all: for c in cases {
         for rep in &c.replicates {
             let out = renders.join(&rep.render);
             if let Some(parent) = out.parent()
@@ -186,6 +210,13 @@ mod tests {
             panic!()
         };
         assert_eq!(variant, "scalar_rgb");
+        for name in ["snell", "mitsuba:llvm_ad_rgb", "r {scene} {out}"] {
+            assert_eq!(parse_renderer(name, "p", "s").unwrap().name(), name);
+        }
+        assert_eq!(
+            parse_renderer("mitsuba", "p", "s").unwrap().name(),
+            "mitsuba:scalar_rgb"
+        );
         assert!(parse_renderer("mitsuba:", "p", "s").is_err());
         assert!(parse_renderer("myrenderer", "p", "s").is_err());
         let line = expand(

@@ -2,7 +2,7 @@
 //! material for the HTML page (a convergence plot, image panels) that the JSON leaves out.
 
 use super::stat;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Test names used in the report's `test` field.
 pub(crate) mod test {
@@ -28,19 +28,27 @@ pub(crate) mod test {
 }
 
 /// A case's result. Field order and names are docs/report-schema.md's, with `note` added last.
-#[derive(Debug, Clone, Serialize)]
+/// It reads back from its JSON (for `snell merge`) with every non-finite figure as NaN.
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Case {
     pub id: String,
     pub area: String,
+    #[serde(deserialize_with = "crate::json::f64_or_nan")]
     pub(crate) oracle: f64,
+    #[serde(deserialize_with = "crate::json::f64_or_nan")]
     pub estimate: f64,
+    #[serde(deserialize_with = "crate::json::f64_or_nan")]
     pub stderr: f64,
     pub test: String,
+    #[serde(deserialize_with = "crate::json::f64_or_nan")]
     pub statistic: f64,
+    #[serde(deserialize_with = "crate::json::f64_or_nan")]
     pub p_value: f64,
+    #[serde(deserialize_with = "crate::json::f64_or_nan")]
     pub alpha: f64,
     pub pass: bool,
     pub samples: u64,
+    #[serde(deserialize_with = "crate::json::f64_or_nan")]
     pub time_s: f64,
     /// One line of context (the table's note column): tolerances, rival theories, NaN counts.
     pub note: String,

@@ -5,28 +5,34 @@
 use super::case::Case;
 use crate::junit::TestCase;
 use crate::provenance::Provenance;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use snell_core::output::{WriteError, write_atomically};
 use std::fmt::Write as _;
 use std::path::Path;
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Report {
     pub(crate) snell_version: String,
     pub(crate) profile: String,
     pub(crate) seed: u64,
+    #[serde(deserialize_with = "crate::json::f64_or_nan")]
     pub(crate) duration_s: f64,
     /// Who made this report, from what and how (the mutant, if one was injected).
     pub provenance: Provenance,
     pub cases: Vec<Case>,
     pub summary: Summary,
+    /// `snell conformance` only: which export, renderer and shard the report is of (absent
+    /// from `snell validate`'s reports).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub conformance: Option<crate::conformance::part::ConformanceRun>,
 }
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Summary {
     pub total: usize,
     pub(crate) passed: usize,
     pub failed: usize,
+    #[serde(deserialize_with = "crate::json::f64_or_nan")]
     pub family_alpha: f64,
     /// Over which cases `family_alpha` is shared: `profile` (every budgeted case of the
     /// profile, so `--only` changes no verdict) or `selected`.

@@ -252,6 +252,7 @@ pub fn run(opts: &Options, progress: &dyn Fn(usize, &str)) -> Result<Report, Str
             budget: opts.budget.name().to_string(),
         },
         cases,
+        conformance: None,
     })
 }
 
