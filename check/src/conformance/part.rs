@@ -173,14 +173,15 @@ pub fn merge(parts: &[PathBuf], provenance: Provenance) -> Result<Report, Error>
             return Err(what("of a different export: its manifest differs"));
         }
         if run.renderer != run0.renderer {
+            let by = |r: &ConformanceRun| {
+                r.renderer
+                    .clone()
+                    .unwrap_or_else(|| "a renderer it does not name (`conformance check`)".into())
+            };
             return Err(what(&format!(
-                "rendered by {}, the first part by {}",
-                run.renderer
-                    .as_deref()
-                    .unwrap_or("another (conformance check)"),
-                run0.renderer
-                    .as_deref()
-                    .unwrap_or("another (conformance check)")
+                "rendered by {}, but the first part by {}",
+                by(run),
+                by(run0)
             )));
         }
         let b = (&r.provenance.snell_version, &r.provenance.git_commit);
