@@ -8,7 +8,7 @@
 mod light;
 
 use crate::validate::case::Case;
-use crate::validate::scenes::{build, render_all};
+use crate::validate::scenes::{Posed, replicates_where};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use serde_json::json;
 use snell_oracle::glossy::{frame, glossy_expected, glossy_fraction_vectors};
@@ -36,32 +36,57 @@ pub(crate) fn cases() -> Vec<CaseDef> {
 
 /// Pooled z over the image's pixels (independent streams). `perturb` scales the oracle.
 pub fn glossy(ctx: &Ctx, blur: f64, theta_deg: f64, perturb: f64) -> Case {
+    let pose = glossy_pose(ctx, blur, theta_deg);
+    let every = vec![true; pose.want.len()];
+    let rep = replicates_where(&pose, &every);
+    super::antialiasing::pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
+        .samples(rep.estimate.len() as u64 * pose.spp as u64)
+        .note(format!(
+            "blur {blur}, θ {theta_deg}°: surviving fraction {:.4}",
+            surviving_fraction(blur, theta_deg)
+        ))
+        .panel(rep.panel)
+}
+
+/// The eye of the glossy view at `theta_deg` from the plane's normal `y` (looking at the origin).
+fn eye(theta_deg: f64) -> [f64; 3] {
+    let (s, c) = theta_deg.to_radians().sin_cos();
+    [-5.0 * s, 5.0 * c, 0.0]
+}
+
+/// The exact surviving fraction of the perturbation square for the view at `theta_deg`: the
+/// mirror direction of the camera direction `−eye/|eye|` about `n = y`, its basis computed by
+/// the oracle (`snell_oracle::glossy::frame`), and the half-plane of the square above the plane.
+fn surviving_fraction(blur: f64, theta_deg: f64) -> f64 {
+    let n = V3::new(0.0, 1.0, 0.0);
+    let e = V3::from_array(eye(theta_deg));
+    let d = e * (-1.0 / e.length());
+    let r = d - n * (2.0 * d.dot(n));
+    let (u, v) = frame(r);
+    glossy_fraction_vectors(r, u, v, n, blur)
+}
+
+/// The glossy case's scene (one render: every pixel has the same expected value and draws from
+/// its own streams, so the pixels are independent replicates of it) and its exact image.
+pub(crate) fn glossy_pose(ctx: &Ctx, blur: f64, theta_deg: f64) -> Posed {
     let size = ctx.pick(128u32, 384);
     let spp = 16;
-    let (s, c) = theta_deg.to_radians().sin_cos();
-    let eye = [-5.0 * s, 5.0 * c, 0.0];
-    let scene = build(json!({
+    let scene = json!({
         "render": {"width": size, "height": size, "spp": spp, "sampler": "jittered",
                    "seed": ctx.seed, "max_depth": 1},
-        "camera": {"projection": "orthographic", "eye": eye, "look_at": [0, 0, 0],
+        "camera": {"projection": "orthographic", "eye": eye(theta_deg), "look_at": [0, 0, 0],
                    "up": [0, 0, 1], "height": 0.5},
         "background": [BACKGROUND, BACKGROUND, BACKGROUND],
         "materials": {"g": {"type": "glossy", "reflectance": [REFLECTANCE, REFLECTANCE, REFLECTANCE], "blur": blur}},
         "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "g"}]
-    }));
-    let film = render_all(&scene);
-    // The mirror direction of the camera direction `−eye/|eye|` about `n = y`, and its basis.
-    let n = V3::new(0.0, 1.0, 0.0);
-    let d = V3::from_array(eye) * (-1.0 / V3::from_array(eye).length());
-    let r = d - n * (2.0 * d.dot(n));
-    let (u, v) = frame(r);
-    let frac = glossy_fraction_vectors(r, u, v, n, blur);
-    let want = glossy_expected(REFLECTANCE, BACKGROUND, frac);
-    let est: Vec<f64> = film.mean.iter().map(|p| p.x).collect();
-    let orc = vec![want; est.len()];
-    super::antialiasing::pooled(&est, &orc, 1.0 + perturb, ctx.alpha)
-        .samples(est.len() as u64 * spp as u64)
-        .note(format!(
-            "blur {blur}, θ {theta_deg}°: surviving fraction {frac:.4}"
-        ))
+    });
+    let want = glossy_expected(REFLECTANCE, BACKGROUND, surviving_fraction(blur, theta_deg));
+    Posed {
+        spp,
+        size,
+        want: vec![want; (size * size) as usize],
+        lit: None,
+        scenes: vec![scene],
+        title: format!("glossy plane, blur {blur}, θ {theta_deg}°, {spp} spp"),
+    }
 }
