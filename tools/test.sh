@@ -102,10 +102,10 @@ mistranslation() {
     fi
     echo "mistranslation $m: fails [$failed]"
 }
-mistranslation gaussian "antialiasing.disk.jittered.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
-mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile beer.slab.stochastic fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile soft_shadows.penumbra.image"
+mistranslation gaussian "antialiasing.disk.jittered.profile convergence.strips.jittered convergence.strips.random fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
+mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile beer.slab.stochastic convergence.strips.jittered fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile soft_shadows.penumbra.image"
 mistranslation ior "fresnel.exact.stochastic_normal"
-mistranslation flipped "beer.slab.stochastic fresnel.exact.stochastic fresnel.exact.stochastic_normal soft_shadows.penumbra.image"
+mistranslation flipped "beer.slab.stochastic convergence.strips.jittered convergence.strips.random fresnel.exact.stochastic fresnel.exact.stochastic_normal soft_shadows.penumbra.image"
 
 step "snell fixtures check (references in fixtures/ref; JUnit report checked)"
 target/release/snell fixtures check --quiet --junit target/junit/fixtures.xml

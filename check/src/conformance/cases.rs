@@ -1,6 +1,9 @@
 //! Which cases of the suite are posed as images, how, and what each format can express.
 
-use crate::validate::areas::{antialiasing, beer, fresnel, instancing, motion_blur, soft_shadows};
+use crate::validate::areas::convergence::{SLOPE_JITTERED, SLOPE_RANDOM};
+use crate::validate::areas::{
+    antialiasing, beer, convergence, fresnel, glossy, instancing, motion_blur, soft_shadows,
+};
 use crate::validate::case::test;
 use crate::validate::scenes::Posed;
 use crate::validate::suite::{Ctx, Kind, Profile, case_seed, in_profile};
@@ -46,6 +49,29 @@ const PENUMBRA: &[&str] = &[
      both 0 (the umbra) and the same pixel's value without the occluder (the mask channel)",
 ];
 
+/// Conventions of the convergence ladders.
+const STRIPS: &str = "seven parallel strips, one-sided parallelogram lights of radiance 1 \
+     facing the camera, seen directly by camera rays (max_depth 0) against a black background; \
+     a pixel's expected value is the fraction of it the strips cover; each case is one render \
+     per spp of a ladder (every replicate has its own spp); the test fits the log–log slope of \
+     the RMSE over the pixels an edge crosses against spp";
+
+/// Conventions of the glossy cases.
+const GLOSSY: &[&str] = &[
+    "glossy reflection (FCG 13.4.4): the unit mirror direction r of the camera ray is \
+     perturbed to r' = r + (ξ1 − ½)·blur·u + (ξ2 − ½)·blur·v, (ξ1, ξ2) uniform on [0, 1]² \
+     (jittered over a pixel's samples, shuffled against the pixel positions), with (u, v) Duff \
+     et al.'s branchless orthonormal basis around r: σ = sign(r_z) (+1 for r_z = +0), \
+     a = −1/(σ + r_z), b = r_x r_y a, u = (1 + σ r_x² a, σ b, −σ r_x), v = (b, σ + r_y² a, \
+     −r_y) (JCGT 6(1), 2017); an r' below the surface contributes 0 (it is not traced), one \
+     above it sees the background; the result is times the reflectance",
+    "a glossy plane y = 0 of reflectance 0.9 fills the orthographic view, which looks at the \
+     origin from a direction θ from the normal, in the x–y plane, with up +z; background \
+     radiance 2; max_depth 1: the perturbed ray sees only the background",
+    "jittered pixel samples, 16 spp, one render: every pixel has the same expected value and \
+     the pixels are independent",
+];
+
 /// The statistical test a case's renders get (the test of the `snell validate` case).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Test {
@@ -55,6 +81,10 @@ pub(crate) enum Test {
     Z,
     /// One-sample pixels that are 0 or 1: the count of ones is Binomial(n, expected).
     Binomial,
+    /// An spp ladder (one render per count): the log–log slope of the RMSE over the masked
+    /// pixels against spp, whose t confidence interval must contain the theory's slope and
+    /// exclude the rival sampler's ([`Exportable::slope`]).
+    Slope,
 }
 
 impl Test {
@@ -63,11 +93,12 @@ impl Test {
             Test::PooledZ => test::POOLED_Z,
             Test::Z => test::Z,
             Test::Binomial => test::BINOMIAL,
+            Test::Slope => test::SLOPE_CI,
         }
     }
 
     pub(crate) fn parse(s: &str) -> Option<Test> {
-        [Test::PooledZ, Test::Z, Test::Binomial]
+        [Test::PooledZ, Test::Z, Test::Binomial, Test::Slope]
             .into_iter()
             .find(|t| t.name() == s)
     }
@@ -107,6 +138,8 @@ pub(crate) struct Exportable {
     pub(crate) conventions: Vec<&'static str>,
     /// `None` when Mitsuba 3 can express the case, else why not.
     pub(crate) mitsuba_cannot: Option<&'static str>,
+    /// For [`Test::Slope`]: the theory's slope and the rival's.
+    pub(crate) slope: Option<[f64; 2]>,
 }
 
 /// Every exportable case, in report order.
@@ -121,6 +154,7 @@ pub(crate) fn exportable() -> Vec<Exportable> {
         normal_incidence: false,
         conventions: [&[SILHOUETTE][..], conventions].concat(),
         mitsuba_cannot,
+        slope: None,
     };
     // One-sample pixels of the dielectric plane, each 1 with probability R.
     let plane = |id, pose, what, mitsuba_cannot| Exportable {
@@ -133,6 +167,33 @@ pub(crate) fn exportable() -> Vec<Exportable> {
         normal_incidence: false,
         conventions: vec![LIGHTS, VACUUM, DEPTH, BLACK, FRESNEL_PLANE, what],
         mitsuba_cannot,
+        slope: None,
+    };
+    // The glossy plane: every pixel's expected value is the same.
+    let glossy_plane = |id, pose| Exportable {
+        id,
+        pose,
+        test: Test::PooledZ,
+        mask: Mask::All,
+        channel: RED,
+        profile: false,
+        normal_incidence: false,
+        conventions: GLOSSY.to_vec(),
+        mitsuba_cannot: Some(GLOSSY_CANNOT),
+        slope: None,
+    };
+    // The spp ladder of the light strips.
+    let ladder = |id, pose, sampler: &'static str, slope| Exportable {
+        id,
+        pose,
+        test: Test::Slope,
+        mask: Mask::PartlyCovered,
+        channel: RED,
+        profile: false,
+        normal_incidence: false,
+        conventions: vec![STRIPS, sampler],
+        mitsuba_cannot: None,
+        slope: Some(slope),
     };
     let schlick = Some(
         "Schlick's approximation: Mitsuba 3's dielectric BSDF uses the exact Fresnel equations",
@@ -174,6 +235,7 @@ pub(crate) fn exportable() -> Vec<Exportable> {
                 "one independent sample per pixel; the test reads the mean of R, G and B",
             ],
             mitsuba_cannot: None,
+            slope: None,
         },
         plane(
             "fresnel.exact.stochastic",
@@ -203,6 +265,26 @@ pub(crate) fn exportable() -> Vec<Exportable> {
                  85° from the normal",
             schlick,
         ),
+        ladder(
+            "convergence.strips.random",
+            |c| convergence::strips_pose(c, "random"),
+            "independent uniform pixel samples: the RMSE falls as spp^(-1/2)",
+            [SLOPE_RANDOM, SLOPE_JITTERED],
+        ),
+        ladder(
+            "convergence.strips.jittered",
+            |c| convergence::strips_pose(c, "jittered"),
+            "jittered (stratified) pixel samples, one stratum per sample (spp a perfect \
+             square, all of a pixel's samples one stratified set): on pixels a straight edge \
+             crosses the RMSE falls as spp^(-3/4) (Mitchell 1996)",
+            [SLOPE_JITTERED, SLOPE_RANDOM],
+        ),
+        glossy_plane("glossy.background.blur0_8", |c| {
+            glossy::glossy_pose(c, 0.8, 80.0)
+        }),
+        glossy_plane("glossy.background.blur1_2", |c| {
+            glossy::glossy_pose(c, 1.2, 55.0)
+        }),
         silhouette(
             "instancing.ellipse.silhouette",
             instancing::silhouette_pose,
@@ -223,6 +305,7 @@ pub(crate) fn exportable() -> Vec<Exportable> {
             normal_incidence: false,
             conventions: [&[DEPTH, BLACK][..], PENUMBRA].concat(),
             mitsuba_cannot: None,
+            slope: None,
         },
         silhouette(
             "motion_blur.sphere.coverage",
@@ -236,6 +319,11 @@ pub(crate) fn exportable() -> Vec<Exportable> {
         ),
     ]
 }
+
+/// Why Mitsuba 3 cannot express the glossy cases.
+const GLOSSY_CANNOT: &str = "FCG's glossy perturbation (the mirror direction offset uniformly \
+     over a square in a fixed basis) is no Mitsuba 3 BSDF: its rough BSDFs are microfacet \
+     models";
 
 /// The Fresnel cases' scene.
 const FRESNEL_PLANE: &str = "a dielectric half-space below the plane y = 0 (nothing else \
@@ -260,13 +348,12 @@ pub(crate) fn not_posed_reason(id: &str, kind: Kind) -> &'static str {
              view (Mitsuba's `thinlens` would express the disk lens, not the square one)"
         }
         "glossy" => {
-            "not posed as an image yet; and FCG's glossy perturbation (the mirror direction \
-             offset uniformly over a square) is no Mitsuba 3 BSDF (its rough BSDFs are \
-             microfacet models)"
+            "not posed as an image (glossy.background.* are): the case follows fixed rays from \
+             one shaded point under an area light through the integrator"
         }
         "convergence" => {
-            "not posed as an image yet: the case fits the error's slope over an spp ladder of \
-             chosen edge pixels"
+            "not posed as an image (convergence.strips.* are): the case renders chosen edge \
+             pixels of a 1024² view through the tracer"
         }
         "csg" => "CSG: Mitsuba 3 has none; not posed as an image yet",
         _ => {

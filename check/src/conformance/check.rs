@@ -9,6 +9,7 @@ use super::manifest::{CaseEntry, Manifest};
 use super::profile::profile_test;
 use crate::Error;
 use crate::validate::areas::antialiasing::pooled;
+use crate::validate::areas::convergence::slope_verdict;
 use crate::validate::case::{Case, test};
 use crate::validate::report::{Report, Summary};
 use crate::validate::stat;
@@ -94,7 +95,11 @@ pub(crate) fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Ve
     let (mut est, mut oracle, mut non_finite) = (Vec::new(), Vec::new(), 0usize);
     // The renders' own variance of each pixel's mean, when every replicate carries it.
     let mut vars = Some(Vec::new());
+    // Each replicate's spp and the range of its pixels in `est` (an spp ladder reads them
+    // apart), and the samples behind all of them.
+    let (mut ranges, mut samples) = (Vec::new(), 0u64);
     for r in &c.replicates {
+        let start = est.len();
         let path = renders.join(&r.render);
         let img = read_sized(&path, c.width, c.height)?;
         let px = read_channel(&img, &c.channel, &path)?;
@@ -112,18 +117,42 @@ pub(crate) fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Ve
                 }
             }
         }
+        ranges.push((r.spp(c), start..est.len()));
+        samples += (est.len() - start) as u64 * r.spp(c) as u64;
     }
     let n = oracle.len() / c.replicates.len().max(1);
     let test = Test::parse(&c.test).expect("the manifest was validated");
-    let what = format!(
-        "{n} pixels × {} replicates × {} spp",
-        c.replicates.len(),
-        c.spp
-    );
+    let what = if test == Test::Slope {
+        let spp = || c.replicates.iter().map(|r| r.spp(c));
+        format!(
+            "{n} pixels × {} renders at {}–{} spp",
+            c.replicates.len(),
+            spp().min().unwrap_or(0),
+            spp().max().unwrap_or(0)
+        )
+    } else {
+        format!(
+            "{n} pixels × {} replicates × {} spp",
+            c.replicates.len(),
+            c.spp
+        )
+    };
     let mut case = if est.len() < 2 {
         Case::custom(&c.test).note("fewer than 2 tested pixels")
     } else {
         match (test, &vars) {
+            (Test::Slope, _) => {
+                let s = c.slope.expect("the manifest was validated");
+                slope_verdict(
+                    &format!("{}: RMSE vs spp", c.id),
+                    &c.id,
+                    ladder_rmse(&est, &oracle, &ranges),
+                    s.theory,
+                    s.rival,
+                    c.alpha,
+                    "",
+                )
+            }
             (Test::PooledZ | Test::Z, Some(vs)) => {
                 let n = est.len() as f64;
                 let (m, w) = (est.iter().sum::<f64>() / n, oracle.iter().sum::<f64>() / n);
@@ -155,7 +184,7 @@ pub(crate) fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Ve
                 b
             }
         }
-        .samples(est.len() as u64 * c.spp as u64)
+        .samples(samples)
         .note(what)
     };
     if non_finite > 0 {
@@ -183,6 +212,28 @@ pub(crate) fn check_case(dir: &Path, renders: &Path, c: &CaseEntry) -> Result<Ve
         out.push(prof);
     }
     Ok(out)
+}
+
+/// `(spp, RMSE)` of an spp ladder, one point per distinct spp (renders of one spp pooled),
+/// in increasing spp; `ranges` gives each render's spp and its pixels in `est`.
+fn ladder_rmse(
+    est: &[f64],
+    oracle: &[f64],
+    ranges: &[(u32, std::ops::Range<usize>)],
+) -> Vec<(f64, f64)> {
+    let mut by_spp: std::collections::BTreeMap<u32, (f64, usize)> = Default::default();
+    for (spp, range) in ranges {
+        let e = by_spp.entry(*spp).or_default();
+        for k in range.clone() {
+            e.0 += (est[k] - oracle[k]).powi(2);
+            e.1 += 1;
+        }
+    }
+    by_spp
+        .into_iter()
+        .filter(|(_, (_, n))| *n > 0)
+        .map(|(spp, (se, n))| (spp as f64, (se / n as f64).sqrt()))
+        .collect()
 }
 
 /// Judge every case of the manifest in `dir` against the renders in `renders`.

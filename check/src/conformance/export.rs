@@ -2,7 +2,9 @@
 //! mask, and the manifest.
 
 use super::cases::{COMMON, Mask, ctx, plan};
-use super::manifest::{CaseEntry, Format, Manifest, ProfileTest, Replicate, Unsupported, VERSION};
+use super::manifest::{
+    CaseEntry, Format, Manifest, ProfileTest, Replicate, SlopeTest, Unsupported, VERSION,
+};
 use super::profile::PROFILE_BINS;
 use super::translate_mitsuba::{self, Mistranslation, mitsuba_seed, to_mitsuba};
 use crate::Error;
@@ -87,6 +89,7 @@ pub fn export(
             };
             write_text(&dir.join(&name), &text)?;
             let seed = v["render"]["seed"].as_u64().expect("scene seed");
+            let spp = v["render"]["spp"].as_u64().expect("scene spp") as u32;
             replicates.push(Replicate {
                 scene: name,
                 render: format!("{}/r{r}.exr", e.id),
@@ -94,6 +97,7 @@ pub fn export(
                     Format::Snell => seed,
                     Format::Mitsuba => mitsuba_seed(seed),
                 },
+                spp: (spp != pose.spp).then_some(spp),
             });
         }
         let expected = format!("expected/{}.exr", e.id);
@@ -141,6 +145,7 @@ pub fn export(
                 bins: PROFILE_BINS as u32,
                 alpha,
             }),
+            slope: e.slope.map(|[theory, rival]| SlopeTest { theory, rival }),
             replicates,
             conventions: COMMON
                 .iter()

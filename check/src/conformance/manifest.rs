@@ -4,6 +4,7 @@
 use super::cases::{GREY, RED, Test};
 use super::profile::PROFILE_BINS;
 use serde::{Deserialize, Serialize};
+use snell_core::scene::build::MAX_SPP;
 use std::path::Path;
 
 /// The manifest's own format version: `check` refuses any other.
@@ -12,6 +13,9 @@ pub(crate) const VERSION: u32 = 2;
 pub const MAX_SIDE: u32 = 8192;
 /// Largest number of replicates a case may name.
 pub(crate) const MAX_REPLICATES: usize = 1024;
+/// Distinct spp a `slope_ci` case needs: a line through fewer points has no residual spread
+/// (n − 2 degrees of freedom) to give its slope a confidence interval.
+pub(crate) const MIN_LADDER: usize = 3;
 
 /// The scene format of an export.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -47,6 +51,16 @@ pub struct Replicate {
     pub(crate) scene: String,
     pub(crate) render: String,
     pub(crate) seed: u64,
+    /// This replicate's spp where it differs from the case's (an spp ladder).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) spp: Option<u32>,
+}
+
+impl Replicate {
+    /// The samples per pixel to render this replicate with.
+    pub(crate) fn spp(&self, case: &CaseEntry) -> u32 {
+        self.spp.unwrap_or(case.spp)
+    }
 }
 
 /// An exported case.
@@ -66,9 +80,19 @@ pub struct CaseEntry {
     pub(crate) alpha: f64,
     /// The edge-profile test (`profile_chi2`) over the same pixels, when the case has one.
     pub(crate) profile: Option<ProfileTest>,
+    /// For the `slope_ci` test: the slope the theory predicts and the rival sampler's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) slope: Option<SlopeTest>,
     pub replicates: Vec<Replicate>,
     /// The conventions the scene relies on, each one sentence.
     pub(crate) conventions: Vec<String>,
+}
+
+/// The slopes of a `slope_ci` case (log RMSE against log spp).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub(crate) struct SlopeTest {
+    pub(crate) theory: f64,
+    pub(crate) rival: f64,
 }
 
 /// The edge-profile test of a case: residuals binned by expected value (`bins` equal-count
@@ -127,11 +151,40 @@ impl Manifest {
                     return Err(format!("{at}: alpha {a} not in (0, 1)"));
                 }
             }
-            if Test::parse(&c.test).is_none() {
+            let Some(test) = Test::parse(&c.test) else {
                 return Err(format!(
-                    "{at}: test {:?} (expected pooled_z, z or binomial)",
+                    "{at}: test {:?} (expected pooled_z, z, binomial or slope_ci)",
                     c.test
                 ));
+            };
+            for spp in std::iter::once(c.spp).chain(c.replicates.iter().filter_map(|r| r.spp)) {
+                if !(1..=MAX_SPP).contains(&spp) {
+                    return Err(format!("{at}: spp {spp} not in 1..={MAX_SPP}"));
+                }
+            }
+            match (test, &c.slope) {
+                (Test::Slope, None) => {
+                    return Err(format!("{at}: a slope_ci case needs its \"slope\""));
+                }
+                (Test::Slope, Some(s)) if !(s.theory.is_finite() && s.rival.is_finite()) => {
+                    return Err(format!(
+                        "{at}: slopes {} and {} not finite",
+                        s.theory, s.rival
+                    ));
+                }
+                (Test::Slope, Some(_)) => {
+                    let mut counts: Vec<u32> = c.replicates.iter().map(|r| r.spp(c)).collect();
+                    counts.sort_unstable();
+                    counts.dedup();
+                    if counts.len() < MIN_LADDER {
+                        return Err(format!(
+                            "{at}: a slope_ci case needs at least {MIN_LADDER} distinct spp \
+                             (has {})",
+                            counts.len()
+                        ));
+                    }
+                }
+                _ => {}
             }
             if c.channel != RED && c.channel != GREY {
                 return Err(format!(

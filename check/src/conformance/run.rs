@@ -152,7 +152,14 @@ pub fn render_all(dir: &Path, renders: &Path, r: &Renderer, quiet: bool) -> Resu
                 break 'all;
             }
             pb.set_message(c.id.clone());
-            if let Err(e) = render_one(r, m.format, &dir.join(&rep.scene), &out, c.spp, rep.seed) {
+            if let Err(e) = render_one(
+                r,
+                m.format,
+                &dir.join(&rep.scene),
+                &out,
+                rep.spp(c),
+                rep.seed,
+            ) {
                 result = Err(e);
                 break 'all;
             }

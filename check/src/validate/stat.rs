@@ -40,11 +40,6 @@ pub(crate) fn mean_se(xs: &[f64]) -> (f64, f64) {
     (m.mean(), m.std_error().unwrap_or(f64::NAN))
 }
 
-/// Log–log least-squares fit of `errors` against `counts` (natural logs).
-pub(crate) fn loglog(counts: &[f64], errors: &[f64]) -> stats::LinearFit {
-    stats::loglog_fit(counts, errors).expect("positive, finite errors at distinct counts")
-}
-
 /// Pearson correlation of the first coordinate of two equally long point lists.
 pub(crate) fn pearson(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len() as f64;

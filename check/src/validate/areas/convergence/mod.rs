@@ -3,10 +3,17 @@
 //! `N^{-1/2}` and that of jittered sampling as `N^{-3/4}`. The log–log slope of RMSE against
 //! spp is fitted by least squares; its t confidence interval at the case's level must contain
 //! its own theory and exclude the other sampler's.
+//!
+//! `.edge.*` render chosen pixels of a 1024² view through the tracer; `.strips.*` pose the
+//! same test as images (`strips.rs`): an spp ladder of full renders of a small view crossed by
+//! straight edges, which `snell conformance export` hands to any renderer.
+
+mod strips;
+
+pub(crate) use strips::strips_pose;
 
 use super::antialiasing::{edge_setup, render_list};
 use crate::validate::case::{Case, Plot, Series, test};
-use crate::validate::stat;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 
 /// Theoretical slopes of log RMSE against log spp.
@@ -20,6 +27,12 @@ pub(crate) fn cases() -> Vec<CaseDef> {
         }),
         CaseDef::new("convergence.edge.jittered", Kind::Null, |c| {
             slope(c, "jittered", SLOPE_JITTERED, SLOPE_RANDOM)
+        }),
+        CaseDef::new("convergence.strips.random", Kind::Null, |c| {
+            strips::ladder(c, "random", SLOPE_RANDOM, SLOPE_JITTERED)
+        }),
+        CaseDef::new("convergence.strips.jittered", Kind::Null, |c| {
+            strips::ladder(c, "jittered", SLOPE_JITTERED, SLOPE_RANDOM)
         }),
     ]
 }
@@ -55,11 +68,47 @@ pub(crate) fn slope(ctx: &Ctx, sampler: &str, theory: f64, rival: f64) -> Case {
         total += n as u64 * list.len() as u64;
         pixels = list.len();
     }
+    slope_verdict(
+        &format!("{sampler}: RMSE vs spp on edge pixels"),
+        sampler,
+        points,
+        theory,
+        rival,
+        ctx.alpha,
+        &format!("{pixels} pixels"),
+    )
+    .samples(total)
+}
+
+/// The slope test on `(spp, RMSE)` points: the OLS slope of log RMSE on log spp, its t
+/// confidence interval at level `1 − alpha` (n − 2 df), which must contain `theory` and
+/// exclude `rival`; the p-value is that of `(slope − theory)/se`. Shared by the suite's cases
+/// and `snell conformance check`. `what` ends the note (the pixels the RMSE is over).
+pub(crate) fn slope_verdict(
+    title: &str,
+    label: &str,
+    points: Vec<(f64, f64)>,
+    theory: f64,
+    rival: f64,
+    alpha: f64,
+    what: &str,
+) -> Case {
     let counts: Vec<f64> = points.iter().map(|p| p.0).collect();
     let errors: Vec<f64> = points.iter().map(|p| p.1).collect();
-    let fit = stat::loglog(&counts, &errors);
+    // Another renderer's images may give no fit (an RMSE of 0 or NaN): that fails the case.
+    let fit = match snell_oracle::stats::loglog_fit(&counts, &errors) {
+        Ok(fit) => fit,
+        Err(e) => {
+            let mut c = Case::custom(test::SLOPE_CI);
+            c.oracle = theory;
+            c.estimate = f64::NAN;
+            c.alpha = alpha;
+            c.pass = false;
+            return c.note(format!("no log–log fit of the RMSE ({e}); {what}"));
+        }
+    };
     let check = fit
-        .slope_check(1.0 - ctx.alpha, theory, rival)
+        .slope_check(1.0 - alpha, theory, rival)
         .expect("α in (0, 1)");
     let t = fit.slope_test(theory);
     let (lo, hi, contains, excludes) = (
@@ -74,23 +123,27 @@ pub(crate) fn slope(ctx: &Ctx, sampler: &str, theory: f64, rival: f64) -> Case {
     c.stderr = fit.slope_std_error;
     c.statistic = t.statistic;
     c.p_value = t.p_value;
-    c.alpha = ctx.alpha;
+    c.alpha = alpha;
     c.pass = contains && excludes;
-    c.samples(total)
-        .note(format!(
-            "CI [{lo:.3}, {hi:.3}] {} {theory}, {} {rival}; {pixels} pixels",
-            if contains { "∋" } else { "∌" },
-            if excludes { "∌" } else { "∋" },
-        ))
-        .plot(Plot {
-            title: format!("{sampler}: RMSE vs spp on edge pixels"),
-            x_label: "samples per pixel".into(),
-            y_label: "RMSE".into(),
-            series: vec![Series {
-                name: format!("{sampler} (slope {:.3}, theory {theory})", fit.slope),
-                points,
-                fit: Some((fit.intercept, fit.slope)),
-                joined: false,
-            }],
-        })
+    let ci = format!(
+        "CI [{lo:.3}, {hi:.3}] {} {theory}, {} {rival}",
+        if contains { "∋" } else { "∌" },
+        if excludes { "∌" } else { "∋" },
+    );
+    c.note(if what.is_empty() {
+        ci
+    } else {
+        format!("{ci}; {what}")
+    })
+    .plot(Plot {
+        title: title.into(),
+        x_label: "samples per pixel".into(),
+        y_label: "RMSE".into(),
+        series: vec![Series {
+            name: format!("{label} (slope {:.3}, theory {theory})", fit.slope),
+            points,
+            fit: Some((fit.intercept, fit.slope)),
+            joined: false,
+        }],
+    })
 }
