@@ -176,7 +176,14 @@ pub fn render_all(
                 break 'all;
             }
             pb.set_message(c.id.clone());
-            if let Err(e) = render_one(r, m.format, &dir.join(&rep.scene), &out, c.spp, rep.seed) {
+            if let Err(e) = render_one(
+                r,
+                m.format,
+                &dir.join(&rep.scene),
+                &out,
+                rep.spp(c),
+                rep.seed,
+            ) {
                 result = Err(e);
                 break 'all;
             }
