@@ -80,6 +80,7 @@ fn snell_passes_through_conformance_with_validates_statistics_and_a_mutant_fails
         "beer.slab.stochastic",
         "fresnel.exact.stochastic",
         "instancing.ellipse.silhouette",
+        "refraction.sphere.furnace",
         "soft_shadows.penumbra.image",
     ] {
         assert!(ids.contains(&id), "{id} not exported: {ids:?}");
@@ -139,7 +140,12 @@ fn snell_passes_through_conformance_with_validates_statistics_and_a_mutant_fails
     // that pose them.
     for (mutant, want) in [
         ("motion-bounds-t0", &["motion_blur.sphere.coverage"][..]),
-        ("beer-entering", &["beer.slab.stochastic"][..]),
+        // Beer's law on the segment outside: the slab and the furnace sphere, whose camera
+        // rays travel 4 units of air before they meet it.
+        (
+            "beer-entering",
+            &["beer.slab.stochastic", "refraction.sphere.furnace"][..],
+        ),
         // Area radiance read as exitance in direct lighting: only the penumbra's diffuse floor
         // is lit directly (the other cases see their lights along reflected or refracted rays).
         (

@@ -11,6 +11,7 @@ pub mod beer;
 pub mod csg;
 pub mod dof;
 pub mod fresnel;
+pub mod furnace;
 pub mod glossy;
 pub mod instancing;
 pub mod motion;

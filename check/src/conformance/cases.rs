@@ -1,6 +1,8 @@
 //! Which cases of the suite are posed as images, how, and what each format can express.
 
-use crate::validate::areas::{antialiasing, beer, fresnel, instancing, motion_blur, soft_shadows};
+use crate::validate::areas::{
+    antialiasing, beer, fresnel, instancing, motion_blur, refraction, soft_shadows,
+};
 use crate::validate::case::test;
 use crate::validate::scenes::Posed;
 use crate::validate::suite::{Ctx, Kind, Profile, case_seed, in_profile};
@@ -45,6 +47,22 @@ const PENUMBRA: &[&str] = &[
     "the test reads the penumbra: pixels whose expected value differs by more than 1e-5 from \
      both 0 (the umbra) and the same pixel's value without the occluder (the mask channel)",
 ];
+/// Conventions of the furnace sphere.
+const FURNACE: &[&str] = &[
+    "the background is a constant environment of radiance 1 seen by rays that miss, the only \
+     light",
+    "a dielectric sphere of radius 1, ior 1.5, exact (unpolarised) Fresnel reflectance at \
+     every interaction, from outside and from inside alike",
+    "Beer's law inside: radiance is scaled by 0.9^s after a distance s inside the sphere (an \
+     absorbing, non-scattering interior medium, sigma_t = -ln 0.9 per unit distance)",
+    "max_depth 2: the ray reflected at the first hit and the ray refracted out at the first \
+     inner hit see the environment; a ray reflected at an inner hit (level 3) contributes \
+     nothing",
+    "the dielectric picks reflection with probability R or refraction with 1 − R (either \
+     split is unbiased)",
+    "jittered (stratified) pixel samples, spp a perfect square",
+    "the test reads every pixel the sphere's silhouette touches (the mask channel)",
+];
 
 /// The statistical test a case's renders get (the test of the `snell validate` case).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -83,6 +101,8 @@ pub(crate) enum Mask {
     /// Pixels whose expected value is strictly between the umbra's (0) and their fully lit
     /// value (a shadow's penumbra: `scenes::in_penumbra`).
     Penumbra,
+    /// The pixels the pose names (`Posed::tested`).
+    Given,
 }
 
 /// The channel a case's test reads: `R`, or `grey` = (R + G + B) / 3.
@@ -213,6 +233,17 @@ pub(crate) fn exportable() -> Vec<Exportable> {
             ],
             None,
         ),
+        Exportable {
+            id: "refraction.sphere.furnace",
+            pose: refraction::furnace_pose,
+            test: Test::PooledZ,
+            mask: Mask::Given,
+            channel: RED,
+            profile: false,
+            normal_incidence: false,
+            conventions: [&[VACUUM, DEPTH][..], FURNACE].concat(),
+            mitsuba_cannot: None,
+        },
         Exportable {
             id: "soft_shadows.penumbra.image",
             pose: soft_shadows::penumbra_pose,

@@ -118,6 +118,7 @@ pub fn export(
                                 Mask::PartlyCovered => partly_covered(w),
                                 Mask::All => true,
                                 Mask::Penumbra => penumbra.as_ref().expect("penumbra mask")[k],
+                                Mask::Given => pose.tested.as_ref().expect("tested pixels")[k],
                             };
                             f32::from(u8::from(tested))
                         })

@@ -150,8 +150,8 @@ pub(crate) struct Replicates {
 
 /// A case posed as images (what `snell conformance export` writes out): replicate `r` renders
 /// `scenes[r]`, a `size × size` image whose expected red channel is `want` (row-major); the
-/// test uses the pixels [`partly_covered`] by the oracle, or for a shadow case the pixels
-/// [`penumbra_pixels`] of `want` and `lit`.
+/// test uses the pixels [`partly_covered`] by the oracle, for a shadow case the pixels
+/// [`penumbra_pixels`] of `want` and `lit`, or the pixels `tested` names.
 #[derive(Debug, Clone)]
 pub struct Posed {
     pub(crate) spp: u32,
@@ -159,6 +159,9 @@ pub struct Posed {
     pub(crate) want: Vec<f64>,
     /// A shadow case's expected image without its occluder (each pixel's fully lit value).
     pub(crate) lit: Option<Vec<f64>>,
+    /// The tested pixels, for a case whose mask is neither of the above (e.g. every pixel a
+    /// sphere's silhouette touches, `refraction.sphere.furnace`).
+    pub(crate) tested: Option<Vec<bool>>,
     pub(crate) scenes: Vec<Value>,
     pub(crate) title: String,
 }

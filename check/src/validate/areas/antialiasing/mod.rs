@@ -179,6 +179,7 @@ pub(crate) fn disk_pose(ctx: &Ctx, sampler: &str) -> Posed {
         size: DISK_IMAGE,
         want,
         lit: None,
+        tested: None,
         scenes,
         title: format!("disk silhouette, {sampler} {spp} spp"),
     }

@@ -109,6 +109,7 @@ pub fn stochastic_pose(ctx: &Ctx) -> Posed {
         size,
         want: vec![(o[0] + o[1] + o[2]) / 3.0; (size * size) as usize],
         lit: None,
+        tested: None,
         scenes: vec![scene_json("stochastic", 8, size, ctx.seed)],
         title: "Beer slab, max_depth 8, one sample per pixel".into(),
     }

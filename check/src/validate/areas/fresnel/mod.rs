@@ -173,6 +173,7 @@ pub(crate) fn stochastic_pose(ctx: &Ctx, model: &str, ior: f64, theta: f64) -> P
         size,
         want: vec![r; (size * size) as usize],
         lit: None,
+        tested: None,
         scenes: vec![scene_json(model, "stochastic", ior, theta, size, ctx.seed)],
         title: format!("{model} Fresnel, n={ior}, θ={theta}°, one sample per pixel"),
     }

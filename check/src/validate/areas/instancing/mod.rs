@@ -84,6 +84,7 @@ pub(crate) fn silhouette_pose(ctx: &Ctx) -> Posed {
         size: SIZE,
         want,
         lit: None,
+        tested: None,
         scenes,
         title: "instanced ellipsoid silhouette".to_string(),
     }

@@ -95,6 +95,7 @@ pub(crate) fn coverage_pose(ctx: &Ctx) -> Posed {
         size: SIZE,
         want,
         lit: None,
+        tested: None,
         scenes,
         title: format!("moving sphere, jittered {spp} spp"),
     }

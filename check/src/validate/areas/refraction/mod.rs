@@ -9,6 +9,15 @@
 //! own frame and takes the gradient as the normal, with no matrix of the tracer's), and a sphere
 //! cut flat by a CSG difference with a plane's half-space (the flat face's normal is the flipped
 //! normal of the right operand). Pixels whose tree meets the cut's rim are skipped too.
+//!
+//! `sphere.furnace` (module `furnace`): the glass sphere alone in a constant environment, its
+//! box-filtered image exact from `snell_oracle::furnace` (a geometric series in the Fresnel
+//! reflectance, truncated by `max_depth`, with Beer's law per chord); `snell conformance`
+//! exports it to other renderers.
+
+mod furnace;
+
+pub(crate) use furnace::furnace_pose;
 
 use crate::validate::case::{Case, Panel};
 use crate::validate::scenes::{build, render_all};
@@ -42,6 +51,9 @@ pub(crate) fn cases() -> Vec<CaseDef> {
         }),
         CaseDef::new("refraction.csg.f64_trace", Kind::Deterministic, |c| {
             trace(c, Glass::Cut)
+        }),
+        CaseDef::new("refraction.sphere.furnace", Kind::Null, |c| {
+            furnace::furnace(c, 0.0)
         }),
     ]
 }

@@ -213,6 +213,7 @@ pub(crate) fn penumbra_pose(ctx: &Ctx) -> Posed {
         size: SIZE,
         want: expected(ORDER),
         lit: Some(unoccluded()),
+        tested: None,
         scenes,
         title: format!("penumbra of a sheared light, jittered {spp} spp"),
     }
