@@ -102,9 +102,9 @@ mistranslation() {
     fi
     echo "mistranslation $m: fails [$failed]"
 }
-mistranslation gaussian "antialiasing.disk.jittered.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
-mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile beer.slab.stochastic fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile soft_shadows.penumbra.image"
-mistranslation ior "fresnel.exact.stochastic_normal"
+mistranslation gaussian "antialiasing.disk.jittered.profile antialiasing.edge.image.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
+mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile antialiasing.edge.image antialiasing.edge.image.profile beer.slab.stochastic fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile refraction.sphere.furnace soft_shadows.penumbra.image"
+mistranslation ior "fresnel.exact.stochastic_normal refraction.sphere.furnace"
 mistranslation flipped "beer.slab.stochastic fresnel.exact.stochastic fresnel.exact.stochastic_normal soft_shadows.penumbra.image"
 
 step "snell fixtures check (references in fixtures/ref; JUnit report checked)"

@@ -124,6 +124,17 @@ pub fn rect_halfplane_area(rect: Rect, n: P2, c: f64) -> f64 {
     signed_area(&clip_halfplane(&rect.polygon(), n, c)).abs()
 }
 
+/// Area of `rect ∩ poly` for a convex polygon `poly` of either winding: the rectangle clipped
+/// by the inner half-plane of every edge of `poly` ([`clip_convex`], Sutherland–Hodgman) and
+/// measured by the shoelace formula ([`signed_area`]). Exact up to rounding; a pixel's covered
+/// fraction near a polygon's corner, where two edges cross it, as well as along one edge.
+pub fn rect_convex_area(rect: Rect, poly: &[P2]) -> f64 {
+    if rect.area() == 0.0 {
+        return 0.0;
+    }
+    signed_area(&clip_convex(&rect.polygon(), poly)).abs()
+}
+
 /// Area of the part of a disk of radius `r` on the side `x ≤ h` of a line at signed distance
 /// `h` from the centre (a circular segment or its complement):
 /// `A(h) = r² (asin(h/r) + (h/r)·sqrt(1 − (h/r)²) + π/2)` for `|h| ≤ r`, 0 below, `πr²` above
@@ -229,6 +240,47 @@ mod tests {
             // complementary half-planes partition the pixel
             let comp = rect_halfplane_area(rect, [-n[0], -n[1]], -c);
             assert!((exact + comp - 1.0).abs() < 1e-14);
+        }
+    }
+
+    /// A wedge (the convex quadrilateral with corner `c` and edges `big·d1`, `big·d2`).
+    fn wedge(c: P2, d1: P2, d2: P2, big: f64) -> Vec<P2> {
+        vec![
+            c,
+            [c[0] + big * d1[0], c[1] + big * d1[1]],
+            [c[0] + big * (d1[0] + d2[0]), c[1] + big * (d1[1] + d2[1])],
+            [c[0] + big * d2[0], c[1] + big * d2[1]],
+        ]
+    }
+
+    #[test]
+    fn convex_area_near_a_wedge_corner_matches_a_fine_grid_and_splits_a_half_plane() {
+        let mut s = 99u64;
+        for _ in 0..200 {
+            let rect = Rect::pixel(0, 0);
+            let c = [splitmix(&mut s) * 1.6 - 0.3, splitmix(&mut s) * 1.6 - 0.3];
+            let (t1, t2) = (
+                splitmix(&mut s) * std::f64::consts::TAU,
+                0.3 + splitmix(&mut s) * 2.5,
+            );
+            let d1 = [t1.cos(), t1.sin()];
+            let d2 = [(t1 + t2).cos(), (t1 + t2).sin()];
+            let w = wedge(c, d1, d2, 1e3);
+            let exact = rect_convex_area(rect, &w);
+            // The wedge is the intersection of the half-planes left of d1 and right of d2
+            // through c; a 800² midpoint grid is off by at most the perimeter / 800.
+            let (n1, n2) = ([-d1[1], d1[0]], [d2[1], -d2[0]]);
+            let dot = |n: P2, x: f64, y: f64| n[0] * (x - c[0]) + n[1] * (y - c[1]);
+            let grid = grid_area(rect, 800, |x, y| {
+                dot(n1, x, y) >= 0.0 && dot(n2, x, y) >= 0.0
+            });
+            assert!((exact - grid).abs() < 3e-3, "{exact} vs {grid}");
+            // Second method: the wedge from d1 to d2 and the one from d2 to −d1 tile the
+            // half-plane left of d1 near the pixel, whose area is the one-edge clip.
+            let rest = wedge(c, d2, [-d1[0], -d1[1]], 1e3);
+            let half = rect_halfplane_area(rect, n1, n1[0] * c[0] + n1[1] * c[1]);
+            let sum = exact + rect_convex_area(rect, &rest);
+            assert!((sum - half).abs() < 1e-12, "{sum} vs {half}");
         }
     }
 

@@ -157,7 +157,25 @@ pub(crate) fn exportable() -> Vec<Exportable> {
     let schlick = Some(
         "Schlick's approximation: Mitsuba 3's dielectric BSDF uses the exact Fresnel equations",
     );
+    let edge = "a black parallelogram facing the camera, its corner inside the view left of \
+                its centre and two edges leaving it 56.3° above and 61.4° below the image's \
+                +x axis (its far corners far outside the view)";
     vec![
+        silhouette(
+            "antialiasing.edge.image",
+            |c| antialiasing::edge_image_pose(c, "jittered"),
+            &[
+                edge,
+                "jittered (stratified) pixel samples, spp a perfect square",
+            ],
+            None,
+        ),
+        silhouette(
+            "antialiasing.edge.image_random",
+            |c| antialiasing::edge_image_pose(c, "random"),
+            &[edge, "independent uniform pixel samples"],
+            None,
+        ),
         silhouette(
             "antialiasing.disk.jittered",
             |c| antialiasing::disk_pose(c, "jittered"),
@@ -285,6 +303,10 @@ pub(crate) fn not_posed_reason(id: &str, kind: Kind) -> &'static str {
             "not posed as an image (soft_shadows.penumbra.image is): the case estimates a \
              light's visibility along fixed rays from chosen receiver points (the integrator \
              along a ray)"
+        }
+        "antialiasing" => {
+            "not posed as an image (antialiasing.edge.image is): the case renders chosen edge \
+             pixels of a 1024² view through the tracer's own API (render_pixel)"
         }
         "depth_of_field" => {
             "not posed as an image yet: the case reads chosen pixels of a perspective thin-lens \

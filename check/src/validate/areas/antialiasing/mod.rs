@@ -4,10 +4,15 @@
 //! Edge scene: an orthographic camera looks at a two-sided light of radiance 1 covering the
 //! half-plane on one side of a slanted line, on a black background, so a pixel's expected value
 //! is the exact fraction of it the half-plane covers. Only pixels the edge crosses are rendered.
+//! Edge image (`edge_image`): a black parallelogram with its corner in view, two slanted edges
+//! crossing whole rendered images; the exact value of a pixel is 1 minus its covered fraction.
 //! Disk scene: a black sphere (mirror of reflectance 0) on a white background; orthographically
 //! its silhouette is a disk of its radius.
 
+mod edge_image;
 mod regular;
+
+pub(crate) use edge_image::edge_image_pose;
 
 use crate::validate::case::{Case, test};
 use crate::validate::scenes::{Pixels, Posed, build, light, replicates};
@@ -33,6 +38,13 @@ pub(crate) fn cases() -> Vec<CaseDef> {
         CaseDef::new("antialiasing.edge.jittered", Kind::Null, |c| {
             edge(c, "jittered", 0.0)
         }),
+        CaseDef::new("antialiasing.edge.image", Kind::Null, |c| {
+            edge_image(c, "jittered", 0.0)
+        }),
+        CaseDef::new("antialiasing.edge.image_random", Kind::Null, |c| {
+            edge_image(c, "random", 0.0)
+        })
+        .full_only(),
         CaseDef::new("antialiasing.disk.jittered", Kind::Null, |c| {
             disk(c, "jittered", 0.0)
         }),
@@ -122,6 +134,12 @@ pub fn edge(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
     pooled(&est, &oracle, 1.0 + perturb, ctx.alpha)
         .samples((n as u64) * spp as u64)
         .note(format!("{n} edge pixels × {spp} spp"))
+}
+
+/// The edge image: jittered or random coverage of a black parallelogram's two slanted edges and
+/// corner over every pixel they cross, whole images (`edge_image`).
+pub fn edge_image(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
+    pooled_replicates(&edge_image_pose(ctx, sampler), perturb, ctx.alpha, "edge")
 }
 
 /// Disk scene side (pixels) and the silhouette radius in pixels.
