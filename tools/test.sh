@@ -80,10 +80,20 @@ target/release/snell conformance export "$conf/mitsuba" --format mitsuba --quiet
 target/release/snell conformance run "$conf/mitsuba" --renderer mitsuba:scalar_rgb \
     --python "$peers/bin/python" --quiet
 # llvm_ad_rgb needs libLLVM >= 16 (19 on CPUs without AVX-512): Debian's libllvm19, unpacked into target/llvm (no install).
+# Mitsuba 3.9.1's llvm_ad_rgb renders the furnace sphere 0.15 % dark (z = -7.0; scalar_rgb
+# passes it): exactly that case must fail, so a change either way is seen (docs/conformance.md).
+llvm_want="refraction.sphere.furnace"
 if bash tools/fetch_libllvm.sh >/dev/null; then
+    status=0
     target/release/snell conformance run "$conf/mitsuba" --renderer mitsuba:llvm_ad_rgb \
-        --python "$peers/bin/python" --renders "$conf/mitsuba/llvm" --quiet >/dev/null
-    echo "llvm_ad_rgb: every case passed"
+        --python "$peers/bin/python" --renders "$conf/mitsuba/llvm" --quiet \
+        --json "$conf/llvm.json" >/dev/null || status=$?
+    failed=$("$peers/bin/python" -c 'import json, sys; print(" ".join(sorted(c["id"] for c in json.load(open(sys.argv[1]))["cases"] if not c["pass"])))' "$conf/llvm.json")
+    if [ "$status" -ne 1 ] || [ "$failed" != "$llvm_want" ]; then
+        echo "llvm_ad_rgb: exit $status, failed [$failed], want [$llvm_want]"
+        exit 1
+    fi
+    echo "llvm_ad_rgb: every case passed but [$failed] (known)"
 else
     echo "llvm_ad_rgb: not run (libllvm19 could not be fetched: see docs/conformance.md)"
 fi

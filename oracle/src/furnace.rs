@@ -21,7 +21,7 @@
 //! refracted ray is level 1 and makes the first inner hit; the ray making the `m`-th inner hit
 //! has level `m`, after `m − 1` internal reflections (weight `(1 − R) R^{m−1}`), each chord
 //! scaled by Beer's law `A = a^{2 r cos θt}` (`a` the fraction left per unit distance; pbrt-v4
-//! §11.3 writes it `exp(−σt · s)` with `σt = −ln a`), and the ray it refracts out has level
+//! §11.2 writes it `exp(−σt · s)` with `σt = −ln a`), and the ray it refracts out has level
 //! `m + 1`. So with `q = R A`:
 //!
 //! `V_D(θi) = L · ( [D ≥ 1] R + (1 − R)² Σ_{m=1}^{D−1} R^{m−1} A^m )`
