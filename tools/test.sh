@@ -80,10 +80,22 @@ target/release/snell conformance export "$conf/mitsuba" --format mitsuba --quiet
 target/release/snell conformance run "$conf/mitsuba" --renderer mitsuba:scalar_rgb \
     --python "$peers/bin/python" --quiet
 # llvm_ad_rgb needs libLLVM >= 16 (19 on CPUs without AVX-512): Debian's libllvm19, unpacked into target/llvm (no install).
+# Mitsuba 3.9.1's llvm_ad_rgb renders the furnace sphere 0.15 % dark (z = -7.0 here; scalar_rgb
+# passes it; docs/conformance.md): that case may fail (it is reported), every other must pass.
+# It is allowed, not required, to fail: the JIT's code (and so its rounding) follows the CPU.
+llvm_known="refraction.sphere.furnace"
 if bash tools/fetch_libllvm.sh >/dev/null; then
+    status=0
     target/release/snell conformance run "$conf/mitsuba" --renderer mitsuba:llvm_ad_rgb \
-        --python "$peers/bin/python" --renders "$conf/mitsuba/llvm" --quiet >/dev/null
-    echo "llvm_ad_rgb: every case passed"
+        --python "$peers/bin/python" --renders "$conf/mitsuba/llvm" --quiet \
+        --json "$conf/llvm.json" >/dev/null || status=$?
+    failed=$("$peers/bin/python" -c 'import json, sys; print(" ".join(sorted(c["id"] for c in json.load(open(sys.argv[1]))["cases"] if not c["pass"])))' "$conf/llvm.json")
+    unknown=$(for id in $failed; do [ "$id" = "$llvm_known" ] || echo "$id"; done)
+    if [ "$status" -gt 1 ] || [ -n "$unknown" ]; then
+        echo "llvm_ad_rgb: exit $status, failed [$failed]; only [$llvm_known] may fail"
+        exit 1
+    fi
+    echo "llvm_ad_rgb: every case passed${failed:+ but [$failed] (known: docs/conformance.md)}"
 else
     echo "llvm_ad_rgb: not run (libllvm19 could not be fetched: see docs/conformance.md)"
 fi
@@ -102,9 +114,9 @@ mistranslation() {
     fi
     echo "mistranslation $m: fails [$failed]"
 }
-mistranslation gaussian "antialiasing.disk.jittered.profile convergence.strips.jittered convergence.strips.random fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
-mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile beer.slab.stochastic convergence.strips.jittered fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile soft_shadows.penumbra.image"
-mistranslation ior "fresnel.exact.stochastic_normal"
+mistranslation gaussian "antialiasing.disk.jittered.profile antialiasing.edge.image.profile convergence.strips.jittered convergence.strips.random fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
+mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile antialiasing.edge.image antialiasing.edge.image.profile beer.slab.stochastic convergence.strips.jittered fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile refraction.sphere.furnace soft_shadows.penumbra.image"
+mistranslation ior "fresnel.exact.stochastic_normal refraction.sphere.furnace"
 mistranslation flipped "beer.slab.stochastic convergence.strips.jittered convergence.strips.random fresnel.exact.stochastic fresnel.exact.stochastic_normal soft_shadows.penumbra.image"
 
 step "snell fixtures check (references in fixtures/ref; JUnit report checked)"

@@ -2,7 +2,8 @@
 
 use crate::validate::areas::convergence::{SLOPE_JITTERED, SLOPE_RANDOM};
 use crate::validate::areas::{
-    antialiasing, beer, convergence, fresnel, glossy, instancing, motion_blur, soft_shadows,
+    antialiasing, beer, convergence, fresnel, glossy, instancing, motion_blur, refraction,
+    soft_shadows,
 };
 use crate::validate::case::test;
 use crate::validate::scenes::Posed;
@@ -47,6 +48,22 @@ const PENUMBRA: &[&str] = &[
     "jittered (stratified) pixel samples, spp a perfect square",
     "the test reads the penumbra: pixels whose expected value differs by more than 1e-5 from \
      both 0 (the umbra) and the same pixel's value without the occluder (the mask channel)",
+];
+/// Conventions of the furnace sphere.
+const FURNACE: &[&str] = &[
+    "the background is a constant environment of radiance 1 seen by rays that miss, the only \
+     light",
+    "a dielectric sphere of radius 1, ior 1.5, exact (unpolarised) Fresnel reflectance at \
+     every interaction, from outside and from inside alike",
+    "Beer's law inside: radiance is scaled by 0.9^s after a distance s inside the sphere (an \
+     absorbing, non-scattering interior medium, sigma_t = -ln 0.9 per unit distance)",
+    "max_depth 2: the ray reflected at the first hit and the ray refracted out at the first \
+     inner hit see the environment; a ray reflected at an inner hit (level 3) contributes \
+     nothing",
+    "the dielectric picks reflection with probability R or refraction with 1 − R (either \
+     split is unbiased)",
+    "jittered (stratified) pixel samples, spp a perfect square",
+    "the test reads every pixel the sphere's silhouette touches (the mask channel)",
 ];
 
 /// Conventions of the convergence ladders.
@@ -114,6 +131,8 @@ pub(crate) enum Mask {
     /// Pixels whose expected value is strictly between the umbra's (0) and their fully lit
     /// value (a shadow's penumbra: `scenes::in_penumbra`).
     Penumbra,
+    /// The pixels the pose names (`Posed::tested`).
+    Given,
 }
 
 /// The channel a case's test reads: `R`, or `grey` = (R + G + B) / 3.
@@ -198,7 +217,25 @@ pub(crate) fn exportable() -> Vec<Exportable> {
     let schlick = Some(
         "Schlick's approximation: Mitsuba 3's dielectric BSDF uses the exact Fresnel equations",
     );
+    let edge = "a black parallelogram facing the camera, its corner inside the view left of \
+                its centre and two edges leaving it 56.3° above and 61.4° below the image's \
+                +x axis (its far corners far outside the view)";
     vec![
+        silhouette(
+            "antialiasing.edge.image",
+            |c| antialiasing::edge_image_pose(c, "jittered"),
+            &[
+                edge,
+                "jittered (stratified) pixel samples, spp a perfect square",
+            ],
+            None,
+        ),
+        silhouette(
+            "antialiasing.edge.image_random",
+            |c| antialiasing::edge_image_pose(c, "random"),
+            &[edge, "independent uniform pixel samples"],
+            None,
+        ),
         silhouette(
             "antialiasing.disk.jittered",
             |c| antialiasing::disk_pose(c, "jittered"),
@@ -296,6 +333,18 @@ pub(crate) fn exportable() -> Vec<Exportable> {
             None,
         ),
         Exportable {
+            id: "refraction.sphere.furnace",
+            pose: refraction::furnace_pose,
+            test: Test::PooledZ,
+            mask: Mask::Given,
+            channel: RED,
+            profile: false,
+            normal_incidence: false,
+            conventions: [&[VACUUM, DEPTH][..], FURNACE].concat(),
+            mitsuba_cannot: None,
+            slope: None,
+        },
+        Exportable {
             id: "soft_shadows.penumbra.image",
             pose: soft_shadows::penumbra_pose,
             test: Test::PooledZ,
@@ -342,6 +391,10 @@ pub(crate) fn not_posed_reason(id: &str, kind: Kind) -> &'static str {
             "not posed as an image (soft_shadows.penumbra.image is): the case estimates a \
              light's visibility along fixed rays from chosen receiver points (the integrator \
              along a ray)"
+        }
+        "antialiasing" => {
+            "not posed as an image (antialiasing.edge.image is): the case renders chosen edge \
+             pixels of a 1024² view through the tracer's own API (render_pixel)"
         }
         "depth_of_field" => {
             "not posed as an image yet: the case reads chosen pixels of a perspective thin-lens \

@@ -98,6 +98,7 @@ pub(crate) fn strips_pose(ctx: &Ctx, sampler: &str) -> Posed {
         size: SIZE,
         want: expected(),
         lit: None,
+        tested: None,
         scenes,
         title: format!(
             "light strips, {sampler}, {} to {} spp",

@@ -86,6 +86,7 @@ pub(crate) fn glossy_pose(ctx: &Ctx, blur: f64, theta_deg: f64) -> Posed {
         size,
         want: vec![want; (size * size) as usize],
         lit: None,
+        tested: None,
         scenes: vec![scene],
         title: format!("glossy plane, blur {blur}, θ {theta_deg}°, {spp} spp"),
     }
