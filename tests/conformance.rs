@@ -78,6 +78,8 @@ fn snell_passes_through_conformance_with_validates_statistics_and_a_mutant_fails
     for id in [
         "antialiasing.disk.jittered",
         "beer.slab.stochastic",
+        "csg.lens_bite.mask_image",
+        "depth_of_field.disk.edge_image",
         "fresnel.exact.stochastic",
         "instancing.ellipse.silhouette",
         "soft_shadows.penumbra.image",
@@ -145,6 +147,11 @@ fn snell_passes_through_conformance_with_validates_statistics_and_a_mutant_fails
         (
             "light-radiance-over-pi",
             &["soft_shadows.penumbra.image"][..],
+        ),
+        // The disk lens's diameter used as its radius: only the defocused edge has a lens.
+        (
+            "lens-disk-size-as-radius",
+            &["depth_of_field.disk.edge_image"][..],
         ),
     ] {
         let renders = dir.join(mutant);

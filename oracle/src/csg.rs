@@ -10,6 +10,8 @@
 //! intervals that overlap or touch are merged. Touching solids thus unite into one interval and
 //! intersect in nothing, and `[0, 2] ∖ [1, 2] = [0, 1]`.
 
+pub mod silhouette;
+
 /// A regularised set of closed intervals: sorted, disjoint, not touching, each `t_in < t_out`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct IntervalSet {

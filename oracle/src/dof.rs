@@ -17,6 +17,8 @@
 //! (`s = tan(vfov/2)`), since `du/dx = dv/dy (in magnitude) = 2s/H`. This is the classic
 //! `size·|z − F|/z` blur on the focus plane, divided by `F` to bring it to unit distance.
 
+pub mod edge_image;
+
 use crate::antialias::{Rect, disk_halfplane_area, rect_halfplane_area};
 use crate::quadrature::{GaussLegendre, V3, integrate_adaptive};
 

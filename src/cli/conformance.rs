@@ -35,7 +35,7 @@ pub enum Sub {
         /// Suite seed: the same seed poses the scenes `snell validate --seed` renders.
         #[arg(long, default_value_t = 0)]
         seed: u64,
-        /// Power checks only (mitsuba): deliberately mistranslate (gaussian, dimmer, ior, flipped).
+        /// Power checks only (mitsuba): deliberately mistranslate (gaussian, dimmer, ior, flipped, diameter).
         #[arg(long, value_parser = parse_wrong)]
         mistranslate: Option<Mistranslation>,
         #[arg(short, long)]
@@ -99,7 +99,9 @@ fn parse_profile(s: &str) -> Result<Profile, String> {
 
 fn parse_wrong(s: &str) -> Result<Mistranslation, String> {
     Mistranslation::parse(s).ok_or_else(|| {
-        format!("unknown mistranslation {s:?} (expected gaussian, dimmer, ior or flipped)")
+        format!(
+            "unknown mistranslation {s:?} (expected gaussian, dimmer, ior, flipped or diameter)"
+        )
     })
 }
 

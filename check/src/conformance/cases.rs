@@ -1,6 +1,8 @@
 //! Which cases of the suite are posed as images, how, and what each format can express.
 
-use crate::validate::areas::{antialiasing, beer, fresnel, instancing, motion_blur, soft_shadows};
+use crate::validate::areas::{
+    antialiasing, beer, csg, depth_of_field, fresnel, instancing, motion_blur, soft_shadows,
+};
 use crate::validate::case::test;
 use crate::validate::scenes::Posed;
 use crate::validate::suite::{Ctx, Kind, Profile, case_seed, in_profile};
@@ -14,7 +16,9 @@ pub(crate) const COMMON: &[&str] = &[
      pixel only)",
     "linear radiance, no tone mapping, float EXR with channels R, G, B",
     "orthographic camera: the view is `height` world units tall and width/height times that \
-     wide, centred on the eye, looking from eye to look_at with `up` (default +y) up",
+     wide, centred on the eye, looking from eye to look_at with `up` (default +y) up \
+     (perspective: `vfov` is the full vertical angle, the image plane at unit distance spans \
+     ±tan(vfov/2) vertically and width/height times that horizontally)",
 ];
 
 /// Conventions of the silhouette (coverage) cases.
@@ -30,6 +34,20 @@ const VACUUM: &str = "outside the dielectric is vacuum: exterior index of refrac
 const DEPTH: &str = "max_depth counts interactions: the camera ray's first hit is level 0, and a ray spawned \
      at level max_depth contributes nothing; no Russian roulette";
 const BLACK: &str = "the background is black";
+/// Conventions of the defocused-edge case.
+const DOF_EDGE: &[&str] = &[
+    "perspective thin-lens camera: a ray starts at a uniformly distributed point of a disk \
+     aperture of diameter `size` (radius size/2) centred on the eye, in the plane through the \
+     eye perpendicular to the view direction, and passes through the point where the pinhole \
+     ray of its image point meets the focus PLANE at `focus_distance` along the view direction \
+     (not a sphere of that radius)",
+    "the black parallelogram lies in the plane z = 0, perpendicular to the view direction, at \
+     depth 5 (the circle of confusion there is 0.2 image-plane units, 17.6 pixels across); its \
+     straight edge leans 5.6° from the image's vertical and its black side runs off the left \
+     border",
+    "jittered (stratified) pixel and lens samples, spp a perfect square (any unbiased sampling \
+     of pixel and lens, independent of each other, has the same expected image)",
+];
 /// Conventions of the penumbra case.
 const PENUMBRA: &[&str] = &[
     "a diffuse surface reflects albedo/π of the irradiance and is lit directly only (light \
@@ -204,6 +222,24 @@ pub(crate) fn exportable() -> Vec<Exportable> {
             schlick,
         ),
         silhouette(
+            "csg.lens_bite.mask_image",
+            csg::mask_pose,
+            &[
+                "CSG (the interval sets along each ray combined): the intersection of two \
+                 spheres whose centres share one z (silhouette: the lens of their disks) and a \
+                 sphere minus a box whose z extent covers the sphere's (silhouette: the disk \
+                 with the box's rectangle bitten out)",
+                "jittered (stratified) pixel samples, spp a perfect square",
+            ],
+            Some("CSG: Mitsuba 3 has no constructive solid geometry"),
+        ),
+        silhouette(
+            "depth_of_field.disk.edge_image",
+            depth_of_field::edge_image_pose,
+            DOF_EDGE,
+            None,
+        ),
+        silhouette(
             "instancing.ellipse.silhouette",
             instancing::silhouette_pose,
             &[
@@ -256,8 +292,9 @@ pub(crate) fn not_posed_reason(id: &str, kind: Kind) -> &'static str {
              along a ray)"
         }
         "depth_of_field" => {
-            "not posed as an image yet: the case reads chosen pixels of a perspective thin-lens \
-             view (Mitsuba's `thinlens` would express the disk lens, not the square one)"
+            "not posed as an image (depth_of_field.disk.edge_image is): the case reads chosen \
+             columns of a perspective thin-lens view through the tracer's API; a square lens \
+             could not be posed to Mitsuba 3 at all (its `thinlens` aperture is a disk)"
         }
         "glossy" => {
             "not posed as an image yet; and FCG's glossy perturbation (the mirror direction \
@@ -268,7 +305,10 @@ pub(crate) fn not_posed_reason(id: &str, kind: Kind) -> &'static str {
             "not posed as an image yet: the case fits the error's slope over an spp ladder of \
              chosen edge pixels"
         }
-        "csg" => "CSG: Mitsuba 3 has none; not posed as an image yet",
+        "csg" => {
+            "CSG: Mitsuba 3 has none; only csg.lens_bite.mask_image is posed as an image (snell \
+             format)"
+        }
         _ => {
             "not posed as an image yet: the case samples chosen pixels or fixed rays through \
              the tracer's own API (render_pixel, the integrator along a ray)"

@@ -1,9 +1,8 @@
 //! snell scene JSON → Mitsuba 3 scene XML, for the subset the exported cases use, with every
 //! convention that differs translated (each documented at its place and in docs/conformance.md).
 //!
-//! - Sensor extent: Mitsuba's `orthographic` sensor spans x ∈ [−1, 1] (y by the aspect ratio)
-//!   before `to_world`; snell's spans ±(W/H)·height/2, so `to_world` = look_at · scale(s, s, 1)
-//!   with s = (W/H)·height/2.
+//! - Sensors (module `sensor`): the orthographic extent, the perspective `fov` on the y axis,
+//!   and the thin lens's disk radius (half snell's `size`) and focus plane.
 //! - Pixel filter: snell's pixel is the plain mean of its samples: `rfilter box` (radius ½).
 //! - Depth: snell counts interactions (the camera ray is level 0); Mitsuba's `max_depth` counts
 //!   path segments (1 = directly visible emitters only): Mitsuba `max_depth` = snell + 1, and
@@ -36,6 +35,8 @@
 //! - Planes are infinite in snell: a `rectangle` 2·10⁴ wide centred on the plane's point
 //!   (the exported scenes have nothing beyond that). Boxes are `cube`s scaled and translated.
 
+mod sensor;
+
 use serde_json::Value;
 use std::fmt::Write as _;
 
@@ -50,14 +51,17 @@ pub enum Mistranslation {
     Ior,
     /// Every area light facing the other way.
     Flipped,
+    /// A disk lens's diameter (snell's `size`) given as Mitsuba's `aperture_radius`.
+    Diameter,
 }
 
 /// Every mistranslation, in the order the docs list them.
-pub(crate) const MISTRANSLATIONS: [Mistranslation; 4] = [
+pub(crate) const MISTRANSLATIONS: [Mistranslation; 5] = [
     Mistranslation::Gaussian,
     Mistranslation::Dimmer,
     Mistranslation::Ior,
     Mistranslation::Flipped,
+    Mistranslation::Diameter,
 ];
 
 impl Mistranslation {
@@ -71,6 +75,7 @@ impl Mistranslation {
             Mistranslation::Dimmer => "dimmer",
             Mistranslation::Ior => "ior",
             Mistranslation::Flipped => "flipped",
+            Mistranslation::Diameter => "diameter",
         }
     }
 }
@@ -340,13 +345,8 @@ pub(crate) fn to_mitsuba(desc: &Value, opts: &Options) -> Result<String, String>
     let wrong = opts.wrong;
     let r = &desc["render"];
     let cam = &desc["camera"];
-    let (w, h) = (num(&r["width"], "width")?, num(&r["height"], "height")?);
-    let spp = num(&r["spp"], "spp")?;
     let seed = r["seed"].as_u64().ok_or("render seed: not an integer")?;
     let depth = num(&r["max_depth"], "max_depth")?;
-    if cam["projection"] != "orthographic" {
-        return Err("camera: only the orthographic projection is translated".into());
-    }
     if cam.get("shutter").is_some() {
         return Err("camera shutter: Mitsuba 3 has no motion blur of shapes".into());
     }
@@ -381,13 +381,6 @@ pub(crate) fn to_mitsuba(desc: &Value, opts: &Options) -> Result<String, String>
             }
         ));
     }
-    let eye = vec3(&cam["eye"], "eye")?;
-    let at = vec3(&cam["look_at"], "look_at")?;
-    let up = match cam.get("up") {
-        Some(u) => vec3(u, "up")?,
-        None => [0.0, 1.0, 0.0],
-    };
-    let s = w / h * num(&cam["height"], "camera height")? / 2.0;
     let sampler = match r["sampler"].as_str() {
         Some("jittered") => "stratified",
         Some("random") => "independent",
@@ -454,23 +447,8 @@ pub(crate) fn to_mitsuba(desc: &Value, opts: &Options) -> Result<String, String>
     );
     let _ = writeln!(
         x,
-        r#"  <sensor type="orthographic">
-    <float name="near_clip" value="0.001"/>
-    <float name="far_clip" value="100000"/>
-    <transform name="to_world"><scale x="{s}" y="{s}" z="1"/><lookat origin="{}, {}, {}" target="{}, {}, {}" up="{}, {}, {}"/></transform>
-    <sampler type="{sampler}"><integer name="sample_count" value="{spp}"/><integer name="seed" value="{}"/></sampler>
-    <film type="hdrfilm"><integer name="width" value="{w}"/><integer name="height" value="{h}"/><string name="pixel_format" value="rgb"/><string name="component_format" value="float32"/>{filter}</film>
-  </sensor>"#,
-        eye[0],
-        eye[1],
-        eye[2],
-        at[0],
-        at[1],
-        at[2],
-        up[0],
-        up[1],
-        up[2],
-        mitsuba_seed(seed)
+        "{}",
+        sensor::sensor(desc, sampler, mitsuba_seed(seed), filter, wrong)?
     );
     for (_, m) in &cx.media {
         let _ = writeln!(x, "  {m}");

@@ -2,6 +2,14 @@
 //! difference of a box and a sphere must report the first boundary of the oracle's interval-set
 //! classification (`snell_oracle::csg`), computed from f64 operand intervals — and whether the
 //! ray enters or leaves the solid there (the normal's side).
+//!
+//! `lens_bite.mask_image` (module `mask`) poses the silhouettes of a sphere–sphere intersection
+//! and a sphere–box difference as an image with exact per-pixel covered areas; `snell
+//! conformance` exports it (snell format only: Mitsuba 3 has no CSG).
+
+mod mask;
+
+pub(crate) use mask::mask_pose;
 
 use crate::validate::case::Case;
 use crate::validate::scenes::build;
@@ -21,11 +29,12 @@ pub const TOL_T: f64 = 1e-5;
 const AMBIGUOUS: f64 = 1e-4;
 
 pub(crate) fn cases() -> Vec<CaseDef> {
-    vec![CaseDef::new(
-        "csg.box_sphere.random_rays",
-        Kind::Deterministic,
-        rays,
-    )]
+    vec![
+        CaseDef::new("csg.box_sphere.random_rays", Kind::Deterministic, rays),
+        CaseDef::new("csg.lens_bite.mask_image", Kind::Null, |c| {
+            mask::mask_image(c, 0.0)
+        }),
+    ]
 }
 
 fn box_interval(o: [f64; 3], d: [f64; 3]) -> Vec<(f64, f64)> {

@@ -2,8 +2,15 @@
 //! straight emitting edge at distance 5 (a light covering `x ≥ 0` on a black background). Each
 //! pixel's expected value is the exact defocused edge-spread profile integrated over the pixel
 //! (`snell_oracle::dof::ThinLens::pixel_edge_spread`), for square and disk apertures.
+//!
+//! `disk.edge_image` (module `image`) poses a black parallelogram's defocused edge, oblique and
+//! cut by the image's left border, as a whole image with its exact expected values; `snell
+//! conformance` exports it to other renderers.
 
 mod columns;
+mod image;
+
+pub(crate) use image::edge_image_pose;
 
 use crate::validate::case::{Case, Panel};
 use crate::validate::scenes::{Pixels, build, light};
@@ -34,6 +41,9 @@ pub(crate) fn cases() -> Vec<CaseDef> {
         }),
         CaseDef::new("depth_of_field.edge.disk_per_column", Kind::Null, |c| {
             columns::dof_columns(c, "disk")
+        }),
+        CaseDef::new("depth_of_field.disk.edge_image", Kind::Null, |c| {
+            image::edge_image(c, 0.0)
         }),
     ]
 }
