@@ -66,7 +66,7 @@ target/release/snell merge "$cal"/part{3,1,2}.json -o "$cal/all.json" --junit ta
 step "snell validate --mutants (every injected bug caught; ~1 min)"
 target/release/snell validate --quiet --mutants
 
-step "snell conformance: Mitsuba 3 passes (scalar_rgb, llvm_ad_rgb); each mistranslation fails by its case (target/venv-peers, ~3 min)"
+step "snell conformance: Mitsuba 3 passes (scalar_rgb, llvm_ad_rgb); each mistranslation fails by its case (target/venv-peers, ~4 min)"
 peers=target/venv-peers
 if [ ! -x "$peers/bin/python" ]; then
     python3 -m venv "$peers"
@@ -102,10 +102,11 @@ mistranslation() {
     fi
     echo "mistranslation $m: fails [$failed]"
 }
-mistranslation gaussian "antialiasing.disk.jittered.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
-mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile beer.slab.stochastic fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile soft_shadows.penumbra.image"
+mistranslation gaussian "antialiasing.disk.jittered.profile depth_of_field.disk.edge_image.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
+mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile beer.slab.stochastic depth_of_field.disk.edge_image depth_of_field.disk.edge_image.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile soft_shadows.penumbra.image"
 mistranslation ior "fresnel.exact.stochastic_normal"
 mistranslation flipped "beer.slab.stochastic fresnel.exact.stochastic fresnel.exact.stochastic_normal soft_shadows.penumbra.image"
+mistranslation diameter "depth_of_field.disk.edge_image depth_of_field.disk.edge_image.profile"
 
 step "snell fixtures check (references in fixtures/ref; JUnit report checked)"
 target/release/snell fixtures check --quiet --junit target/junit/fixtures.xml

@@ -42,8 +42,8 @@ const DOF_EDGE: &[&str] = &[
      ray of its image point meets the focus PLANE at `focus_distance` along the view direction \
      (not a sphere of that radius)",
     "the black parallelogram lies in the plane z = 0, perpendicular to the view direction, at \
-     depth 5 (the circle of confusion there is 0.2 image-plane units, 17.6 pixels across); its \
-     straight edge leans 5.6° from the image's vertical and its black side runs off the left \
+     depth 5 (the circle of confusion there is 0.18 image-plane units, 15.8 pixels across); \
+     its straight edge leans 4.4° from the image's vertical and its black side runs off the left \
      border",
     "jittered (stratified) pixel and lens samples, spp a perfect square (any unbiased sampling \
      of pixel and lens, independent of each other, has the same expected image)",

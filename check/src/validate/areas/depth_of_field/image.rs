@@ -1,8 +1,8 @@
 //! `depth_of_field.disk.edge_image`: a defocused straight edge posed as a whole image (what
 //! `snell conformance export` hands other renderers). A perspective thin-lens camera with a
-//! disk aperture (diameter 1, focused at 2.5) looks down −z at a black parallelogram (a mirror
+//! disk aperture (diameter 1.6, focused at 3.2) looks down −z at a black parallelogram (a mirror
 //! of reflectance 0) lying in the plane z = 0, at depth 5, in front of the constant background
-//! of radiance 1. Its straight edge leans 5.6° from the image's vertical and lies near the left
+//! of radiance 1. Its straight edge leans 4.4° from the image's vertical and lies near the left
 //! border, the black side to the left. A pixel's expected value is 1 minus the box-filtered
 //! fraction of the lens through which it sees the black side (`snell_oracle::dof::edge_image`);
 //! the test pools `render − expected` over the partly covered pixels of every replicate.
@@ -12,7 +12,7 @@
 //! raises one side of a symmetric band exactly as much as it lowers the other, and a pooled
 //! mean over that band cannot see it (the existing columns cases test per column for that
 //! reason). Here the left border cuts the band's black side (the edge's image runs from raster
-//! x ≈ 4 at the top to x ≈ 10 at the bottom, the blur's half-width is 8.8 pixels), so only the
+//! x ≈ 1 at the top to x ≈ 6 at the bottom, the blur's half-width is 7.9 pixels), so only the
 //! bright side's change is fully in view and a wider blur raises the pooled mean; and the edge
 //! is off the optical axis, so a wrong vfov moves it sideways (an edge through the centre would
 //! stay put). The unit test `each_camera_error_moves_the_pooled_mean` measures both.
@@ -31,10 +31,14 @@ use snell_oracle::quadrature::V3;
 pub(crate) const SIZE: u32 = 64;
 const VFOV: f64 = 40.0;
 /// Lens diameter (snell's `size`; Mitsuba's `aperture_radius` is half of it).
-const LENS_SIZE: f64 = 1.0;
-const FOCUS: f64 = 2.5;
+const LENS_SIZE: f64 = 1.6;
+/// The focus distance. Not half the depth: at `F = z/2` the blur factor `1/F − 1/z` equals
+/// `1/z`, the blur of lens rays kept parallel to the pinhole ray (focus at infinity,
+/// `lens-focus-after-offset`), and a disk's blur cannot tell `±k` apart.
+const FOCUS: f64 = 3.2;
 /// The eye looks from z = 5 at the origin: the plane z = 0 is at depth 5, where
-/// `k = 1/2.5 − 1/5 = 0.2` and the circle of confusion is 0.2 image-plane units (17.6 pixels).
+/// `k = 1/3.2 − 1/5 = 0.1125` and the circle of confusion is 0.18 image-plane units (15.8
+/// pixels).
 const EYE: [f64; 3] = [0.0, 0.0, 5.0];
 /// The edge: through `EDGE_POINT` along `EDGE_DIR` in z = 0, the black side towards −x.
 const EDGE_POINT: [f64; 3] = [-1.76, 1.8, 0.0];
@@ -177,7 +181,8 @@ mod tests {
         assert_eq!(off, 0);
     }
 
-    /// A 5 % error in the lens size, the focus distance or the vfov moves the pooled mean
+    /// A 5 % error in the lens size, the focus distance or the vfov (or the focus at infinity)
+    /// moves the pooled mean
     /// over the band by more than this many standard errors of the quick profile's pooled mean
     /// (2 replicates).
     const MIN_SHIFT_Z: f64 = 5.0;
@@ -197,13 +202,12 @@ mod tests {
             ("lens size", [1.05, 1.0, 1.0]),
             ("focus distance", [1.0, 1.05, 1.0]),
             ("vfov", [1.0, 1.0, 1.05]),
+            // Lens rays parallel to the pinhole ray (`lens-focus-after-offset`).
+            ("focus at infinity", [1.0, f64::INFINITY, 1.0]),
         ] {
             let w = expected(scale);
             let shift = band.iter().map(|&k| w[k] - want[k]).sum::<f64>() / band.len() as f64;
-            eprintln!(
-                "{what} +5 %: pooled shift {shift:.3e} = {:.1} se",
-                shift / se
-            );
+            eprintln!("{what}: pooled shift {shift:.3e} = {:.1} se", shift / se);
             assert!(shift.abs() > MIN_SHIFT_Z * se, "{what}: {shift} vs se {se}");
         }
     }
