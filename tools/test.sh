@@ -66,7 +66,7 @@ target/release/snell merge "$cal"/part{3,1,2}.json -o "$cal/all.json" --junit ta
 step "snell validate --mutants (every injected bug caught; ~1 min)"
 target/release/snell validate --quiet --mutants
 
-step "snell conformance: Mitsuba 3 passes (scalar_rgb, llvm_ad_rgb); each mistranslation fails by its case (target/venv-peers, ~3 min)"
+step "snell conformance: Mitsuba 3 passes (scalar_rgb, llvm_ad_rgb); each mistranslation fails by its case (target/venv-peers, ~4 min)"
 peers=target/venv-peers
 if [ ! -x "$peers/bin/python" ]; then
     python3 -m venv "$peers"
@@ -114,10 +114,11 @@ mistranslation() {
     fi
     echo "mistranslation $m: fails [$failed]"
 }
-mistranslation gaussian "antialiasing.disk.jittered.profile antialiasing.edge.image.profile convergence.strips.jittered convergence.strips.random fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
-mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile antialiasing.edge.image antialiasing.edge.image.profile beer.slab.stochastic convergence.strips.jittered fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile refraction.sphere.furnace soft_shadows.penumbra.image"
+mistranslation gaussian "antialiasing.disk.jittered.profile antialiasing.edge.image.profile convergence.strips.jittered convergence.strips.random depth_of_field.disk.edge_image.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
+mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile antialiasing.edge.image antialiasing.edge.image.profile beer.slab.stochastic convergence.strips.jittered depth_of_field.disk.edge_image depth_of_field.disk.edge_image.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile refraction.sphere.furnace soft_shadows.penumbra.image"
 mistranslation ior "fresnel.exact.stochastic_normal refraction.sphere.furnace"
 mistranslation flipped "beer.slab.stochastic convergence.strips.jittered convergence.strips.random fresnel.exact.stochastic fresnel.exact.stochastic_normal soft_shadows.penumbra.image"
+mistranslation diameter "depth_of_field.disk.edge_image depth_of_field.disk.edge_image.profile"
 
 step "snell fixtures check (references in fixtures/ref; JUnit report checked)"
 target/release/snell fixtures check --quiet --junit target/junit/fixtures.xml
