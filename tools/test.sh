@@ -115,9 +115,9 @@ mistranslation() {
     echo "mistranslation $m: fails [$failed]"
 }
 mistranslation gaussian "antialiasing.disk.jittered.profile antialiasing.edge.image.profile convergence.strips.jittered convergence.strips.random depth_of_field.disk.edge_image.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette.profile"
-mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile antialiasing.edge.image antialiasing.edge.image.profile beer.slab.stochastic convergence.strips.jittered depth_of_field.disk.edge_image depth_of_field.disk.edge_image.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile refraction.sphere.furnace soft_shadows.penumbra.image"
+mistranslation dimmer "antialiasing.disk.jittered antialiasing.disk.jittered.profile antialiasing.edge.image antialiasing.edge.image.profile beer.slab.stochastic convergence.strips.jittered depth_of_field.disk.edge_image depth_of_field.disk.edge_image.profile fresnel.exact.stochastic fresnel.exact.stochastic_normal instancing.ellipse.silhouette instancing.ellipse.silhouette.profile refraction.sphere.furnace soft_shadows.penumbra.image soft_shadows.unoccluded.image"
 mistranslation ior "fresnel.exact.stochastic_normal refraction.sphere.furnace"
-mistranslation flipped "beer.slab.stochastic convergence.strips.jittered convergence.strips.random fresnel.exact.stochastic fresnel.exact.stochastic_normal soft_shadows.penumbra.image"
+mistranslation flipped "beer.slab.stochastic convergence.strips.jittered convergence.strips.random fresnel.exact.stochastic fresnel.exact.stochastic_normal soft_shadows.penumbra.image soft_shadows.unoccluded.image"
 mistranslation diameter "depth_of_field.disk.edge_image depth_of_field.disk.edge_image.profile"
 
 step "snell fixtures check (references in fixtures/ref; JUnit report checked)"

@@ -50,6 +50,13 @@ const DOF_EDGE: &[&str] = &[
     "jittered (stratified) pixel and lens samples, spp a perfect square (any unbiased sampling \
      of pixel and lens, independent of each other, has the same expected image)",
 ];
+/// Conventions of the unoccluded case (after the penumbra case's first two).
+const UNOCCLUDED: &[&str] = &[
+    "the camera looks straight down at the diffuse floor (albedo 0.8) and sees nothing else; \
+     nothing occludes the light",
+    "jittered (stratified) pixel samples, spp a perfect square",
+    "the test reads every pixel",
+];
 /// Conventions of the penumbra case.
 const PENUMBRA: &[&str] = &[
     "a diffuse surface reflects albedo/π of the irradiance and is lit directly only (light \
@@ -379,6 +386,18 @@ pub(crate) fn exportable() -> Vec<Exportable> {
             slope: None,
         },
         Exportable {
+            id: "soft_shadows.unoccluded.image",
+            pose: soft_shadows::unoccluded_pose,
+            test: Test::PooledZ,
+            mask: Mask::All,
+            channel: RED,
+            profile: false,
+            normal_incidence: false,
+            conventions: [&[DEPTH, BLACK][..], &PENUMBRA[..2], UNOCCLUDED].concat(),
+            mitsuba_cannot: None,
+            slope: None,
+        },
+        Exportable {
             id: "soft_shadows.penumbra.image",
             pose: soft_shadows::penumbra_pose,
             test: Test::PooledZ,
@@ -422,8 +441,8 @@ pub(crate) fn not_posed_reason(id: &str, kind: Kind) -> &'static str {
     }
     match id.split('.').next().unwrap_or(id) {
         "soft_shadows" => {
-            "not posed as an image (soft_shadows.penumbra.image is): the case estimates a \
-             light's visibility along fixed rays from chosen receiver points (the integrator \
+            "not posed as an image (soft_shadows.penumbra.image and .unoccluded.image are): the \
+             case estimates a light's visibility along fixed rays from chosen receiver points (the integrator \
              along a ray)"
         }
         "antialiasing" => {

@@ -186,10 +186,46 @@ pub(crate) fn unoccluded() -> Vec<f64> {
 /// The penumbra image's scenes (one per replicate), exact image and fully lit image.
 pub(crate) fn penumbra_pose(ctx: &Ctx) -> Posed {
     let spp = ctx.pick(16, 64);
+    Posed {
+        spp,
+        size: SIZE,
+        want: expected(ORDER),
+        lit: Some(unoccluded()),
+        tested: None,
+        scenes: scenes(ctx, spp, true),
+        title: format!("penumbra of a sheared light, jittered {spp} spp"),
+    }
+}
+
+/// The same view without the occluder (`soft_shadows.unoccluded.image`): every pixel is lit
+/// by the whole sheared light, its expected value the box-filtered `albedo/π · E` of Lambert's
+/// formula ([`unoccluded`]); the test reads every pixel.
+pub(crate) fn unoccluded_pose(ctx: &Ctx) -> Posed {
+    let spp = ctx.pick(16, 64);
+    Posed {
+        spp,
+        size: SIZE,
+        want: unoccluded(),
+        lit: None,
+        tested: None,
+        scenes: scenes(ctx, spp, false),
+        title: format!("floor under a sheared light, jittered {spp} spp"),
+    }
+}
+
+/// One scene per replicate, with or without the occluder.
+fn scenes(ctx: &Ctx, spp: u32, occluded: bool) -> Vec<serde_json::Value> {
     let reps = ctx.pick(3u64, 8);
     let rgb = |v: f64| [v, v, v];
-    let scenes = (0..reps)
+    (0..reps)
         .map(|r| {
+            let mut objects = vec![
+                json!({"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"}),
+            ];
+            if occluded {
+                objects.push(json!({"type": "parallelogram", "corner": OCC_CORNER,
+                                    "edge_a": OCC_A, "edge_b": OCC_B, "material": "floor"}));
+            }
             json!({
             "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
                        "seed": ctx.sub_seed(r), "max_depth": 1},
@@ -200,23 +236,23 @@ pub(crate) fn penumbra_pose(ctx: &Ctx) -> Posed {
             "materials": {"floor": {"type": "diffuse", "albedo": rgb(ALBEDO)}},
             "lights": [{"type": "parallelogram", "corner": LIGHT_CORNER, "edge_a": LIGHT_A,
                         "edge_b": LIGHT_B_SHEARED, "radiance": rgb(RADIANCE)}],
-            "objects": [
-                {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"},
-                {"type": "parallelogram", "corner": OCC_CORNER, "edge_a": OCC_A,
-                 "edge_b": OCC_B, "material": "floor"}
-            ]
+            "objects": objects
             })
         })
-        .collect();
-    Posed {
-        spp,
-        size: SIZE,
-        want: expected(ORDER),
-        lit: Some(unoccluded()),
-        tested: None,
-        scenes,
-        title: format!("penumbra of a sheared light, jittered {spp} spp"),
-    }
+        .collect()
+}
+
+/// Pooled z over every pixel of every replicate of the unoccluded view. `perturb` scales the
+/// oracle.
+pub fn unoccluded_image(ctx: &Ctx, perturb: f64) -> Case {
+    let pose = unoccluded_pose(ctx);
+    let every = vec![true; pose.want.len()];
+    let rep = replicates_where(&pose, &every);
+    let (n, spp) = (rep.estimate.len(), pose.spp);
+    super::super::antialiasing::pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
+        .samples(n as u64 * spp as u64)
+        .note(format!("{n} lit pixels × {spp} spp"))
+        .panel(rep.panel)
 }
 
 /// Pooled z over the penumbra pixels of every replicate. `perturb` scales the oracle.
@@ -241,6 +277,28 @@ mod tests {
     /// share of a tested pixel's standard error at the quick profile (the smallest the suite
     /// renders), so the expected image biases no test.
     const QUADRATURE_SHARE: f64 = 1e-3;
+
+    #[test]
+    fn the_unoccluded_image_is_converged_and_brighter_than_the_shadowed_one() {
+        // Halving the order moves no pixel by more than a part in 10⁹ of its value (the
+        // integrand is analytic over each pixel), and no shadowed pixel exceeds its lit value.
+        let lit = unoccluded();
+        let rule = GaussLegendre::new(ORDER / 2);
+        let n = SIZE as usize;
+        for k in (0..n * n).step_by(37) {
+            let (i, j) = ((k % n) as f64, (k / n) as f64);
+            let half =
+                rule.integrate_2d([i, i + 1.0], [j, j + 1.0], |x, y| radiance_at(x, y, false));
+            assert!(
+                (half - lit[k]).abs() <= 1e-9 * lit[k],
+                "pixel {k}: {half} vs {}",
+                lit[k]
+            );
+        }
+        let shadowed = expected(ORDER);
+        assert!(shadowed.iter().zip(&lit).all(|(s, l)| *s <= l + 1e-12));
+        assert!(lit.iter().all(|l| *l > 0.0), "the whole view is lit");
+    }
 
     fn quick() -> Ctx {
         Ctx {

@@ -48,7 +48,7 @@ const OCC_B: [f64; 3] = [0.0, 0.0, 6.0];
 /// in the penumbra (a 2 × 2 grid is off by ~25%; a correct estimator by 0 in expectation).
 pub(crate) const GRID_BIAS_MIN: f64 = 0.05;
 
-pub(crate) use image::penumbra_pose;
+pub(crate) use image::{penumbra_pose, unoccluded_pose};
 
 pub(crate) fn cases() -> Vec<CaseDef> {
     vec![
@@ -69,6 +69,9 @@ pub(crate) fn cases() -> Vec<CaseDef> {
         }),
         CaseDef::new("soft_shadows.sheared.per_point", Kind::Null, |c| {
             per_point_edges(c, Edges::Sheared, true, 0.0)
+        }),
+        CaseDef::new("soft_shadows.unoccluded.image", Kind::Null, |c| {
+            image::unoccluded_image(c, 0.0)
         }),
         CaseDef::new("soft_shadows.penumbra.image", Kind::Null, |c| {
             image::penumbra_image(c, 0.0)
