@@ -148,11 +148,15 @@ fn snell_passes_through_conformance_with_validates_statistics_and_a_mutant_fails
             "beer-entering",
             &["beer.slab.stochastic", "refraction.sphere.furnace"][..],
         ),
-        // Area radiance read as exitance in direct lighting: only the penumbra's diffuse floor
-        // is lit directly (the other cases see their lights along reflected or refracted rays).
+        // Area radiance read as exitance in direct lighting: only the diffuse floor of the
+        // penumbra and unoccluded images is lit directly (the other cases see their lights
+        // along camera, reflected or refracted rays).
         (
             "light-radiance-over-pi",
-            &["soft_shadows.penumbra.image"][..],
+            &[
+                "soft_shadows.penumbra.image",
+                "soft_shadows.unoccluded.image",
+            ][..],
         ),
         // The disk lens's diameter used as its radius: only the defocused edge has a lens.
         (
