@@ -15,7 +15,7 @@ mod regular;
 pub(crate) use edge_image::edge_image_pose;
 
 use crate::validate::case::{Case, test};
-use crate::validate::scenes::{Pixels, Posed, build, light, replicates};
+use crate::validate::scenes::{Pixels, Posed, build, light, partly_covered, replicates_where};
 use crate::validate::stat;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use rayon::prelude::*;
@@ -154,7 +154,20 @@ pub fn disk(ctx: &Ctx, sampler: &str, perturb: f64) -> Case {
 /// [`pooled`] over the partly covered pixels of every replicate of `pose` (`what` names them
 /// in the note). `perturb` scales the oracle.
 pub(crate) fn pooled_replicates(pose: &Posed, perturb: f64, alpha: f64, what: &str) -> Case {
-    let rep = replicates(pose);
+    let keep: Vec<bool> = pose.want.iter().map(|&w| partly_covered(w)).collect();
+    pooled_where(pose, &keep, perturb, alpha, what)
+}
+
+/// [`pooled`] over the pixels `k` with `keep[k]` of every replicate of `pose` (`what` names
+/// them in the note). `perturb` scales the oracle.
+pub(crate) fn pooled_where(
+    pose: &Posed,
+    keep: &[bool],
+    perturb: f64,
+    alpha: f64,
+    what: &str,
+) -> Case {
+    let rep = replicates_where(pose, keep);
     let (n, spp) = (rep.estimate.len(), pose.spp);
     pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, alpha)
         .samples(n as u64 * spp as u64)

@@ -11,8 +11,9 @@
 //! silhouette touches, rim pixels included (the image is continuous across the rim, where
 //! `R → 1`), pooled over independent replicates.
 
+use crate::validate::areas::antialiasing::pooled_where;
 use crate::validate::case::Case;
-use crate::validate::scenes::{Posed, replicates_where};
+use crate::validate::scenes::Posed;
 use crate::validate::suite::Ctx;
 use rayon::prelude::*;
 use serde_json::json;
@@ -110,13 +111,11 @@ pub(crate) fn furnace_pose(ctx: &Ctx) -> Posed {
 /// Pooled z over the touched pixels of every replicate. `perturb` scales the oracle.
 pub fn furnace(ctx: &Ctx, perturb: f64) -> Case {
     let pose = furnace_pose(ctx);
-    let keep = pose.tested.clone().expect("the furnace names its pixels");
-    let rep = replicates_where(&pose, &keep);
-    let (n, spp) = (rep.estimate.len(), pose.spp);
-    super::super::antialiasing::pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
-        .samples(n as u64 * spp as u64)
-        .note(format!("{n} sphere pixels × {spp} spp"))
-        .panel(rep.panel)
+    let keep = pose
+        .tested
+        .as_deref()
+        .expect("the furnace names its pixels");
+    pooled_where(&pose, keep, perturb, ctx.alpha, "sphere")
 }
 
 #[cfg(test)]

@@ -13,8 +13,9 @@
 //! position, the visibility estimate and the diffuse BRDF, at every penumbra depth at once.
 
 use super::{ALBEDO, LIGHT_A, LIGHT_B_SHEARED, LIGHT_CORNER, RADIANCE, v3};
+use crate::validate::areas::antialiasing::pooled_where;
 use crate::validate::case::Case;
-use crate::validate::scenes::{Posed, penumbra_pixels, replicates_where};
+use crate::validate::scenes::{Posed, penumbra_pixels};
 use crate::validate::suite::Ctx;
 use rayon::prelude::*;
 use serde_json::json;
@@ -247,24 +248,19 @@ fn scenes(ctx: &Ctx, spp: u32, occluded: bool) -> Vec<serde_json::Value> {
 pub fn unoccluded_image(ctx: &Ctx, perturb: f64) -> Case {
     let pose = unoccluded_pose(ctx);
     let every = vec![true; pose.want.len()];
-    let rep = replicates_where(&pose, &every);
-    let (n, spp) = (rep.estimate.len(), pose.spp);
-    super::super::antialiasing::pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
-        .samples(n as u64 * spp as u64)
-        .note(format!("{n} lit pixels × {spp} spp"))
-        .panel(rep.panel)
+    pooled_where(&pose, &every, perturb, ctx.alpha, "lit")
 }
 
 /// Pooled z over the penumbra pixels of every replicate. `perturb` scales the oracle.
 pub fn penumbra_image(ctx: &Ctx, perturb: f64) -> Case {
     let pose = penumbra_pose(ctx);
-    let keep = penumbra_pixels(&pose);
-    let rep = replicates_where(&pose, &keep);
-    let (n, spp) = (rep.estimate.len(), pose.spp);
-    super::super::antialiasing::pooled(&rep.estimate, &rep.oracle, 1.0 + perturb, ctx.alpha)
-        .samples(n as u64 * spp as u64)
-        .note(format!("{n} penumbra pixels × {spp} spp"))
-        .panel(rep.panel)
+    pooled_where(
+        &pose,
+        &penumbra_pixels(&pose),
+        perturb,
+        ctx.alpha,
+        "penumbra",
+    )
 }
 
 #[cfg(test)]
