@@ -315,6 +315,7 @@ def snell_render(exe: str, desc: dict, tmp: Path, sampler: str, spp: int, seed: 
         for m in d["materials"].values():
             if m["type"] == "dielectric":
                 m["split"] = "stochastic"
+    d["render"]["spp"] = spp  # the file's own spp must agree with its batch
     if ONE_BATCH in options:
         d["render"]["batch"] = spp
     scene = tmp / "scene.json"

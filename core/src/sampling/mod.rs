@@ -8,6 +8,7 @@
 mod patterns;
 mod rng;
 
+use patterns::pattern_into;
 pub use patterns::{pattern, shuffle};
 pub use rng::{SampleRng, SplitMix64, splitmix64, uniform_f32};
 
@@ -64,9 +65,13 @@ impl PixelSampler {
         match self.kind {
             SamplerKind::Random => pattern(self.kind, self.spp, &mut rng),
             _ if one_batch => pattern(self.kind, self.spp, &mut rng),
-            SamplerKind::Jittered => (0..self.batches())
-                .flat_map(|_| pattern(self.kind, self.batch, &mut rng))
-                .collect(),
+            SamplerKind::Jittered => {
+                let mut out = Vec::with_capacity(self.spp as usize);
+                for _ in 0..self.batches() {
+                    pattern_into(self.kind, self.batch, &mut rng, &mut out);
+                }
+                out
+            }
             SamplerKind::Regular => interleaved(
                 &pattern(self.kind, self.spp, &mut rng),
                 self.spp,
@@ -91,14 +96,14 @@ impl PixelSampler {
         // each set is still shuffled against the pixel set, but sample k of two dimensions
         // comes from one cell.
         let mut shared = SampleRng::new(self.seed, self.pixel, u32::MAX);
-        for _ in 0..self.spp / m {
-            let mut set = pattern(kind, m, &mut rng);
+        for b in 0..(self.spp / m) as usize {
+            pattern_into(kind, m, &mut rng, &mut out);
+            let set = &mut out[b * m as usize..];
             if crate::mutant::active(crate::mutant::Mutant::SharedShuffle) {
-                shuffle(&mut set, &mut shared);
+                shuffle(set, &mut shared);
             } else if !crate::mutant::active(crate::mutant::Mutant::Unshuffled) {
-                shuffle(&mut set, &mut rng);
+                shuffle(set, &mut rng);
             }
-            out.extend(set);
         }
         out
     }

@@ -12,21 +12,27 @@ use glam::Vec2;
 /// Points are in row-major cell order (`q` outer). Stratified kinds need a square `n`
 /// (checked when the scene is loaded); this function asserts it.
 pub fn pattern(kind: SamplerKind, n: u32, rng: &mut SampleRng) -> Vec<Vec2> {
+    let mut out = Vec::with_capacity(n as usize);
+    pattern_into(kind, n, rng, &mut out);
+    out
+}
+
+/// [`pattern`], appended to `out` (the same points from the same draws, without allocating a
+/// set per batch).
+pub(crate) fn pattern_into(kind: SamplerKind, n: u32, rng: &mut SampleRng, out: &mut Vec<Vec2>) {
     match kind {
-        SamplerKind::Random => (0..n)
-            .map(|_| {
-                if crate::mutant::active(crate::mutant::Mutant::RandomDiagonal) {
-                    Vec2::splat(rng.next_f32())
-                } else {
-                    Vec2::new(rng.next_f32(), rng.next_f32())
-                }
-            })
-            .collect(),
+        SamplerKind::Random => out.extend((0..n).map(|_| {
+            if crate::mutant::active(crate::mutant::Mutant::RandomDiagonal) {
+                Vec2::splat(rng.next_f32())
+            } else {
+                Vec2::new(rng.next_f32(), rng.next_f32())
+            }
+        })),
         SamplerKind::Regular | SamplerKind::Jittered => {
             assert!(is_square(n), "stratified sampler needs a square count");
             let side = (n as f64).sqrt().round() as u32;
             let inv = 1.0 / side as f32;
-            let mut out = Vec::with_capacity(n as usize);
+            out.reserve(n as usize);
             for q in 0..side {
                 for p in 0..side {
                     let (jx, jy) = if kind == SamplerKind::Regular {
@@ -50,7 +56,6 @@ pub fn pattern(kind: SamplerKind, n: u32, rng: &mut SampleRng) -> Vec<Vec2> {
                     out.push(Vec2::new(x, y));
                 }
             }
-            out
         }
     }
 }
