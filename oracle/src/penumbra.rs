@@ -148,6 +148,66 @@ impl ParallelogramLight {
         Some((full - hidden).max(0.0))
     }
 
+    /// FCG 13.4.2's "N point lights" stand-in for the area light, and the midpoint rule for its
+    /// irradiance: the light's `(ξ1, ξ2)` unit square cut into `g × g` cells, each replaced by a
+    /// point light at its centre `q` carrying the cell's share of the light,
+    /// `E_g(x) = (A/g²) Σ_q L cosθ_x cosθ_q V(x, q) / r²`, with `ω = q − x`, `r = |ω|`,
+    /// `cosθ_x = max(0, n·ω/r)`, `cosθ_q` the light's cosine toward `x` (0 from behind a one-sided
+    /// light) and `V = 0` when the segment from `x` to `q` crosses the convex planar `occluder`
+    /// (empty: no occluder). It converges to [`irradiance_occluded`](Self::irradiance_occluded)
+    /// as `g` grows (tested below), and for finite `g` it is the exact expected value of a
+    /// renderer's grid of point lights.
+    ///
+    /// `margin` is the smallest distance, in the occluder's plane, from a crossing point of a
+    /// segment to the occluder's boundary (`∞` if no segment crosses its plane between `x` and
+    /// the light): a grid point whose segment grazes the boundary may be seen either way by a
+    /// renderer's f32 shadow ray, so callers skip receivers with a small margin.
+    pub fn grid_irradiance(&self, x: V3, n: V3, occluder: &[V3], g: usize) -> GridIrradiance {
+        let nl = self.normal().expect("a non-degenerate light");
+        let dual = self.edge_a.cross(self.edge_b);
+        let k = occluder.len();
+        let mut margin = f64::INFINITY;
+        let mut sum = 0.0;
+        for i in 0..g {
+            for j in 0..g {
+                let y = self.point((i as f64 + 0.5) / g as f64, (j as f64 + 0.5) / g as f64);
+                let w = y - x;
+                let r2 = w.dot(w);
+                let r = r2.sqrt();
+                let cos_r = (w.dot(n) / r).max(0.0);
+                let cos_l = -w.dot(nl) / r; // > 0 when x is on the emitting side
+                let cos_l = if self.two_sided {
+                    cos_l.abs()
+                } else {
+                    cos_l.max(0.0)
+                };
+                if k >= 3 {
+                    let s = (occluder[0] - x).dot(dual) / w.dot(dual);
+                    if s > 0.0 && s < 1.0 {
+                        let q = x + w * s;
+                        // Signed distances to the edges' lines, in the occluder's plane.
+                        let d: Vec<f64> = (0..k)
+                            .map(|e| {
+                                let edge = occluder[(e + 1) % k] - occluder[e];
+                                edge.cross(q - occluder[e]).dot(dual)
+                                    / (edge.length() * dual.length())
+                            })
+                            .collect();
+                        margin = margin.min(d.iter().fold(f64::INFINITY, |m, v| m.min(v.abs())));
+                        if d.iter().all(|&v| v >= 0.0) || d.iter().all(|&v| v <= 0.0) {
+                            continue;
+                        }
+                    }
+                }
+                sum += self.radiance * cos_r * cos_l / r2;
+            }
+        }
+        GridIrradiance {
+            irradiance: sum * self.area() / (g * g) as f64,
+            margin,
+        }
+    }
+
     /// Point-light limit of a small or distant light: `L · area · cosθ · cosθ' / r²` with the
     /// light's centre `c + (a + b)/2` (docs/conventions.md's one-sample estimator at the centre).
     pub fn point_limit(&self, x: V3, n: V3) -> f64 {
@@ -163,6 +223,15 @@ impl ParallelogramLight {
     }
 }
 
+/// [`ParallelogramLight::grid_irradiance`]'s result.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GridIrradiance {
+    /// `E_g(x)`.
+    pub irradiance: f64,
+    /// Smallest distance of a shadow segment's crossing from the occluder's boundary.
+    pub margin: f64,
+}
+
 /// Radiance leaving a diffuse receiver: `albedo/π · E` (docs/conventions.md's diffuse BRDF).
 pub fn diffuse_radiance(albedo: f64, irradiance: f64) -> f64 {
     albedo / std::f64::consts::PI * irradiance
@@ -173,48 +242,6 @@ mod tests {
     use super::*;
     use std::f64::consts::PI;
 
-    /// Midpoint-grid integral of `L cosθ cosθ' / r²` over the light, with a visibility test
-    /// against the (convex) occluder: independent of the polygon machinery above.
-    fn brute(light: &ParallelogramLight, x: V3, n: V3, occluder: &[V3], m: usize) -> f64 {
-        let nl = light.normal().unwrap();
-        let dual = light.edge_a.cross(light.edge_b);
-        let inside_occluder = |q: V3| {
-            let k = occluder.len();
-            let signs: Vec<f64> = (0..k)
-                .map(|i| {
-                    (occluder[(i + 1) % k] - occluder[i])
-                        .cross(q - occluder[i])
-                        .dot(dual)
-                })
-                .collect();
-            signs.iter().all(|&s| s >= 0.0) || signs.iter().all(|&s| s <= 0.0)
-        };
-        let mut sum = 0.0;
-        for i in 0..m {
-            for j in 0..m {
-                let y = light.point((i as f64 + 0.5) / m as f64, (j as f64 + 0.5) / m as f64);
-                let w = y - x;
-                let r2 = w.dot(w);
-                let r = r2.sqrt();
-                let cos_r = (w.dot(n) / r).max(0.0);
-                let cos_l = -w.dot(nl) / r; // > 0 when x is on the emitting side
-                let cos_l = if light.two_sided {
-                    cos_l.abs()
-                } else {
-                    cos_l.max(0.0)
-                };
-                if occluder.len() >= 3 {
-                    let s = (occluder[0] - x).dot(dual) / w.dot(dual);
-                    if s > 0.0 && s < 1.0 && inside_occluder(x + w * s) {
-                        continue;
-                    }
-                }
-                sum += light.radiance * cos_r * cos_l / r2;
-            }
-        }
-        sum * light.area() / (m * m) as f64
-    }
-
     fn light() -> ParallelogramLight {
         // 2 × 1.5 light at height 3 with a shear, emitting downward (a × b ∝ −y)
         ParallelogramLight {
@@ -224,6 +251,28 @@ mod tests {
             radiance: 5.0,
             two_sided: false,
         }
+    }
+
+    /// One cell is one point light at the centre carrying the whole light: the point-light
+    /// limit, by its own formula; and with the occluder over the centre, nothing.
+    #[test]
+    fn one_cell_grid_is_the_point_light_at_the_centre() {
+        let l = light();
+        let (x, up) = (V3::new(0.2, 0.0, 0.1), V3::new(0.0, 1.0, 0.0));
+        let g = l.grid_irradiance(x, up, &[], 1);
+        assert!((g.irradiance - l.point_limit(x, up)).abs() < 1e-14 * g.irradiance);
+        assert_eq!(g.margin, f64::INFINITY);
+        let c = l.point(0.5, 0.5);
+        let m = x + (c - x) * 0.5; // halfway up, on the segment to the centre
+        let occ = [
+            m + V3::new(-0.1, 0.0, -0.1),
+            m + V3::new(0.1, 0.0, -0.1),
+            m + V3::new(0.1, 0.0, 0.1),
+            m + V3::new(-0.1, 0.0, 0.1),
+        ];
+        let g = l.grid_irradiance(x, up, &occ, 1);
+        assert_eq!(g.irradiance, 0.0);
+        assert!((g.margin - 0.1).abs() < 1e-12, "{}", g.margin);
     }
 
     #[test]
@@ -286,7 +335,7 @@ mod tests {
             (V3::new(0.5, 2.5, 0.5), V3::new(1.0, 0.0, 0.0)),
         ] {
             let exact = l.irradiance(x, n);
-            let grid = brute(&l, x, n, &[], 400);
+            let grid = l.grid_irradiance(x, n, &[], 400).irradiance;
             assert!(
                 (exact - grid).abs() < 2e-5 * exact.max(1.0),
                 "{x:?}: {exact} vs {grid}"
@@ -315,7 +364,7 @@ mod tests {
             (V3::new(0.2, 0.0, 0.3), occ(-2.0, -2.0, 5.0)), // umbra
         ] {
             let exact = l.irradiance_occluded(x, up, &o).unwrap();
-            let grid = brute(&l, x, up, &o, 500);
+            let grid = l.grid_irradiance(x, up, &o, 500).irradiance;
             assert!(
                 (exact - grid).abs() < 1e-3 * l.irradiance(x, up),
                 "{x:?}: {exact} vs {grid}"

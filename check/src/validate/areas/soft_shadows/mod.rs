@@ -47,6 +47,14 @@ const OCC_B: [f64; 3] = [0.0, 0.0, 6.0];
 /// The grid approximation must be off by at least this fraction of the peak radiance somewhere
 /// in the penumbra (a 2 × 2 grid is off by ~25%; a correct estimator by 0 in expectation).
 pub(crate) const GRID_BIAS_MIN: f64 = 0.05;
+/// Largest error the grid of point lights may have against its own exact value (the oracle's
+/// midpoint sum), relative to the peak radiance: the tracer sums `g²` f32 terms, each good to a
+/// few ulps (about 1e-6 in all at g = 3), while a misplaced, misweighted or missing cell moves
+/// the sum by at least a few per cent of a cell's share (1/g² = 11 % of the light).
+pub(crate) const GRID_TOLERANCE: f64 = 1e-4;
+/// Receivers whose shadow segments pass closer than this to the occluder's edge are skipped:
+/// there the tracer's f32 shadow ray may see a grid point on either side of the edge.
+pub(crate) const GRID_MARGIN: f64 = 1e-4;
 
 pub(crate) use image::{penumbra_pose, unoccluded_pose};
 
@@ -88,6 +96,9 @@ pub(crate) fn cases() -> Vec<CaseDef> {
         ),
         CaseDef::new("soft_shadows.grid.biased", Kind::Deterministic, |_| {
             grid_biased(2)
+        }),
+        CaseDef::new("soft_shadows.grid.exact", Kind::Deterministic, |_| {
+            grid_exact(3)
         }),
         CaseDef::new(
             "soft_shadows.sample_sets.decorrelated",
@@ -298,6 +309,55 @@ fn per_point_edges(ctx: &Ctx, edges: Edges, occluded: bool, perturb: f64) -> Cas
         .note(format!(
             "{} points × {reps} replicates × {spp} spp; worst point shown",
             pts.len()
+        ))
+}
+
+/// The grid of point lights against its exact value: the midpoint sum over the `g × g` cell
+/// centres with visibility (`snell_oracle::penumbra::ParallelogramLight::grid_irradiance`),
+/// which is what a correct grid estimator computes. Deterministic, so the largest error over
+/// the receivers, relative to the peak, must be within [`GRID_TOLERANCE`]. `grid.biased` checks
+/// that the grid is the biased method it is meant to be; this one checks it is the right
+/// biased method (its weight `A/g²`, cell centres, radiance and cosines).
+pub fn grid_exact(grid_n: u32) -> Case {
+    let pts = points(16);
+    let est = estimate(&scene(true, "grid", grid_n, 1, 0), &pts);
+    let light = ParallelogramLight {
+        corner: v3(LIGHT_CORNER),
+        edge_a: v3(LIGHT_A),
+        edge_b: v3(LIGHT_B),
+        radiance: RADIANCE,
+        two_sided: false,
+    };
+    let (c, a, b) = (v3(OCC_CORNER), v3(OCC_A), v3(OCC_B));
+    let occ = [c, c + a, c + a + b, c + b];
+    let up = V3::new(0.0, 1.0, 0.0);
+    let grid: Vec<_> = pts
+        .iter()
+        .map(|p| light.grid_irradiance(*p, up, &occ, grid_n as usize))
+        .collect();
+    let orc: Vec<f64> = grid
+        .iter()
+        .map(|g| diffuse_radiance(ALBEDO, g.irradiance))
+        .collect();
+    let peak = orc.iter().fold(0.0f64, |a, b| a.max(*b));
+    let mut skipped = 0;
+    let (mut k, mut worst) = (0, 0.0f64);
+    for (i, (e, o)) in est.iter().zip(&orc).enumerate() {
+        if grid[i].margin < GRID_MARGIN {
+            skipped += 1;
+            continue;
+        }
+        let err = (e - o).abs() / peak;
+        if err > worst || err.is_nan() {
+            (k, worst) = (i, err);
+        }
+    }
+    Case::tolerance(orc[k], est[k], worst, GRID_TOLERANCE)
+        .samples((pts.len() - skipped) as u64)
+        .note(format!(
+            "{grid_n}×{grid_n} point lights against their midpoint sum, {} receivers \
+             ({skipped} grazing an edge skipped); max error / peak, worst shown",
+            pts.len() - skipped
         ))
 }
 
