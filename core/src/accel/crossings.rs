@@ -76,3 +76,56 @@ impl Accel {
         });
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Triangle;
+    use crate::primitive::Prim;
+    use glam::{Vec3A, vec3a};
+
+    /// A closed tetrahedron (outward, counter-clockwise faces) from the corners `0, x, y, z`.
+    fn tetra() -> Accel {
+        let v = [Vec3A::ZERO, Vec3A::X, Vec3A::Y, Vec3A::Z];
+        let faces = [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]];
+        Accel::build(
+            faces
+                .iter()
+                .enumerate()
+                .map(|(i, f)| Prim {
+                    shape: Shape::Triangle(Triangle::new(v[f[0]], v[f[1]], v[f[2]])),
+                    material: 0,
+                    object: 0,
+                    index: i as u32,
+                })
+                .collect(),
+        )
+    }
+
+    /// Every crossing of the whole line, before the origin as after it, whatever the
+    /// direction's length: the line x = y = 0.2 along z enters the tetrahedron at z = 0 and
+    /// leaves it at z = 0.6.
+    #[test]
+    fn triangle_crossings_cover_the_whole_line() {
+        let acc = tetra();
+        let cases = [
+            (-3.0f32, 1.0f32),
+            (5.0, 0.01),
+            (0.3, 100.0),
+            (40.0, 0.5),
+            (-0.001, 0.01),
+            (0.3, 0.01),
+        ];
+        for (oz, len) in cases {
+            let ray = Ray::new(vec3a(0.2, 0.2, oz), vec3a(0.0, 0.0, len));
+            let mut out = Vec::new();
+            acc.crossings(&ray, &mut out);
+            let mut got: Vec<(f32, bool)> =
+                out.iter().map(|(t, e, _)| (oz + t * len, *e)).collect();
+            got.sort_by(|a, b| a.0.total_cmp(&b.0));
+            assert_eq!(got.len(), 2, "origin z {oz}, |d| {len}: {got:?}");
+            assert!((got[0].0 - 0.0).abs() < 1e-4 && got[0].1, "{got:?}");
+            assert!((got[1].0 - 0.6).abs() < 1e-4 && !got[1].1, "{got:?}");
+        }
+    }
+}

@@ -173,3 +173,27 @@ pub(crate) fn traverse<const AVX: bool>(
         return;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Deeper than the inline part, the stack spills to the heap and still pops last-in,
+    /// first-out across the boundary.
+    #[test]
+    fn stack_pops_in_reverse_across_the_inline_boundary() {
+        let mut stack = Stack {
+            inline: [const { MaybeUninit::uninit() }; INLINE],
+            len: 0,
+            spill: Vec::new(),
+        };
+        let n = INLINE as u32 + 5;
+        for i in 0..n {
+            stack.push((i, i as f32));
+        }
+        for i in (0..n).rev() {
+            assert_eq!(stack.pop(), Some((i, i as f32)));
+        }
+        assert_eq!(stack.pop(), None);
+    }
+}

@@ -121,6 +121,19 @@ mod tests {
         AaBox::new(DVec3::splat(-1.0), DVec3::splat(1.0))
     }
 
+    /// The box is closed: a ray parallel to a face and lying in it crosses the box (on the min
+    /// face as on the max face), one just outside does not.
+    #[test]
+    fn rays_lying_in_a_face_cross_the_closed_box() {
+        for y in [-1.0, 1.0] {
+            let r = Ray::new(vec3a(-5.0, y, 0.0), vec3a(1.0, 0.0, 0.0));
+            let (enter, exit) = cube().crossings(&r).expect("in the face");
+            assert_eq!((enter.t, exit.t), (4.0, 6.0), "face y = {y}");
+        }
+        let outside = Ray::new(vec3a(-5.0, 1.0f32.next_up(), 0.0), vec3a(1.0, 0.0, 0.0));
+        assert!(cube().crossings(&outside).is_none());
+    }
+
     #[test]
     fn ray_hits_front_face_with_outward_normal() {
         let r = Ray::new(vec3a(0.2, 0.3, 5.0), vec3a(0.0, 0.0, -2.0));

@@ -116,6 +116,31 @@ mod tests {
         Parallelogram::new(DVec3::ZERO, DVec3::X, DVec3::Y)
     }
 
+    /// The shading point is `c + αa + βb` at the hit's coordinates: the ray's own point, on a
+    /// parallelogram whose edges are neither unit nor axis-aligned.
+    #[test]
+    fn surface_point_is_where_the_ray_meets_the_parallelogram() {
+        let q = Parallelogram::new(
+            DVec3::new(1.0, -2.0, 0.5),
+            DVec3::new(2.0, 0.5, 0.0),
+            DVec3::new(-0.3, 1.5, 0.2),
+        );
+        for (a, b) in [(0.25, 0.5), (0.9, 0.1), (0.5, 0.75)] {
+            let target = q.point_at(a, b).as_vec3a();
+            let o = vec3a(0.3, 0.2, 4.0);
+            let ray = Ray::new(o, target - o);
+            let t = q
+                .intersect(&ray, Interval::forward())
+                .expect("aimed inside");
+            let sp = q.surface_point(&ray, t);
+            assert!(
+                (sp.p - target).length() < 1e-5,
+                "({a}, {b}): {:?} vs {target:?}",
+                sp.p
+            );
+        }
+    }
+
     #[test]
     fn hits_inside_and_misses_outside_the_edges() {
         let q = quad();

@@ -258,6 +258,69 @@ mod tests {
         t.intersect(&WatertightRay::new(&Ray::new(o, d)), f32::INFINITY)
     }
 
+    /// Edges are part of the triangle: a ray through the midpoint of any one edge (one edge
+    /// function exactly 0, the other two positive) hits it, from either side.
+    #[test]
+    fn rays_through_each_edge_hit_the_triangle() {
+        let t = tri();
+        for (a, b) in [(0, 1), (1, 2), (2, 0)] {
+            let m = 0.5 * (t.v[a] + t.v[b]);
+            for z in [1.0, -1.0] {
+                let o = m + vec3a(0.0, 0.0, z);
+                assert!(
+                    hit(&t, o, vec3a(0.0, 0.0, -z)).is_some(),
+                    "edge {a}{b}, side {z}"
+                );
+            }
+        }
+    }
+
+    /// The f64 fallback of the t-bound test, called directly: far from a small triangle (where
+    /// the f32 bound cannot decide) it proves t > 0 for a triangle ahead and not for one behind.
+    #[test]
+    fn f64_fallback_proves_t_positive_ahead_and_not_behind() {
+        let small = Triangle::new(
+            vec3a(0.0, 0.0, 0.0),
+            vec3a(1e-3, 0.0, 1e-4),
+            vec3a(0.0, 1e-3, 2e-4),
+        );
+        let aim = (small.v[0] + small.v[1] + small.v[2]) / 3.0;
+        for dist in [1e3f32, 1e5, 3e6] {
+            let o = aim + vec3a(0.3, -0.2, 1.0).normalize() * dist;
+            let ahead = WatertightRay::new(&Ray::new(o, aim - o));
+            assert!(small.t_positive_f64(&ahead), "ahead at {dist}");
+            let behind = WatertightRay::new(&Ray::new(o, o - aim));
+            assert!(!small.t_positive_f64(&behind), "behind at {dist}");
+        }
+    }
+
+    /// pbrt-v4 §6.8.4: a ray leaving a point exactly on the triangle does not hit the triangle
+    /// itself, in either direction, whatever rounding does to its t of zero (the t-bound test
+    /// and its f64 fallback reject it). The triangle is tilted (plane z = x + y) and the origins
+    /// are dyadic points of that plane, exact in f32; the directions are random.
+    #[test]
+    fn rays_leaving_the_triangle_do_not_hit_it() {
+        let t = Triangle::new(
+            vec3a(0.0, 0.0, 0.0),
+            vec3a(1.0, 0.0, 1.0),
+            vec3a(0.0, 1.0, 1.0),
+        );
+        let mut rng = crate::sampling::SampleRng::new(11, 0, 0);
+        let mut hits = 0;
+        for _ in 0..20_000 {
+            let u = rng.below(32) as f32 / 64.0 + 1.0 / 128.0;
+            let v = rng.below(32) as f32 / 64.0 + 1.0 / 128.0;
+            let o = vec3a(u, v, u + v);
+            let d = vec3a(
+                rng.next_f32() - 0.5,
+                rng.next_f32() - 0.5,
+                rng.next_f32() - 0.5,
+            );
+            hits += hit(&t, o, d).is_some() as u32 + hit(&t, o, -d).is_some() as u32;
+        }
+        assert_eq!(hits, 0);
+    }
+
     #[test]
     fn hit_reports_t_and_barycentrics() {
         let h = hit(&tri(), vec3a(0.25, 0.5, 2.0), vec3a(0.0, 0.0, -1.0)).unwrap();

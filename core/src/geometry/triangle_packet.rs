@@ -173,6 +173,14 @@ impl TrianglePacket {
     #[cfg(not(target_arch = "x86_64"))]
     #[inline(always)]
     pub(crate) fn candidates(&self, wr: &WatertightRay) -> u32 {
+        self.candidates_portable(wr)
+    }
+
+    /// [`candidates`](Self::candidates) lane by lane, for targets without SSE2; built in tests
+    /// everywhere, where it must give the SSE2 path's bits.
+    #[cfg(any(test, not(target_arch = "x86_64")))]
+    #[inline(always)]
+    fn candidates_portable(&self, wr: &WatertightRay) -> u32 {
         let (kx, ky, kz) = (wr.kx, wr.ky, wr.kz);
         let (ox, oy, oz) = (wr.origin[kx], wr.origin[ky], wr.origin[kz]);
         let mut px = [[0.0f32; LANES]; 3];
@@ -251,6 +259,33 @@ mod tests {
             }
         }
         assert!(culled > total / 2, "only {culled} of {total} culled");
+    }
+
+    /// The portable filter (other targets) gives the SSE2 filter's mask on every ray.
+    #[test]
+    fn portable_filter_matches_the_sse2_filter() {
+        let mut rng = SampleRng::new(9, 0, 0);
+        let mut r = |s: f32| (rng.next_f32() * 2.0 - 1.0) * s;
+        let mut kept = 0;
+        for i in 0..5_000 {
+            let tris: Vec<Triangle> = (0..1 + i % 4)
+                .map(|_| {
+                    let mut p = || Vec3A::new(r(1.0), r(1.0), r(1.0));
+                    Triangle::new(p(), p(), p())
+                })
+                .collect();
+            let packet = TrianglePacket::new(&tris, 0);
+            let o = Vec3A::new(r(3.0), r(3.0), r(3.0));
+            let aim = (tris[0].v[0] + tris[0].v[1] + tris[0].v[2]) / 3.0;
+            let wr = WatertightRay::new(&Ray::new(o, aim - o));
+            let mask = packet.candidates(&wr);
+            assert_eq!(packet.candidates_portable(&wr), mask, "ray {i}");
+            kept += mask.count_ones();
+        }
+        assert!(
+            kept >= 5_000,
+            "every ray aims at lane 0's centroid, which must be kept"
+        );
     }
 
     #[test]

@@ -66,3 +66,37 @@ impl<'a> SampleCtx<'a> {
         dim::FIRST_FREE + depth * self.stride + self.stride - 1
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::format::SamplerKind;
+
+    /// Every light at every bounce, every glossy perturbation and every split choice draws from
+    /// its own dimension, none of them the pixel's, the lens's or the shutter's: sample k of two
+    /// dimensions must be independent (FCG 13.4.2).
+    #[test]
+    fn every_decision_of_a_path_has_its_own_dimension() {
+        let sampler = PixelSampler {
+            kind: SamplerKind::Jittered,
+            spp: 16,
+            batch: 4,
+            seed: 1,
+            pixel: 2,
+        };
+        let lights = 3;
+        let ctx = SampleCtx::new(&sampler, lights);
+        let mut seen = vec![dim::PIXEL, dim::LENS, dim::TIME];
+        for depth in 0..4 {
+            for l in 0..lights {
+                seen.push(ctx.light_dim(depth, l));
+            }
+            seen.push(ctx.glossy_dim(depth));
+            seen.push(ctx.split_dim(depth));
+        }
+        let n = seen.len();
+        seen.sort();
+        seen.dedup();
+        assert_eq!(seen.len(), n, "two decisions share a dimension");
+    }
+}

@@ -159,3 +159,20 @@ pub fn read_exr(path: &Path) -> io::Result<ExrImage> {
         channels,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn channel_finds_the_named_channel_or_none() {
+        let img = ExrImage {
+            width: 1,
+            height: 1,
+            channels: vec![("R".into(), vec![1.0]), ("G".into(), vec![2.0])],
+        };
+        assert_eq!(img.channel("G"), Some(&[2.0f32][..]));
+        assert_eq!(img.channel("R"), Some(&[1.0f32][..]));
+        assert_eq!(img.channel("B"), None);
+    }
+}

@@ -94,3 +94,33 @@ impl Instance {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Sphere;
+    use crate::primitive::{Prim, Shape};
+
+    /// World bounds hold the transformed definition: a unit sphere scaled by (2, 1, 1) and
+    /// moved to (10, 0, 0) fits in [8, 12] × [−1, 1]², which must lie inside the bounds (the BVH
+    /// culls an instance by them).
+    #[test]
+    fn bounds_hold_the_transformed_definition() {
+        let def = Accel::build(vec![Prim {
+            shape: Shape::Sphere(Sphere::new(DVec3::ZERO, 1.0)),
+            material: 0,
+            object: 0,
+            index: 0,
+        }]);
+        let m = DAffine3::from_translation(DVec3::new(10.0, 0.0, 0.0))
+            * DAffine3::from_scale(DVec3::new(2.0, 1.0, 1.0));
+        let b = Instance::new(Arc::new(def), m).bounds().expect("bounded");
+        let (lo, hi) = (b.min, b.max);
+        assert!(lo.x <= 8.0 && hi.x >= 12.0, "{b:?}");
+        assert!(
+            lo.y <= -1.0 && hi.y >= 1.0 && lo.z <= -1.0 && hi.z >= 1.0,
+            "{b:?}"
+        );
+        assert!(lo.x > 7.9 && hi.x < 12.1, "tight: {b:?}");
+    }
+}

@@ -301,3 +301,52 @@ fn long_instance_chain_is_bounded() {
     let e = parse_and_validate(&text).unwrap_err();
     assert!(e.message.contains("limit is 32"), "{e}");
 }
+
+/// The scene with `camera` and one sphere, parsed and built; its error if any.
+fn camera_error(camera: &str) -> Option<SceneError> {
+    let text = format!(
+        r#"{{"camera": {camera}, "materials": {{"w": {{"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}}}},
+        "objects": [{{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "w"}}]}}"#
+    );
+    parse_and_validate(&text).err()
+}
+
+/// An up vector within 1e-10 rad of the viewing direction is refused, naming both vectors; one
+/// at a clear angle is accepted.
+#[test]
+fn up_parallel_to_the_view_is_refused_with_both_vectors() {
+    let e = camera_error(r#"{"eye": [-5, 0, 0], "look_at": [0, 0, 0], "up": [1, 1e-10, 0]}"#)
+        .expect("nearly parallel");
+    assert_eq!(e.path, "camera.up");
+    assert!(e.message.starts_with("[1, "), "{e}");
+    assert!(e.message.contains("= [5, 0, 0]"), "{e}");
+    assert!(
+        camera_error(r#"{"eye": [-5, 0, 0], "look_at": [0, 0, 0], "up": [1, 1, 0]}"#).is_none()
+    );
+}
+
+/// A zero scale in an instance's transform makes it singular and is refused at its place.
+#[test]
+fn zero_scale_is_refused() {
+    let text = r#"{"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0]},
+    "materials": {"w": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+    "shapes": {"s": {"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "w"}},
+    "objects": [{"type": "instance", "of": "s", "transform": [{"scale": [1, 0, 1]}]}]}"#;
+    let e = parse_and_validate(text).unwrap_err();
+    assert!(e.path.starts_with("objects[0].transform[0].scale"), "{e}");
+    assert!(e.message.contains("singular"), "{e}");
+}
+
+/// A scale that is neither a number nor three numbers says what it expected.
+#[test]
+fn a_scale_of_the_wrong_type_says_what_it_expected() {
+    let text = r#"{"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0]},
+    "materials": {"w": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+    "shapes": {"s": {"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "w"}},
+    "objects": [{"type": "instance", "of": "s", "transform": [{"scale": "big"}]}]}"#;
+    let e = parse_and_validate(text).unwrap_err();
+    assert!(
+        e.message.contains("a number or an array of 3 numbers"),
+        "{e}"
+    );
+}

@@ -388,3 +388,37 @@ pub struct Rotation {
     pub(crate) axis: V3,
     pub(crate) degrees: f64,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The default batch: 2×2 strata from 16 spp up for the stratified samplers (so at least 4
+    /// batches), single samples below that and for the random sampler; a file's own batch wins.
+    #[test]
+    fn default_batch_is_2x2_from_16_spp_for_stratified_samplers() {
+        use SamplerKind::*;
+        for (kind, spp, want) in [
+            (Jittered, 16, 4),
+            (Jittered, 1024, 4),
+            (Regular, 64, 4),
+            (Jittered, 9, 1),
+            (Jittered, 4, 1),
+            (Jittered, 25, 1),
+            (Random, 64, 1),
+        ] {
+            let s = Settings {
+                sampler: kind,
+                spp,
+                ..Settings::default()
+            };
+            assert_eq!(s.batch_size(), want, "{kind:?} at {spp} spp");
+        }
+        let own = Settings {
+            spp: 64,
+            batch: Some(16),
+            ..Settings::default()
+        };
+        assert_eq!(own.batch_size(), 16);
+    }
+}

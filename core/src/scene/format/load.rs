@@ -188,3 +188,20 @@ fn json_error(path: String, err: serde_json::Error, text: &str) -> SceneError {
         message,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A syntax error is placed at the parser's line and column (1-based); a data error at its
+    /// value's place in the text.
+    #[test]
+    fn errors_carry_the_line_and_column_of_the_problem() {
+        let e = parse_scene("{\n  \"render\": {\"spp\": 4,,}\n}").unwrap_err();
+        assert_eq!(e.line_col.map(|(l, _)| l), Some(2), "{e}");
+        assert!(e.line_col.unwrap().1 > 1, "{e}");
+        let e = parse_scene("{\n\n  \"render\": {\"spp\": \"four\"}\n}").unwrap_err();
+        assert_eq!(e.path, "render.spp", "{e}");
+        assert_eq!(e.line_col.map(|(l, _)| l), Some(3), "{e}");
+    }
+}
