@@ -22,10 +22,11 @@ Tests added after a run are asked about its survivors with `--from RESULTS --che
 the mutants RESULTS (an earlier stage's JSON) lists as missed are applied to a checkout of the
 newer commit (`patch` finds functions that moved) and judged by `cargo test -p snell-core
 --all-features --lib` (`unit`, results in OUTDIR/unit.json) or by validate again
-(OUTDIR/validate-again.json). A diff that no longer applies is `unapplied`.
+(OUTDIR/validate-again.json; `--results NAME` names another file, for a third commit's tests).
+A diff that no longer applies is `unapplied`.
 
 usage: python3 tools/mutants_validate.py OUTDIR CHECKOUT [--follow] [--target-dir DIR]
-                                         [--from RESULTS --check unit|validate]
+                                         [--from RESULTS --check unit|validate [--results NAME]]
   OUTDIR    cargo-mutants' output directory (the one holding mutants.out/)
   CHECKOUT  a clean git checkout (worktree) of the commit cargo-mutants copied (or, with
             --from, of the commit whose tests are asked)
@@ -73,20 +74,20 @@ def judge(name: str, diff: Path, checkout: Path, target: Path, check: str) -> di
     env = dict(os.environ, CARGO_TARGET_DIR=str(target), CARGO_INCREMENTAL="1")
     t0 = time.time()
     try:
-        if subprocess.run(["patch", "-p0", "--forward", "--silent", "-i", str(diff)],
+        if subprocess.run(["patch", "-p0", "--forward", "--silent", "--no-backup-if-mismatch", "-i", str(diff)],
                           cwd=checkout, capture_output=True).returncode != 0:
             entry["result"] = "unapplied"
             return entry
         if check == "unit":
             u = subprocess.run(["cargo", "test", "--profile", "mutants", "-p", "snell-core",
-                                "--all-features", "--lib", "--quiet"], cwd=checkout, env=env,
+                                "--all-features", "--lib"], cwd=checkout, env=env,
                                capture_output=True, text=True, timeout=TIMEOUT_S)
             entry["test_s"] = round(time.time() - t0, 1)
             failed = [line.split()[1] for line in u.stdout.splitlines()
                       if line.startswith("test ") and line.endswith("FAILED")]
             if u.returncode == 0:
                 entry["result"] = "missed"
-            elif failed:
+            elif failed or "test result: FAILED" in u.stdout:
                 entry["result"] = "caught"
                 entry["failed"] = failed
             else:
@@ -133,7 +134,7 @@ def main() -> int:
     usage = "usage:" + __doc__.split("usage:")[1].split("\n  OUTDIR")[0]
     follow = "--follow" in argv
     argv = [a for a in argv if a != "--follow"]
-    opts = {"--target-dir": None, "--from": None, "--check": "validate"}
+    opts = {"--target-dir": None, "--from": None, "--check": "validate", "--results": None}
     for flag in opts:
         if flag in argv:
             i = argv.index(flag)
@@ -153,8 +154,8 @@ def main() -> int:
     if subprocess.run(["git", "diff", "--quiet"], cwd=checkout).returncode != 0:
         print(f"{checkout}: the checkout has changes; it must be clean", file=sys.stderr)
         return 2
-    results_path = out / ("validate.json" if source is None
-                          else "unit.json" if check == "unit" else "validate-again.json")
+    results_path = out / (opts["--results"] or ("validate.json" if source is None else
+                          "unit.json" if check == "unit" else "validate-again.json"))
     results = json.loads(results_path.read_text()) if results_path.exists() else []
     done = {r["name"] for r in results}
     while True:

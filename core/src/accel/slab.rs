@@ -51,13 +51,13 @@ impl TraversalRay {
     }
 }
 
-#[cfg(not(target_arch = "x86_64"))]
+#[cfg(any(test, not(target_arch = "x86_64")))]
 #[inline(always)]
 fn max(a: f32, b: f32) -> f32 {
     if a > b { a } else { b }
 }
 
-#[cfg(not(target_arch = "x86_64"))]
+#[cfg(any(test, not(target_arch = "x86_64")))]
 #[inline(always)]
 fn min(a: f32, b: f32) -> f32 {
     if a < b { a } else { b }
@@ -162,6 +162,20 @@ pub(crate) fn slab8<const AVX: bool>(
     tmax: f32,
     entry: &mut [f32; WIDTH],
 ) -> u32 {
+    slab8_portable(node, r, tmin, tmax, entry)
+}
+
+/// The slab test lane by lane, for targets without SSE2; built in tests everywhere, where it
+/// must give the SSE2 and AVX paths' bits.
+#[cfg(any(test, not(target_arch = "x86_64")))]
+#[inline(always)]
+fn slab8_portable(
+    node: &Node,
+    r: &TraversalRay,
+    tmin: f32,
+    tmax: f32,
+    entry: &mut [f32; WIDTH],
+) -> u32 {
     let b = &node.bounds;
     let (nx, ny, nz) = (&b[r.near[0]], &b[r.near[1]], &b[r.near[2]]);
     let (fx, fy, fz) = (&b[r.far[0]], &b[r.far[1]], &b[r.far[2]]);
@@ -178,4 +192,58 @@ pub(crate) fn slab8<const AVX: bool>(
     hit.iter()
         .enumerate()
         .fold(0, |m, (l, &h)| m | ((h as u32) << l))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sampling::SampleRng;
+    use glam::Vec3A;
+
+    /// The portable slab test gives the SSE2 path's mask and entry distances, bit for bit, on
+    /// random boxes and rays (some directions with zero components, some boxes behind the ray).
+    #[test]
+    fn portable_slab_test_matches_the_sse2_path() {
+        let mut rng = SampleRng::new(5, 0, 0);
+        let mut r = |s: f32| (rng.next_f32() * 2.0 - 1.0) * s;
+        let mut hits = 0;
+        for i in 0..4_000 {
+            let mut node = Node {
+                bounds: [[0.0; WIDTH]; 6],
+                child: [0; WIDTH],
+            };
+            for l in 0..WIDTH {
+                for a in 0..3 {
+                    let (c, h) = (r(2.0), r(1.0).abs());
+                    node.bounds[2 * a][l] = c - h;
+                    node.bounds[2 * a + 1][l] = c + h;
+                }
+            }
+            let mut d = Vec3A::new(r(1.0), r(1.0), r(1.0));
+            if i % 5 == 0 {
+                d[i % 3] = 0.0;
+            }
+            let ray = Ray::new(Vec3A::new(r(3.0), r(3.0), r(3.0)), d);
+            let tr = TraversalRay::new(&ray);
+            let (mut e_sse, mut e_port) = ([0.0; WIDTH], [0.0; WIDTH]);
+            let tmax = if i % 2 == 0 {
+                f32::INFINITY
+            } else {
+                r(4.0).abs()
+            };
+            let m = slab8::<false>(&node, &tr, 0.0, tmax, &mut e_sse);
+            assert_eq!(
+                slab8_portable(&node, &tr, 0.0, tmax, &mut e_port),
+                m,
+                "ray {i}"
+            );
+            for l in 0..WIDTH {
+                if m & (1 << l) != 0 {
+                    assert_eq!(e_sse[l].to_bits(), e_port[l].to_bits(), "ray {i} lane {l}");
+                }
+            }
+            hits += m.count_ones();
+        }
+        assert!(hits > 300, "the rays must hit some boxes: {hits}");
+    }
 }

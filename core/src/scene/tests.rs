@@ -350,3 +350,29 @@ fn a_scale_of_the_wrong_type_says_what_it_expected() {
         "{e}"
     );
 }
+
+/// `max_depth` above its limit is refused; at the limit it is accepted.
+#[test]
+fn max_depth_above_its_limit_is_refused() {
+    use super::format::limits::MAX_DEPTH;
+    let scene = |d: u32| {
+        format!(
+            r#"{{"render": {{"max_depth": {d}}}, "camera": {{"eye": [0, 0, 5], "look_at": [0, 0, 0]}},
+            "materials": {{"w": {{"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}}}},
+            "objects": [{{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "w"}}]}}"#
+        )
+    };
+    assert!(parse_and_validate(&scene(MAX_DEPTH)).is_ok());
+    let e = parse_and_validate(&scene(MAX_DEPTH + 1)).unwrap_err();
+    assert_eq!(e.path, "render.max_depth", "{e}");
+}
+
+/// A reference to a material that does not exist lists the ones that do.
+#[test]
+fn an_unknown_material_lists_the_known_ones() {
+    let text = r#"{"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0]},
+    "materials": {"w": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+    "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "gold"}]}"#;
+    let e = parse_and_validate(text).unwrap_err();
+    assert!(e.message.contains("(known: w)"), "{e}");
+}

@@ -53,3 +53,21 @@ impl fmt::Display for SceneError {
 }
 
 impl std::error::Error for SceneError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `FILE:LINE:COL: PATH: MESSAGE`, each part left out when unknown.
+    #[test]
+    fn display_names_the_place_then_the_problem() {
+        let mut e = SceneError::new("render.spp", "must be square");
+        assert_eq!(e.to_string(), "render.spp: must be square");
+        e.line_col = Some((3, 7));
+        assert_eq!(e.to_string(), "line 3 column 7: render.spp: must be square");
+        e.file = Some("a.json".into());
+        assert_eq!(e.to_string(), "a.json:3:7: render.spp: must be square");
+        e.path.clear();
+        assert_eq!(e.to_string(), "a.json:3:7: must be square");
+    }
+}
