@@ -181,3 +181,33 @@ pub fn run_queries<T: Send + Copy + Default>(
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rays(rows: &[[f32; RAY_COLS]]) -> npy::Array2 {
+        let data: Vec<f32> = rows.iter().flatten().copied().collect();
+        npy::read_f32_2d(&npy::encode_f32_2d(rows.len(), RAY_COLS, &data), RAY_COLS).unwrap()
+    }
+
+    /// Only `tmax` may be infinite, and only +∞; any other infinity or NaN names its row and
+    /// column.
+    #[test]
+    fn only_tmax_may_be_infinite() {
+        let ok = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, f32::INFINITY];
+        assert_eq!(parse_rays(&rays(&[ok])).unwrap().len(), 1);
+        let mut bad = ok;
+        bad[7] = f32::NEG_INFINITY;
+        assert_eq!(
+            parse_rays(&rays(&[ok, bad])).unwrap_err(),
+            "row 1: tmax is -inf"
+        );
+        let mut bad = ok;
+        bad[0] = f32::INFINITY;
+        assert_eq!(parse_rays(&rays(&[bad])).unwrap_err(), "row 0: ox is inf");
+        let mut bad = ok;
+        bad[4] = f32::NAN;
+        assert_eq!(parse_rays(&rays(&[bad])).unwrap_err(), "row 0: dy is NaN");
+    }
+}
