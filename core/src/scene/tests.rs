@@ -335,6 +335,10 @@ fn zero_scale_is_refused() {
     let e = parse_and_validate(text).unwrap_err();
     assert!(e.path.starts_with("objects[0].transform[0].scale"), "{e}");
     assert!(e.message.contains("singular"), "{e}");
+    // Not zero but below the smallest scale a transform may have: refused as singular too.
+    let tiny = text.replace("[1, 0, 1]", "[1, 1e-12, 1]");
+    let e = parse_and_validate(&tiny).unwrap_err();
+    assert!(e.message.contains("singular transform"), "{e}");
 }
 
 /// A scale that is neither a number nor three numbers says what it expected.

@@ -106,6 +106,21 @@ impl JsonSchema for super::desc::Scale {
 mod tests {
     use super::*;
 
+    /// A colour is three numbers each in [0, 1], an emission three non-negative numbers.
+    #[test]
+    fn colours_are_three_numbers_in_their_range() {
+        let mut generator = SchemaSettings::draft2020_12().into_generator();
+        let unit = unit_v3(&mut generator).to_value();
+        assert_eq!(unit["items"]["type"], "number", "{unit}");
+        assert_eq!(unit["items"]["minimum"], 0, "{unit}");
+        assert_eq!(unit["items"]["maximum"], 1, "{unit}");
+        let open = open_unit_v3(&mut generator).to_value();
+        assert_eq!(open["items"]["exclusiveMinimum"], 0, "{open}");
+        let emission = nonnegative_v3(&mut generator).to_value();
+        assert_eq!(emission["items"]["minimum"], 0, "{emission}");
+        assert!(emission["items"].get("maximum").is_none(), "{emission}");
+    }
+
     #[test]
     fn every_unbounded_number_gets_the_magnitude_limit() {
         let schema = scene_schema();
