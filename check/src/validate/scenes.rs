@@ -3,6 +3,7 @@
 //! the pixel sampler's per-dimension sets, exactly as `render_pixel` drives them).
 
 use crate::validate::case::Panel;
+use crate::validate::suite::Ctx;
 use glam::DVec3;
 use serde_json::Value;
 use snell_core::integrator::{Integrator, SampleCtx};
@@ -50,6 +51,29 @@ pub(crate) fn as_file(v: &Value) -> Value {
         v["render"]["batch"] = desc.render.spp.into();
     }
     v
+}
+
+/// A silhouette scene, the image cases' convention (docs/conformance.md): `objects` black (a
+/// mirror of zero reflectance) against a white background, one level deep, so every pixel is
+/// the uncovered fraction of its area; `size × size` pixels of `spp` samples by `sampler`,
+/// seeded for replicate `rep` of `ctx`. `camera` is the file's camera object.
+pub(crate) fn silhouette_scene(
+    ctx: &Ctx,
+    rep: u64,
+    size: u32,
+    spp: u32,
+    sampler: &str,
+    camera: Value,
+    objects: Value,
+) -> Value {
+    serde_json::json!({
+        "render": {"width": size, "height": size, "spp": spp, "sampler": sampler,
+                   "seed": ctx.sub_seed(rep), "max_depth": 1},
+        "camera": camera,
+        "background": [1, 1, 1],
+        "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
+        "objects": objects
+    })
 }
 
 /// A parallelogram light as JSON (two-sided, distribution shadows).

@@ -63,6 +63,16 @@ impl Ctx {
         }
     }
 
+    /// The quick profile's context at case seed `seed` and α 0.01, for the areas' unit tests.
+    #[cfg(test)]
+    pub(crate) fn quick(seed: u64) -> Ctx {
+        Ctx {
+            profile: Profile::Quick,
+            seed,
+            alpha: 0.01,
+        }
+    }
+
     /// A seed derived from this case's seed for sub-render `k` (replicates, sample counts).
     pub(crate) fn sub_seed(&self, k: u64) -> u64 {
         mix(self.seed ^ mix(k.wrapping_add(0x51ed_270b_2736_97d5)))

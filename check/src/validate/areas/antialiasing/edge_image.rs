@@ -15,7 +15,7 @@
 //! tracer's own API, this one renders whole images (independent replicates), so any renderer
 //! can be given it (`snell conformance export`).
 
-use crate::validate::scenes::Posed;
+use crate::validate::scenes::{Posed, silhouette_scene};
 use crate::validate::suite::Ctx;
 use serde_json::json;
 use snell_oracle::antialias::{P2, Rect, rect_convex_area};
@@ -71,17 +71,18 @@ pub(crate) fn edge_image_pose(ctx: &Ctx, sampler: &str) -> Posed {
     let vector = |v: P2| [v[0] * LENGTH_PX * px, -v[1] * LENGTH_PX * px, 0.0];
     let scenes = (0..reps)
         .map(|r| {
-            json!({
-            "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": sampler,
-                       "seed": ctx.sub_seed(r), "max_depth": 1},
-            "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
-                       "height": VIEW},
-            "background": [1, 1, 1],
-            "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
-            "objects": [{"type": "parallelogram", "corner": point(CORNER_PX),
-                         "edge_a": vector(dir(ANGLE_1)), "edge_b": vector(dir(ANGLE_2)),
-                         "material": "black"}]
-            })
+            silhouette_scene(
+                ctx,
+                r,
+                SIZE,
+                spp,
+                sampler,
+                json!({"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
+                       "height": VIEW}),
+                json!([{"type": "parallelogram", "corner": point(CORNER_PX),
+                        "edge_a": vector(dir(ANGLE_1)), "edge_b": vector(dir(ANGLE_2)),
+                        "material": "black"}]),
+            )
         })
         .collect();
     Posed {
@@ -99,18 +100,13 @@ pub(crate) fn edge_image_pose(ctx: &Ctx, sampler: &str) -> Posed {
 mod tests {
     use super::*;
     use crate::validate::scenes::partly_covered;
-    use crate::validate::suite::Profile;
 
     /// The profile test wants ≥ 170 pixels in each of its 4 bins (profile.rs).
     const MIN_TESTED: usize = 4 * 170;
 
     #[test]
     fn the_edges_cross_enough_pixels_for_the_profile_test_and_the_rest_is_0_or_1() {
-        let ctx = Ctx {
-            profile: Profile::Quick,
-            seed: 3,
-            alpha: 0.01,
-        };
+        let ctx = Ctx::quick(3);
         let pose = edge_image_pose(&ctx, "jittered");
         let edge = pose.want.iter().filter(|&&w| partly_covered(w)).count();
         let black = pose.want.iter().filter(|&&w| w < 1e-9).count();

@@ -15,7 +15,9 @@ mod regular;
 pub(crate) use edge_image::edge_image_pose;
 
 use crate::validate::case::{Case, test};
-use crate::validate::scenes::{Pixels, Posed, build, light, partly_covered, replicates_where};
+use crate::validate::scenes::{
+    Pixels, Posed, build, light, partly_covered, replicates_where, silhouette_scene,
+};
 use crate::validate::stat;
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use rayon::prelude::*;
@@ -193,16 +195,17 @@ pub(crate) fn disk_pose(ctx: &Ctx, sampler: &str) -> Posed {
         .collect();
     let scenes = (0..reps)
         .map(|r| {
-            json!({
-            "render": {"width": DISK_IMAGE, "height": DISK_IMAGE, "spp": spp, "sampler": sampler,
-                       "seed": ctx.sub_seed(r), "max_depth": 1},
-            "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
-                       "height": VIEW},
-            "background": [1, 1, 1],
-            "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
-            "objects": [{"type": "sphere", "center": [centre[0], centre[1], 0.0],
-                         "radius": DISK_RADIUS_PX * px_world, "material": "black"}]
-            })
+            silhouette_scene(
+                ctx,
+                r,
+                DISK_IMAGE,
+                spp,
+                sampler,
+                json!({"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
+                       "height": VIEW}),
+                json!([{"type": "sphere", "center": [centre[0], centre[1], 0.0],
+                        "radius": DISK_RADIUS_PX * px_world, "material": "black"}]),
+            )
         })
         .collect();
     Posed {

@@ -10,7 +10,7 @@
 
 use crate::validate::areas::antialiasing::pooled_replicates;
 use crate::validate::case::Case;
-use crate::validate::scenes::Posed;
+use crate::validate::scenes::{Posed, silhouette_scene};
 use crate::validate::suite::Ctx;
 use serde_json::{Value, json};
 use snell_oracle::antialias::Rect;
@@ -75,21 +75,22 @@ pub(crate) fn mask_pose(ctx: &Ctx) -> Posed {
     let (lo, hi) = (world([BITE.x0, BITE.y1]), world([BITE.x1, BITE.y0]));
     let scenes = (0..reps)
         .map(|r| {
-            json!({
-            "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
-                       "seed": ctx.sub_seed(r), "max_depth": 1},
-            "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
-                       "height": VIEW},
-            "background": [1, 1, 1],
-            "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
-            "objects": [
-                {"type": "csg", "op": "intersection", "left": sphere(LENS_A, LENS_Z),
-                 "right": sphere(LENS_B, LENS_Z)},
-                {"type": "csg", "op": "difference", "left": sphere(BITTEN, BITTEN_Z),
-                 "right": {"type": "box", "min": [lo[0], lo[1], BOX_Z[0]],
-                           "max": [hi[0], hi[1], BOX_Z[1]], "material": "black"}}
-            ]
-            })
+            silhouette_scene(
+                ctx,
+                r,
+                SIZE,
+                spp,
+                "jittered",
+                json!({"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
+                       "height": VIEW}),
+                json!([
+                    {"type": "csg", "op": "intersection", "left": sphere(LENS_A, LENS_Z),
+                     "right": sphere(LENS_B, LENS_Z)},
+                    {"type": "csg", "op": "difference", "left": sphere(BITTEN, BITTEN_Z),
+                     "right": {"type": "box", "min": [lo[0], lo[1], BOX_Z[0]],
+                               "max": [hi[0], hi[1], BOX_Z[1]], "material": "black"}}
+                ]),
+            )
         })
         .collect();
     Posed {
@@ -112,7 +113,6 @@ pub fn mask_image(ctx: &Ctx, perturb: f64) -> Case {
 mod tests {
     use super::*;
     use crate::validate::scenes::{build, partly_covered, render_all};
-    use crate::validate::suite::Profile;
 
     #[test]
     fn the_silhouettes_share_no_pixel_and_have_enough_edge_pixels() {
@@ -139,11 +139,7 @@ mod tests {
 
     #[test]
     fn the_scene_renders_the_expected_image() {
-        let ctx = Ctx {
-            profile: Profile::Quick,
-            seed: 5,
-            alpha: 0.01,
-        };
+        let ctx = Ctx::quick(5);
         let pose = mask_pose(&ctx);
         let img = render_all(&build(pose.scenes[0].clone())).mean;
         let d: Vec<f64> = (0..pose.want.len())

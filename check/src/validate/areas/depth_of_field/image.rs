@@ -19,7 +19,7 @@
 
 use crate::validate::areas::antialiasing::pooled_replicates;
 use crate::validate::case::Case;
-use crate::validate::scenes::Posed;
+use crate::validate::scenes::{Posed, silhouette_scene};
 use crate::validate::suite::Ctx;
 use rayon::prelude::*;
 use serde_json::json;
@@ -107,15 +107,16 @@ pub(crate) fn edge_image_pose(ctx: &Ctx) -> Posed {
     let reps = ctx.pick(2u64, 8);
     let scenes = (0..reps)
         .map(|r| {
-            json!({
-            "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
-                       "seed": ctx.sub_seed(r), "max_depth": 1},
-            "camera": {"eye": EYE, "look_at": [0, 0, 0], "up": [0, 1, 0], "vfov": VFOV,
-                       "lens": {"shape": "disk", "size": LENS_SIZE, "focus_distance": FOCUS}},
-            "background": [1, 1, 1],
-            "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
-            "objects": [parallelogram()]
-            })
+            silhouette_scene(
+                ctx,
+                r,
+                SIZE,
+                spp,
+                "jittered",
+                json!({"eye": EYE, "look_at": [0, 0, 0], "up": [0, 1, 0], "vfov": VFOV,
+                       "lens": {"shape": "disk", "size": LENS_SIZE, "focus_distance": FOCUS}}),
+                json!([parallelogram()]),
+            )
         })
         .collect();
     Posed {
@@ -138,15 +139,6 @@ pub fn edge_image(ctx: &Ctx, perturb: f64) -> Case {
 mod tests {
     use super::*;
     use crate::validate::scenes::{build, partly_covered, render_all};
-    use crate::validate::suite::Profile;
-
-    fn quick() -> Ctx {
-        Ctx {
-            profile: Profile::Quick,
-            seed: 3,
-            alpha: 0.01,
-        }
-    }
 
     #[test]
     fn the_band_is_cut_by_the_left_border_and_has_enough_pixels() {
@@ -166,7 +158,7 @@ mod tests {
     fn the_scene_renders_the_expected_image() {
         // One replicate, every pixel: the mean residual over the band is within 4 standard
         // errors (the case's own test at a loose level), and outside the band exact.
-        let pose = edge_image_pose(&quick());
+        let pose = edge_image_pose(&Ctx::quick(3));
         let img = render_all(&build(pose.scenes[0].clone())).mean;
         let d: Vec<f64> = (0..pose.want.len())
             .filter(|&k| partly_covered(pose.want[k]))
@@ -194,7 +186,7 @@ mod tests {
         let band: Vec<usize> = (0..want.len())
             .filter(|&k| partly_covered(want[k]))
             .collect();
-        let pose = edge_image_pose(&quick());
+        let pose = edge_image_pose(&Ctx::quick(3));
         let img = render_all(&build(pose.scenes[0].clone())).mean;
         let d: Vec<f64> = band.iter().map(|&k| img[k].x - want[k]).collect();
         let (_, se1) = crate::validate::stat::mean_se(&d);

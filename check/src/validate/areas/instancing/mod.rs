@@ -6,7 +6,7 @@
 
 use super::antialiasing::pooled_replicates;
 use crate::validate::case::Case;
-use crate::validate::scenes::{Posed, build};
+use crate::validate::scenes::{Posed, build, silhouette_scene};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use glam::Vec3A;
 use serde_json::json;
@@ -65,18 +65,20 @@ pub(crate) fn silhouette_pose(ctx: &Ctx) -> Posed {
         .collect();
     let scenes = (0..reps)
         .map(|rep| {
-            json!({
-            "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
-                       "seed": ctx.sub_seed(rep), "max_depth": 1},
-            "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
-                       "height": VIEW},
-            "background": [1, 1, 1],
-            "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
-            "shapes": {"unit": {"type": "sphere", "center": [0, 0, 0], "radius": 1,
-                                "material": "black"}},
-            "objects": [{"type": "instance", "of": "unit", "transform": [
-                {"scale": [ax * px, ay * px, 0.5]}, {"translate": world}]}]
-            })
+            let mut scene = silhouette_scene(
+                ctx,
+                rep,
+                SIZE,
+                spp,
+                "jittered",
+                json!({"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
+                       "height": VIEW}),
+                json!([{"type": "instance", "of": "unit", "transform": [
+                    {"scale": [ax * px, ay * px, 0.5]}, {"translate": world}]}]),
+            );
+            scene["shapes"] = json!({"unit": {"type": "sphere", "center": [0, 0, 0], "radius": 1,
+                                              "material": "black"}});
+            scene
         })
         .collect();
     Posed {

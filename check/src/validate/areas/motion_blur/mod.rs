@@ -7,7 +7,7 @@ mod shadow;
 mod shutter;
 
 use crate::validate::case::Case;
-use crate::validate::scenes::Posed;
+use crate::validate::scenes::{Posed, silhouette_scene};
 use crate::validate::suite::{CaseDef, Ctx, Kind};
 use rayon::prelude::*;
 use serde_json::json;
@@ -79,15 +79,16 @@ pub(crate) fn coverage_pose(ctx: &Ctx) -> Posed {
     }
     let scenes = (0..reps)
         .map(|rep| {
-            json!({
-            "render": {"width": SIZE, "height": SIZE, "spp": spp, "sampler": "jittered",
-                       "seed": ctx.sub_seed(rep), "max_depth": 1},
-            "camera": {"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
-                       "height": VIEW, "shutter": [0.0, 1.0]},
-            "background": [1, 1, 1],
-            "materials": {"black": {"type": "mirror", "reflectance": [0, 0, 0]}},
-            "objects": objects
-            })
+            silhouette_scene(
+                ctx,
+                rep,
+                SIZE,
+                spp,
+                "jittered",
+                json!({"projection": "orthographic", "eye": [0, 0, 5], "look_at": [0, 0, 0],
+                       "height": VIEW, "shutter": [0.0, 1.0]}),
+                json!(objects),
+            )
         })
         .collect();
     Posed {

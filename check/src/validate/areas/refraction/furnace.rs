@@ -122,23 +122,14 @@ pub fn furnace(ctx: &Ctx, perturb: f64) -> Case {
 mod tests {
     use super::*;
     use crate::validate::scenes::{build, render_all};
-    use crate::validate::suite::Profile;
 
     /// The quadrature's error (bounded by the change from half the order) must stay below this
     /// share of a tested pixel's standard error at the quick profile.
     const QUADRATURE_SHARE: f64 = 1e-3;
 
-    fn quick() -> Ctx {
-        Ctx {
-            profile: Profile::Quick,
-            seed: 7,
-            alpha: 0.01,
-        }
-    }
-
     #[test]
     fn the_mask_is_the_disk_and_its_rim_and_the_quadrature_is_far_below_the_noise() {
-        let pose = furnace_pose(&quick());
+        let pose = furnace_pose(&Ctx::quick(7));
         let keep = pose.tested.as_ref().unwrap();
         let n = keep.iter().filter(|&&b| b).count();
         // πr² ≈ 2697 plus the rim's partly covered pixels (≈ 2πr ≈ 184).
@@ -169,7 +160,7 @@ mod tests {
     #[test]
     fn mitsuba_gets_an_absorbing_interior_the_exterior_index_1_and_one_more_depth() {
         use crate::conformance::translate_mitsuba::{Mistranslation, Options, to_mitsuba};
-        let pose = furnace_pose(&quick());
+        let pose = furnace_pose(&Ctx::quick(7));
         let x = to_mitsuba(&pose.scenes[0], &Options::default()).unwrap();
         assert!(x.contains(r#"<integrator type="volpath"><integer name="max_depth" value="3"/>"#));
         assert!(

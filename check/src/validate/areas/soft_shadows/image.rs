@@ -267,7 +267,6 @@ pub fn penumbra_image(ctx: &Ctx, perturb: f64) -> Case {
 mod tests {
     use super::*;
     use crate::validate::scenes::{PENUMBRA_EPS, build, render_all};
-    use crate::validate::suite::Profile;
 
     /// The quadrature's error (bounded by the change from half the order) must stay below this
     /// share of a tested pixel's standard error at the quick profile (the smallest the suite
@@ -296,17 +295,9 @@ mod tests {
         assert!(lit.iter().all(|l| *l > 0.0), "the whole view is lit");
     }
 
-    fn quick() -> Ctx {
-        Ctx {
-            profile: Profile::Quick,
-            seed: 7,
-            alpha: 0.01,
-        }
-    }
-
     #[test]
     fn the_image_has_umbra_penumbra_and_fully_lit_pixels() {
-        let pose = penumbra_pose(&quick());
+        let pose = penumbra_pose(&Ctx::quick(7));
         let lit = pose.lit.as_ref().unwrap();
         let pen = penumbra_pixels(&pose).iter().filter(|&&b| b).count();
         let umbra = pose.want.iter().filter(|&&w| w <= PENUMBRA_EPS).count();
@@ -328,7 +319,7 @@ mod tests {
 
     #[test]
     fn the_quadrature_error_is_far_below_a_pixels_standard_error() {
-        let pose = penumbra_pose(&quick());
+        let pose = penumbra_pose(&Ctx::quick(7));
         let keep = penumbra_pixels(&pose);
         let coarse = expected(ORDER / 2);
         let change = pose
@@ -374,7 +365,7 @@ mod tests {
 
     #[test]
     fn the_split_rule_agrees_with_a_fine_midpoint_rule() {
-        let pose = penumbra_pose(&quick());
+        let pose = penumbra_pose(&Ctx::quick(7));
         let keep = penumbra_pixels(&pose);
         // Every 7th penumbra pixel, against the midpoint rule on 64² points.
         let mut worst = 0.0f64;
