@@ -12,7 +12,7 @@
 //! [`crate::validate::scenes::PENUMBRA_EPS`]. Its pixels depend on the light's area, shape and
 //! position, the visibility estimate and the diffuse BRDF, at every penumbra depth at once.
 
-use super::{ALBEDO, LIGHT_A, LIGHT_B_SHEARED, LIGHT_CORNER, RADIANCE, v3};
+use super::{ALBEDO, Edges, LIGHT_A, LIGHT_B_SHEARED, LIGHT_CORNER, RADIANCE, oracle_light, v3};
 use crate::validate::areas::antialiasing::pooled_where;
 use crate::validate::case::Case;
 use crate::validate::scenes::{Posed, penumbra_pixels};
@@ -46,15 +46,10 @@ const OCC_B: [f64; 3] = [0.1, 0.0, 0.55];
 pub(crate) const ORDER: usize = 8;
 
 fn light() -> ParallelogramLight {
-    ParallelogramLight {
-        corner: v3(LIGHT_CORNER),
-        edge_a: v3(LIGHT_A),
-        edge_b: v3(LIGHT_B_SHEARED),
-        radiance: RADIANCE,
-        two_sided: false,
-    }
+    oracle_light(Edges::Sheared)
 }
 
+/// This view's own occluder (not the point cases'), for the oracle.
 fn occluder() -> [V3; 4] {
     let (c, a, b) = (v3(OCC_CORNER), v3(OCC_A), v3(OCC_B));
     [c, c + a, c + a + b, c + b]

@@ -174,20 +174,30 @@ pub(crate) fn oracle(p: V3, occluded: bool) -> f64 {
     oracle_edges(Edges::Rectangle, p, occluded)
 }
 
-/// Exact radiance leaving the floor at `p` under the light of `edges`.
-fn oracle_edges(edges: Edges, p: V3, occluded: bool) -> f64 {
-    let light = ParallelogramLight {
+/// The one-sided light of `edges`, for the oracle.
+pub(crate) fn oracle_light(edges: Edges) -> ParallelogramLight {
+    ParallelogramLight {
         corner: v3(LIGHT_CORNER),
         edge_a: v3(LIGHT_A),
         edge_b: v3(edges.b()),
         radiance: RADIANCE,
         two_sided: false,
-    };
+    }
+}
+
+/// The occluder's corners, for the oracle.
+pub(crate) fn occluder() -> [V3; 4] {
+    let (c, a, b) = (v3(OCC_CORNER), v3(OCC_A), v3(OCC_B));
+    [c, c + a, c + a + b, c + b]
+}
+
+/// Exact radiance leaving the floor at `p` under the light of `edges`.
+fn oracle_edges(edges: Edges, p: V3, occluded: bool) -> f64 {
+    let light = oracle_light(edges);
     let n = V3::new(0.0, 1.0, 0.0);
     let e = if occluded {
-        let (c, a, b) = (v3(OCC_CORNER), v3(OCC_A), v3(OCC_B));
         light
-            .irradiance_occluded(p, n, &[c, c + a, c + a + b, c + b])
+            .irradiance_occluded(p, n, &occluder())
             .expect("occluder parallel to the light")
     } else {
         light.irradiance(p, n)
@@ -321,15 +331,8 @@ fn per_point_edges(ctx: &Ctx, edges: Edges, occluded: bool, perturb: f64) -> Cas
 pub fn grid_exact(grid_n: u32) -> Case {
     let pts = points(16);
     let est = estimate(&scene(true, "grid", grid_n, 1, 0), &pts);
-    let light = ParallelogramLight {
-        corner: v3(LIGHT_CORNER),
-        edge_a: v3(LIGHT_A),
-        edge_b: v3(LIGHT_B),
-        radiance: RADIANCE,
-        two_sided: false,
-    };
-    let (c, a, b) = (v3(OCC_CORNER), v3(OCC_A), v3(OCC_B));
-    let occ = [c, c + a, c + a + b, c + b];
+    let light = oracle_light(Edges::Rectangle);
+    let occ = occluder();
     let up = V3::new(0.0, 1.0, 0.0);
     let grid: Vec<_> = pts
         .iter()
