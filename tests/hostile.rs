@@ -18,6 +18,7 @@
 //! Add a case: write the file, run `cargo insta test --test hostile` (or
 //! `INSTA_UPDATE=always cargo test --test hostile`) and review the new snapshot.
 
+use std::os::fd::{FromRawFd, OwnedFd};
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -106,11 +107,24 @@ fn run(case_path: &Path, root: &Path, scratch: &Path) -> String {
         files(scratch, scratch, &mut v);
         v
     };
+    // `@close-stdout`: the child's stdout is a pipe whose read end is closed before the child
+    // starts, so its first write fails (SIGPIPE) on every run. Dropping the read end after the
+    // spawn instead raced the child: a fast write into the pipe's buffer ended with exit 0.
+    let stdout = if case.close_stdout {
+        let mut fds = [0; 2];
+        // SAFETY: `pipe` fills `fds` with two new descriptors, which are owned here and closed
+        // once: the read end now, the write end by the `OwnedFd`.
+        assert_eq!(unsafe { libc::pipe(fds.as_mut_ptr()) }, 0, "pipe");
+        unsafe { libc::close(fds[0]) };
+        Stdio::from(unsafe { OwnedFd::from_raw_fd(fds[1]) })
+    } else {
+        Stdio::piped()
+    };
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_snell"));
     cmd.args(&case.args)
         .current_dir(root)
         .stdin(Stdio::null())
-        .stdout(Stdio::piped())
+        .stdout(stdout)
         .stderr(Stdio::piped());
     let fsize = case.fsize;
     // SAFETY: between fork and exec only async-signal-safe calls (setrlimit, signal).
@@ -137,9 +151,9 @@ fn run(case_path: &Path, root: &Path, scratch: &Path) -> String {
         });
     }
     let mut child = cmd.spawn().expect("spawn snell");
-    let stdout = child.stdout.take().unwrap();
-    let out_reader = (!case.close_stdout)
-        .then(|| std::thread::spawn(move || std::io::read_to_string(stdout).unwrap_or_default()));
+    let out_reader = child.stdout.take().map(|stdout| {
+        std::thread::spawn(move || std::io::read_to_string(stdout).unwrap_or_default())
+    });
     let stderr = child.stderr.take().unwrap();
     let err_reader =
         std::thread::spawn(move || std::io::read_to_string(stderr).unwrap_or_default());
