@@ -1,8 +1,9 @@
 //! `snell bench rays|render|error` (the work is `snell_check::bench`).
 
 use super::CliError;
-use clap::{Args, Subcommand};
-use snell_check::bench::{error, rays::rays_bench, render};
+use clap::{Args, Subcommand, ValueEnum};
+use snell_check::bench::meshes::{MeshSet, MeshSource};
+use snell_check::bench::{error, rays, render};
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -15,20 +16,42 @@ pub struct BenchArgs {
 pub enum BenchKind {
     /// Run time against error for each sampler and strategy (CSV and SVG plot).
     Error(ErrorArgs),
-    /// Mrays/s of nearest-hit and any-hit queries on one thread.
-    Rays {
-        /// Mesh to trace (OBJ).
-        #[arg(long, default_value = "fixtures/meshes/icosphere.obj")]
-        mesh: PathBuf,
-        /// Rays per kind (coherent rays come as a square grid of about this many).
-        #[arg(long, default_value_t = 1 << 20, value_parser = super::positive_u32())]
-        rays: u32,
-        /// Repetitions; the best is reported (the least disturbed by other load).
-        #[arg(long, default_value_t = 3, value_parser = super::positive_u32())]
-        repeat: u32,
-    },
+    /// Mrays/s of nearest-hit and any-hit queries on one thread, best and worst of a few runs.
+    Rays(RaysArgs),
     /// Msamples/s of the race scenes and the fixtures, on one thread and on all.
     Render(RenderArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct RaysArgs {
+    /// Mesh to trace (OBJ); without it (or --set), the fixture icosphere.
+    #[arg(long, conflicts_with = "set")]
+    pub mesh: Option<PathBuf>,
+    /// Meshes to trace: `default` the fixture icosphere; `full` also an icosphere of level 8
+    /// and 32 stacked sheets, generated (the meshes of tools/embree_crosscheck.py --full).
+    #[arg(long, value_enum)]
+    pub set: Option<SetArg>,
+    /// Rays per kind (coherent rays come as a square grid of about this many).
+    #[arg(long, default_value_t = 1 << 20, value_parser = super::positive_u32())]
+    pub rays: u32,
+    /// Repetitions; the best is reported (the least disturbed by other load), the worst beside.
+    #[arg(long, default_value_t = 3, value_parser = super::positive_u32())]
+    pub repeat: u32,
+    /// Also write the table as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// No progress lines on stderr.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// The mesh sets of `snell bench rays --set`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum SetArg {
+    /// The fixture icosphere alone.
+    Default,
+    /// The fixture icosphere, an icosphere of level 8, 32 sheets.
+    Full,
 }
 
 #[derive(Debug, Args)]
@@ -54,7 +77,20 @@ pub struct RenderArgs {
 
 pub fn run(a: BenchArgs) -> Result<(), CliError> {
     match a.what {
-        BenchKind::Rays { mesh, rays, repeat } => rays_bench(&mesh, rays, repeat),
+        BenchKind::Rays(a) => rays::run(rays::RaysOptions {
+            meshes: match (a.mesh, a.set) {
+                (Some(path), _) => MeshSource::Obj(path),
+                (None, set) => MeshSource::Set(match set.unwrap_or(SetArg::Default) {
+                    SetArg::Default => MeshSet::Default,
+                    SetArg::Full => MeshSet::Full,
+                }),
+            },
+            rays: a.rays,
+            repeat: a.repeat,
+            json: a.json,
+            quiet: a.quiet,
+        })
+        .map(|_| ()),
         BenchKind::Render(a) => {
             let threads = if a.threads.is_empty() {
                 let all = std::thread::available_parallelism().map_or(1, |n| n.get());
