@@ -181,6 +181,52 @@ fn occluded_writes_one_byte_per_ray_and_threads_do_not_change_output() {
     assert!(hits(&a).iter().any(|r| r[0].is_finite()));
 }
 
+/// `--order coherent` traces the rays sorted and writes each answer to its input row: the
+/// nearest-hit and occluded files are byte-identical to input order's, on rays from every side
+/// (every direction octant, some missing the mesh's bounds), on 1 and 2 threads.
+#[test]
+fn coherent_order_writes_the_same_bytes_as_input_order() {
+    let rays: Vec<[f32; 8]> = (0..6000)
+        .map(|k| {
+            let a = k as f32 * 0.618;
+            let (x, y, z) = (
+                3.0 * a.cos(),
+                3.0 * (1.7 * a).sin(),
+                2.5 + 4.0 * (0.3 * a).sin(),
+            );
+            let (tx, ty, tz) = (
+                (k % 37) as f32 / 8.0,
+                (k % 41) as f32 / 9.0,
+                (k % 3) as f32 * 2.5,
+            );
+            [x, y, z, tx - x, ty - y, tz - z, 0.0, INF]
+        })
+        .chain(hand_made_rays())
+        .collect();
+    let rays = rays_file("order.npy", &rays);
+    for occluded in [false, true] {
+        let q: &[&str] = if occluded { &["--occluded"] } else { &[] };
+        let mut files = Vec::new();
+        for (order, threads) in [("input", "1"), ("coherent", "1"), ("coherent", "2")] {
+            let out = tmp(&format!("order-{order}-{threads}-{occluded}.npy"));
+            let mut args = vec!["--order", order, "--threads", threads];
+            args.extend_from_slice(q);
+            let o = run(&args, &rays, &out);
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            files.push(std::fs::read(&out).unwrap());
+        }
+        assert_eq!(files[0], files[1], "occluded {occluded}");
+        assert_eq!(files[0], files[2], "occluded {occluded}");
+    }
+    let h = hits(&tmp("order-input-1-false.npy"));
+    let n_hit = h.iter().filter(|r| r[0].is_finite()).count();
+    assert!(
+        n_hit > 500 && n_hit < h.len() - 500,
+        "{n_hit} of {} hit",
+        h.len()
+    );
+}
+
 #[test]
 fn bad_input_exits_2_names_the_file_and_writes_nothing() {
     let good_row = [0.25, 0.5, 2.0, 0.0, 0.0, -1.0, 0.0, INF];

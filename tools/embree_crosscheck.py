@@ -30,7 +30,11 @@ output array) and neither includes a build (Embree's BVH; snell's BVH and per-tr
 the whole process (and so the snell subprocess) is pinned to a single CPU with
 `os.sched_setaffinity`. Embree is timed in its default mode and in robust mode
 (`RTC_SCENE_FLAG_ROBUST`, watertight, as snell's test is). The ratio snell/Embree is reported,
-not checked: it measures speed, not correctness.
+not checked: it measures speed, not correctness. snell is timed twice: tracing the rays in
+input order, one after another as the Embree loop does (the baseline), and with
+`--order coherent` (`sorted`: the rays sorted by direction octant and entry point so that
+consecutive rays share cached nodes, the sort timed with the queries, the answers written in
+input order); the two must give identical answers, which counts as a check.
 
 `--full` times more (issue 13's table; not run by tools/test.sh): three meshes, the fixture
 icosphere, a level-8 icosphere of 1 310 720 triangles and a non-convex stack of 32 wavy sheets
@@ -434,12 +438,14 @@ class Hits:
         return self.prim >= 0
 
 
-def run_snell(snell, mesh, ray_array, tmp, occluded=False):
-    """`snell intersect` on one thread; returns (Hits or occluded bool array, query seconds)."""
+def run_snell(snell, mesh, ray_array, tmp, occluded=False, order="input"):
+    """`snell intersect` on one thread, tracing the rays in `order` (`input`, or `coherent`:
+    sorted, the sort timed with the queries); returns (Hits or occluded bool array, query
+    seconds)."""
     rp, hp = Path(tmp) / "rays.npy", Path(tmp) / "hits.npy"
     np.save(rp, ray_array)
     cmd = [snell, "intersect", "--mesh", str(mesh.obj), "--rays", str(rp), "--out", str(hp),
-           "--threads", "1", "--timing"] + (["--occluded"] if occluded else [])
+           "--threads", "1", "--timing", "--order", order] + (["--occluded"] if occluded else [])
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         raise RuntimeError(f"snell intersect failed ({p.returncode}): {p.stderr.strip()}")
@@ -669,19 +675,25 @@ def check(c):
 def timing(snell, mesh, tmp, rng, side, n_incoherent, repeat, check_answers=False):
     """Query throughput (Mrays/s) of both engines, one thread: for each ray set, query and
     engine, (best, worst) over `repeat` runs. With `check_answers`, also the agreement counts
-    of the last runs' answers (snell against robust Embree) per ray set."""
+    of the last runs' answers (snell against robust Embree) per ray set. `snell` traces the
+    rays in input order, as the Embree loop does; `snell-sorted` in coherent order (the sort
+    timed), whose answers must equal input order's exactly (else a failure in `mismatches`)."""
     sets = {"coherent": camera_rays(mesh.center, mesh.radius, side),
             "incoherent": incoherent_rays(mesh, rng, n_incoherent)}
     engines = {"embree": Embree(mesh, robust=False), "embree-robust": Embree(mesh, robust=True)}
-    rows, checks = [], {}
+    rows, checks, mismatches = [], {}, []
     for kind, r in sets.items():
         answers = {}
         for query in ("nearest", "occluded"):
             runs = {}
             for _ in range(repeat):
-                ans, secs = run_snell(snell, mesh, r, tmp, occluded=query == "occluded")
-                runs.setdefault("snell", []).append(secs)
-                answers[("snell", query)] = ans
+                for name, order in (("snell", "input"), ("snell-sorted", "coherent")):
+                    ans, secs = run_snell(snell, mesh, r, tmp, occluded=query == "occluded",
+                                          order=order)
+                    runs.setdefault(name, []).append(secs)
+                    answers[(name, query)] = ans
+            if not same_answers(answers[("snell", query)], answers[("snell-sorted", query)]):
+                mismatches.append(f"{kind} {query}: coherent order changed snell's answers")
             for name, eng in engines.items():
                 f = eng.nearest if query == "nearest" else eng.occluded
                 for _ in range(repeat):
@@ -695,22 +707,35 @@ def timing(snell, mesh, tmp, rng, side, n_incoherent, repeat, check_answers=Fals
                                    answers[("embree-robust", "nearest")], {},
                                    answers[("snell", "occluded")],
                                    answers[("embree-robust", "occluded")])
-    return rows, {k: e.build_s for k, e in engines.items()}, checks
+    return rows, {k: e.build_s for k, e in engines.items()}, checks, mismatches
+
+
+def same_answers(a, b):
+    """Whether two snell answers (Hits, or occluded bool arrays) are identical, bit for bit."""
+    if isinstance(a, np.ndarray):
+        return np.array_equal(a, b)
+    return all(np.ascontiguousarray(x).tobytes() == np.ascontiguousarray(y).tobytes()
+               for x, y in ((a.t, b.t), (a.prim, b.prim), (a.u, b.u), (a.v, b.v),
+                            (a.ng, b.ng)))
 
 
 def print_timing(mesh, rows, builds, repeat):
     """The timing table of one mesh: best Mrays/s [worst] per engine, and the ratios of the
-    best runs."""
+    best runs (snell in input order, as Embree's loop, and `sorted`: snell in coherent order,
+    the sort included)."""
     print(f"\ntiming on {mesh.name} ({len(mesh.faces)} triangles), one thread, queries only, "
           f"best [worst] of {repeat} (Embree BVH build: "
           + ", ".join(f"{k} {v:.3f} s" for k, v in builds.items()) + ")")
-    print(f"{'rays':<11} {'query':<9} {'count':>7} {'snell':>15} {'embree':>15} "
-          f"{'robust':>15} {'snell/embree':>12} {'snell/robust':>12}   (Mrays/s)")
+    print(f"{'rays':<11} {'query':<9} {'count':>7} {'snell':>15} {'sorted':>15} {'embree':>15} "
+          f"{'robust':>15} {'snell/embree':>12} {'snell/robust':>12} {'sorted/embree':>13}"
+          f"   (Mrays/s)")
     for kind, query, count, m in rows:
         cell = {k: f"{v[0]:.2f} [{v[1]:.2f}]" for k, v in m.items()}
-        print(f"{kind:<11} {query:<9} {count:>7} {cell['snell']:>15} {cell['embree']:>15} "
-              f"{cell['embree-robust']:>15} {m['snell'][0] / m['embree'][0]:>11.2f}x "
-              f"{m['snell'][0] / m['embree-robust'][0]:>11.2f}x")
+        print(f"{kind:<11} {query:<9} {count:>7} {cell['snell']:>15} {cell['snell-sorted']:>15} "
+              f"{cell['embree']:>15} {cell['embree-robust']:>15} "
+              f"{m['snell'][0] / m['embree'][0]:>11.2f}x "
+              f"{m['snell'][0] / m['embree-robust'][0]:>11.2f}x "
+              f"{m['snell-sorted'][0] / m['embree'][0]:>12.2f}x")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -775,9 +800,13 @@ def main():
             side = 128 if quick else FULL_TIMING_SIDE
             repeat = 2 if quick else FULL_TIMING_REPEAT
             for mesh in timing_meshes(meshes[0], tmp, quick):
-                rows, builds, checks = timing(snell, mesh, tmp, rng, side, side * side, repeat,
-                                              check_answers=True)
+                rows, builds, checks, mismatches = timing(snell, mesh, tmp, rng, side,
+                                                          side * side, repeat,
+                                                          check_answers=True)
                 print_timing(mesh, rows, builds, repeat)
+                for msg in mismatches:
+                    print(f"  FAIL {mesh.name}: {msg}")
+                failed, passed = failed + bool(mismatches), passed + (not mismatches)
                 for kind, c in checks.items():
                     fails = check(c)
                     print(f"  answers, {kind}: {c.both_hit} both hit, {c.both_miss} both miss, "
@@ -788,8 +817,12 @@ def main():
         else:
             mesh = meshes[0]
             side = TIMING_SIDE // 2 if quick else TIMING_SIDE
-            rows, builds, _ = timing(snell, mesh, tmp, rng, side, side * side, TIMING_REPEAT)
+            rows, builds, _, mismatches = timing(snell, mesh, tmp, rng, side, side * side,
+                                                 TIMING_REPEAT)
             print_timing(mesh, rows, builds, TIMING_REPEAT)
+            for msg in mismatches:
+                print(f"  FAIL {mesh.name}: {msg}")
+            failed, passed = failed + bool(mismatches), passed + (not mismatches)
     print(f"embree_crosscheck: {passed} passed, {failed} failed")
     return 1 if failed else 0
 

@@ -2,10 +2,10 @@
 //! file formats and the query semantics; `docs/intersect.md` the user's guide).
 
 use super::CliError;
-use clap::Args;
+use clap::{Args, ValueEnum};
 use snell_core::batch::{
-    HIT_COLS, MAX_TRIANGLES, Query, RAY_COLS, RowTable, mesh_accel, nearest_row, parse_rays,
-    run_queries,
+    HIT_COLS, MAX_TRIANGLES, Query, RAY_COLS, RowTable, coherent_order, mesh_accel, nearest_row,
+    parse_rays, run_queries, run_queries_in_order,
 };
 use snell_core::output::{npy, write_atomically};
 use snell_core::scene::mesh;
@@ -32,6 +32,37 @@ pub struct IntersectArgs {
     /// Print the query time (excluding file I/O and BVH build) to stderr.
     #[arg(long)]
     pub timing: bool,
+    /// Order the rays are traced in. The output is identical for either.
+    #[arg(long, value_enum, default_value_t = Order::Input)]
+    pub order: Order,
+}
+
+/// The order `snell intersect` traces a batch in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Order {
+    /// One ray after another as given (as a loop over Embree's rtcIntersect1).
+    Input,
+    /// Sorted by direction octant and entry point into the mesh's bounds, so consecutive rays
+    /// share the BVH nodes in cache; the sort is timed with the queries.
+    Coherent,
+}
+
+/// [`run_queries`] in the order `order` asks for.
+fn run_ordered<T: Send + Sync + Copy + Default>(
+    queries: &[Query],
+    order: Order,
+    accel: &snell_core::accel::Accel,
+    threads: usize,
+    width: usize,
+    f: impl Fn(&Query, &mut [T]) + Sync,
+) -> Result<Vec<T>, CliError> {
+    match order {
+        Order::Input => run_queries(queries, threads, width, f),
+        Order::Coherent => {
+            run_queries_in_order(queries, &coherent_order(queries, accel), threads, width, f)
+        }
+    }
+    .map_err(CliError::Input)
 }
 
 /// Largest rays file read: 2^22 rays of 32 bytes (128 MiB) and its header. Read through a
@@ -81,19 +112,29 @@ pub fn run(a: IntersectArgs) -> Result<(), CliError> {
 
     let t1 = Instant::now();
     let bytes = if a.occluded {
-        let out = run_queries(&queries, a.threads, 1, |q, o: &mut [u8]| {
-            o[0] = (q.range.max > q.range.min && accel.occluded(&q.ray, q.range)) as u8;
-        })
-        .map_err(CliError::Input)?;
+        let out = run_ordered(
+            &queries,
+            a.order,
+            &accel,
+            a.threads,
+            1,
+            |q, o: &mut [u8]| {
+                o[0] = (q.range.max > q.range.min && accel.occluded(&q.ray, q.range)) as u8;
+            },
+        )?;
         let secs = t1.elapsed().as_secs_f64();
         report_timing(a.timing, queries.len(), build, secs);
         npy::encode_u8_1d(&out)
     } else {
         let table = table.as_ref().expect("built for nearest-hit queries");
-        let out = run_queries(&queries, a.threads, HIT_COLS, |q, o: &mut [f32]| {
-            o.copy_from_slice(&nearest_row(&accel, table, q));
-        })
-        .map_err(CliError::Input)?;
+        let out = run_ordered(
+            &queries,
+            a.order,
+            &accel,
+            a.threads,
+            HIT_COLS,
+            |q, o: &mut [f32]| o.copy_from_slice(&nearest_row(&accel, table, q)),
+        )?;
         let secs = t1.elapsed().as_secs_f64();
         report_timing(a.timing, queries.len(), build, secs);
         npy::encode_f32_2d(queries.len(), HIT_COLS, &out)

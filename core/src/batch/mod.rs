@@ -31,7 +31,12 @@
 //! **Output, `--occluded`** (any-hit): uint8, shape `(N,)`: 1 if anything blocks the ray
 //! within its interval, else 0.
 //!
-//! Queries are independent, so the output is the same for any `--threads` (default 1).
+//! Queries are independent, so the output is the same for any `--threads` (default 1) and
+//! either `--order`: `input` traces the rays one after another as given (as a loop over
+//! Embree's `rtcIntersect1` does); `coherent` first sorts them by direction octant and the
+//! Morton code of their entry point into the mesh's bounds ([`coherent_order`]), traces them in
+//! that order, so consecutive rays share the nodes and leaves in cache, and returns each answer
+//! in its input row; the sort is timed with the queries.
 //! `--timing` prints one line to stderr, `timing: rays=N build_s=B query_s=Q mrays_per_s=M`,
 //! timing the queries alone (no file I/O, no BVH build, but allocating the output, as embreex's
 //! timed `run` does; the per-triangle [`RowTable`] is built, and timed, with the BVH). Bad input (an unreadable or malformed
@@ -46,6 +51,9 @@ use crate::primitive::{Prim, Shape};
 use crate::scene::mesh;
 use glam::Vec3A;
 use rayon::prelude::*;
+
+mod order;
+pub use order::coherent_order;
 
 /// Columns of a ray row and of a hit row.
 pub const RAY_COLS: usize = 8;
@@ -178,6 +186,31 @@ pub fn run_queries<T: Send + Copy + Default>(
                     }
                 })
         });
+    }
+    Ok(out)
+}
+
+/// [`run_queries`] tracing the queries in `order` (a permutation of their indices, e.g.
+/// [`coherent_order`]) instead of input order: the queries are gathered into that order, run,
+/// and each answer scattered back to its query's place, so the output is the same as
+/// [`run_queries`]'s whenever `f` depends on its query alone.
+pub fn run_queries_in_order<T: Send + Sync + Copy + Default>(
+    queries: &[Query],
+    order: &[u32],
+    threads: usize,
+    width: usize,
+    f: impl Fn(&Query, &mut [T]) + Sync,
+) -> Result<Vec<T>, String> {
+    assert_eq!(
+        order.len(),
+        queries.len(),
+        "the order must be a permutation of the queries"
+    );
+    let sorted: Vec<Query> = order.iter().map(|&i| queries[i as usize]).collect();
+    let done = run_queries(&sorted, threads, width, f)?;
+    let mut out = vec![T::default(); queries.len() * width];
+    for (&i, row) in order.iter().zip(done.chunks_exact(width)) {
+        out[i as usize * width..][..width].copy_from_slice(row);
     }
     Ok(out)
 }

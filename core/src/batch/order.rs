@@ -1,0 +1,172 @@
+//! Coherent order for a batch of rays: sort them so that rays which will traverse the same
+//! part of the BVH are traced one after another, and the nodes and leaves one ray loads are
+//! still in cache for the next (Pharr et al. 1997, "Rendering complex scenes with memory-coherent
+//! ray tracing"; Moon et al. 2010, "Cache-oblivious ray reordering"). Each ray is traced alone
+//! and exactly as in input order, so the answers are the same bits; only the order of the work
+//! changes, and the caller writes each answer back to its input position.
+//!
+//! The key of a ray is its direction octant (3 bits, which decides the traversal's child order
+//! and which box planes are near) above the Morton code (Morton 1966; Karras 2012's 10 bits a
+//! coordinate) of the point where it enters the batch's bounding box, quantised to a 1024³ grid
+//! of that box: rays entering near each other in the same octant meet the same top nodes, and
+//! the first leaves on their paths are near each other. A ray that misses the box sorts last
+//! (its traversal ends at the root).
+//!
+//! The key (33 bits) and the ray's index (31 bits) share one `u64`, so the sort is of plain
+//! integers and ties fall to input order.
+
+use super::Query;
+use crate::accel::Accel;
+use crate::geometry::Aabb;
+
+/// Bits of each coordinate in the Morton code.
+const BITS: u32 = 10;
+
+/// The key of a ray that misses the box: the largest of the 33 bits a key has (octant 7's last
+/// Morton cell, whose rays it ties with; the index breaks ties).
+const MISS: u64 = (1 << (3 * BITS + 3)) - 1;
+
+/// Spread the low 10 bits of `x` three apart (bit `i` to bit `3i`).
+fn spread(x: u32) -> u64 {
+    let mut x = u64::from(x & 0x3ff);
+    x = (x | (x << 16)) & 0x0300_00ff;
+    x = (x | (x << 8)) & 0x0300_f00f;
+    x = (x | (x << 4)) & 0x030c_30c3;
+    x = (x | (x << 2)) & 0x0924_9249;
+    x
+}
+
+/// The sort key of query `q` against `bounds` (see the module docs).
+pub(crate) fn key(q: &Query, bounds: &Aabb) -> u64 {
+    let (o, d) = (q.ray.origin, q.ray.dir);
+    let inv = d.recip();
+    let t0 = (bounds.min - o) * inv;
+    let t1 = (bounds.max - o) * inv;
+    let near = t0.min(t1).max_element().max(q.range.min);
+    let far = t0.max(t1).min_element().min(q.range.max);
+    // NaN (a zero component with the origin on a plane) fails the test: such rays sort last.
+    if near.partial_cmp(&far).is_none_or(|o| o.is_gt()) {
+        return MISS;
+    }
+    let p = o + d * near;
+    let cell = (p - bounds.min) / (bounds.max - bounds.min) * (1 << BITS) as f32;
+    let c = |x: f32| (x.max(0.0) as u32).min((1 << BITS) - 1);
+    let morton = spread(c(cell.x)) | (spread(c(cell.y)) << 1) | (spread(c(cell.z)) << 2);
+    let octant = u64::from(d.x < 0.0) | (u64::from(d.y < 0.0) << 1) | (u64::from(d.z < 0.0) << 2);
+    (octant << (3 * BITS)) | morton
+}
+
+/// The queries' indices in coherent order against `accel`'s bounds (ties in input order, so
+/// the order is a function of the batch and the mesh alone).
+pub fn coherent_order(queries: &[Query], accel: &Accel) -> Vec<u32> {
+    assert!(
+        queries.len() <= u32::MAX as usize,
+        "too many queries to order"
+    );
+    let bounds = &accel.bounds();
+    if !bounds.min.cmple(bounds.max).all() {
+        // No bounded geometry: every ray misses, and input order is as good as any.
+        return (0..queries.len() as u32).collect();
+    }
+    // The key's 33 bits above the index's 31: one u64 a ray, sorted without a comparator.
+    assert!(queries.len() < 1 << 31, "too many queries to order");
+    let mut keyed: Vec<u64> = queries
+        .iter()
+        .enumerate()
+        .map(|(i, q)| (key(q, bounds) << 31) | i as u64)
+        .collect();
+    keyed.sort_unstable();
+    keyed.into_iter().map(|k| (k & ((1 << 31) - 1)) as u32).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{Interval, Ray};
+    use glam::Vec3A;
+
+    fn query(o: [f32; 3], d: [f32; 3]) -> Query {
+        Query {
+            ray: Ray::new(Vec3A::from(o), Vec3A::from(d)),
+            range: Interval::forward(),
+        }
+    }
+
+    fn unit_box() -> Aabb {
+        Aabb::new(Vec3A::ZERO, Vec3A::ONE)
+    }
+
+    /// `spread` puts bit `i` at bit `3i`, as a bit-by-bit loop does.
+    #[test]
+    fn spread_moves_bit_i_to_bit_3i() {
+        for x in [0u32, 1, 2, 3, 0x155, 0x2aa, 0x3ff, 777, 1023] {
+            let slow = (0..BITS).fold(0u64, |m, i| m | (u64::from((x >> i) & 1) << (3 * i)));
+            assert_eq!(spread(x), slow, "{x:#x}");
+        }
+    }
+
+    /// The octant is the top of the key, the entry point's Morton code below it: along +x,
+    /// rays entering at the box's low corner sort before those entering at its high corner,
+    /// every ray along −x after every ray along +x, and rays that miss the box (or whose
+    /// interval ends before it) last.
+    #[test]
+    fn keys_order_octant_then_entry_point_then_misses() {
+        let b = unit_box();
+        let low = key(&query([-1.0, 0.01, 0.01], [1.0, 0.0, 0.0]), &b);
+        let high = key(&query([-1.0, 0.99, 0.99], [1.0, 0.0, 0.0]), &b);
+        let back = key(&query([2.0, 0.01, 0.01], [-1.0, 0.0, 0.0]), &b);
+        let miss = key(&query([-1.0, 5.0, 0.5], [1.0, 0.0, 0.0]), &b);
+        let mut short = query([-1.0, 0.5, 0.5], [1.0, 0.0, 0.0]);
+        short.range = Interval::new(0.0, 0.5);
+        assert!(
+            low < high && high < back && back < miss,
+            "{low} {high} {back} {miss}"
+        );
+        assert_eq!(miss, MISS);
+        assert_eq!(key(&short, &b), MISS);
+        assert_eq!(low >> (3 * BITS), 0);
+        assert_eq!(back >> (3 * BITS), 1);
+        // A ray starting inside the box enters where it starts.
+        let inside = key(&query([0.001, 0.001, 0.001], [1.0, 1.0, 1.0]), &b);
+        assert!(inside < low, "{inside} {low}");
+    }
+
+    /// The order is a permutation of the queries, the same on every call, and sorted by key;
+    /// on an empty accelerator (no bounds) every ray sorts last, in input order.
+    #[test]
+    fn coherent_order_is_a_sorted_permutation() {
+        let prims = vec![crate::primitive::Prim {
+            shape: crate::primitive::Shape::Triangle(crate::geometry::Triangle::new(
+                Vec3A::ZERO,
+                Vec3A::X,
+                Vec3A::Y,
+            )),
+            material: 0,
+            object: 0,
+            index: 0,
+        }];
+        let accel = Accel::build(prims);
+        let qs: Vec<Query> = (0..500)
+            .map(|k| {
+                let a = k as f32 * 0.37;
+                query(
+                    [a.sin() * 2.0, a.cos() * 2.0, 1.0],
+                    [-a.sin(), -a.cos(), -0.5],
+                )
+            })
+            .collect();
+        let order = coherent_order(&qs, &accel);
+        let mut seen = order.clone();
+        seen.sort_unstable();
+        assert_eq!(seen, (0..500).collect::<Vec<u32>>());
+        assert_eq!(order, coherent_order(&qs, &accel));
+        let keys: Vec<u64> = order
+            .iter()
+            .map(|&i| key(&qs[i as usize], &accel.bounds()))
+            .collect();
+        assert!(keys.windows(2).all(|w| w[0] <= w[1]));
+        assert!(keys.iter().any(|&k| k != MISS));
+        let empty = Accel::build(Vec::new());
+        assert_eq!(coherent_order(&qs, &empty), (0..500).collect::<Vec<u32>>());
+    }
+}
