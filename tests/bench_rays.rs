@@ -29,7 +29,7 @@ fn default_set_reports_both_kinds_and_queries_as_table_and_json() {
     assert!(table.starts_with("mesh fixtures/meshes/icosphere.obj (81920 triangles)"));
     assert_eq!(
         table.lines().filter(|l| l.contains(" 1024 ")).count(),
-        4,
+        8,
         "{table}"
     );
     assert!(String::from_utf8_lossy(&o.stderr).contains("BVH build"));
@@ -37,19 +37,19 @@ fn default_set_reports_both_kinds_and_queries_as_table_and_json() {
     assert_eq!(v["tool"], "snell bench rays");
     assert_eq!(v["meshes"][0]["triangles"], 81920);
     let rows = v["rows"].as_array().unwrap();
-    let got: Vec<(&str, &str)> = rows
+    let got: Vec<String> = rows
         .iter()
-        .map(|r| (r["rays"].as_str().unwrap(), r["query"].as_str().unwrap()))
+        .map(|r| format!("{} {} {}", r["rays"], r["query"], r["order"]).replace('"', ""))
         .collect();
-    assert_eq!(
-        got,
-        [
-            ("coherent", "nearest"),
-            ("coherent", "any-hit"),
-            ("incoherent", "nearest"),
-            ("incoherent", "any-hit")
-        ]
-    );
+    let mut want = Vec::new();
+    for kind in ["coherent", "incoherent"] {
+        for query in ["nearest", "any-hit"] {
+            for order in ["input", "coherent"] {
+                want.push(format!("{kind} {query} {order}"));
+            }
+        }
+    }
+    assert_eq!(got, want);
     for r in rows {
         assert_eq!(
             (r["count"].as_u64(), r["repeat"].as_u64()),
@@ -60,9 +60,14 @@ fn default_set_reports_both_kinds_and_queries_as_table_and_json() {
         let hit = r["hit_fraction"].as_f64().unwrap();
         assert!(hit > 0.0 && hit <= 1.0, "{r}");
     }
-    // Nearest-hit and any-hit agree on which rays hit.
-    assert_eq!(rows[0]["hit_fraction"], rows[1]["hit_fraction"]);
-    assert_eq!(rows[2]["hit_fraction"], rows[3]["hit_fraction"]);
+    // Nearest-hit and any-hit agree on which rays hit, in either order.
+    for kind in [0, 4] {
+        let h = &rows[kind]["hit_fraction"];
+        assert!(
+            (kind..kind + 4).all(|i| &rows[i]["hit_fraction"] == h),
+            "{rows:?}"
+        );
+    }
 }
 
 #[test]
@@ -74,7 +79,7 @@ fn bad_meshes_conflicts_and_an_input_as_output_exit_2_before_any_work() {
         vec!["--mesh", "fixtures/meshes/icosphere.obj", "--set", "full"],
         vec!["--set", "everything"],
         vec!["--rays", "0"],
-        vec!["--rays", "16777217"],
+        vec!["--rays", "4194305"],
     ] {
         let o = bench_rays(&[&["--quiet"], &args[..]].concat(), &json);
         assert_eq!(o.status.code(), Some(2), "{args:?}");

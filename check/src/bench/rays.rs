@@ -9,14 +9,16 @@ use crate::json::write_json;
 use glam::Vec3A;
 use serde::{Deserialize, Serialize};
 use snell_core::accel::Accel;
+use snell_core::batch::{Query, coherent_order, run_queries, run_queries_in_order};
 use snell_core::math::{Interval, Ray};
 use snell_core::output::refuse_overwrite;
 use snell_core::sampling::SampleRng;
 use std::path::PathBuf;
 use std::time::Instant;
 
-/// Most rays of each kind (48 bytes each): 2^24, 1.6 GB for both kinds.
-pub(crate) const MAX_RAYS: u32 = 1 << 24;
+/// Most rays of each kind: 2^22, as `snell intersect` takes. Rays of both kinds take 48 bytes
+/// each, and one kind at a time its queries and their coherent-order copy 64 more: 0.6 GB.
+pub(crate) const MAX_RAYS: u32 = 1 << 22;
 
 /// What `snell bench rays` times and how.
 #[derive(Debug, Clone)]
@@ -42,6 +44,9 @@ pub struct RaysRow {
     pub(crate) rays: String,
     /// `nearest` or `any-hit`.
     pub(crate) query: String,
+    /// `input` (one ray after another, as generated) or `coherent` (sorted by
+    /// `snell_core::batch::coherent_order` first, the sort timed with the queries).
+    pub(crate) order: String,
     pub(crate) count: usize,
     /// Millions of rays per second of the fastest and the slowest run.
     pub(crate) best_mrays: f64,
@@ -191,44 +196,70 @@ fn time_mesh(
     let (coherent, incoherent) = bench_rays(b.min, b.max, n);
     let mut rows = Vec::new();
     for (kind, rays) in [("coherent", &coherent), ("incoherent", &incoherent)] {
+        let queries: Vec<Query> = rays
+            .iter()
+            .map(|&ray| Query {
+                ray,
+                range: Interval::forward(),
+            })
+            .collect();
         for query in QUERIES {
-            say(format!("{}: {kind} {query} x {repeat}", info.name));
-            let (mut best, mut worst, mut hits) = (f64::INFINITY, 0.0f64, 0);
-            for _ in 0..repeat {
-                let t = Instant::now();
-                hits = count_hits(accel, rays, query == "nearest");
-                let secs = t.elapsed().as_secs_f64();
-                best = best.min(secs);
-                worst = worst.max(secs);
+            for order in ORDERS {
+                say(format!(
+                    "{}: {kind} {query}, {order} order x {repeat}",
+                    info.name
+                ));
+                let (mut best, mut worst, mut hits) = (f64::INFINITY, 0.0f64, 0);
+                for _ in 0..repeat {
+                    let t = Instant::now();
+                    hits = trace(accel, &queries, query == "nearest", order == "coherent");
+                    let secs = t.elapsed().as_secs_f64();
+                    best = best.min(secs);
+                    worst = worst.max(secs);
+                }
+                let count = rays.len();
+                rows.push(RaysRow {
+                    mesh: info.name.clone(),
+                    triangles: info.triangles,
+                    rays: kind.into(),
+                    query: query.into(),
+                    order: order.into(),
+                    count,
+                    best_mrays: count as f64 / best / 1e6,
+                    worst_mrays: count as f64 / worst / 1e6,
+                    hit_fraction: hits as f64 / count as f64,
+                    repeat,
+                });
             }
-            let count = rays.len();
-            rows.push(RaysRow {
-                mesh: info.name.clone(),
-                triangles: info.triangles,
-                rays: kind.into(),
-                query: query.into(),
-                count,
-                best_mrays: count as f64 / best / 1e6,
-                worst_mrays: count as f64 / worst / 1e6,
-                hit_fraction: hits as f64 / count as f64,
-                repeat,
-            });
         }
     }
     rows
 }
 
-/// How many of `rays` hit something (`nearest`: a nearest-hit query; else any-hit).
-fn count_hits(accel: &Accel, rays: &[Ray], nearest: bool) -> usize {
-    if nearest {
-        rays.iter()
-            .filter(|r| accel.intersect(r, Interval::forward()).is_some())
-            .count()
+/// The orders a batch is traced in (`snell intersect --order`).
+const ORDERS: [&str; 2] = ["input", "coherent"];
+
+/// Trace `queries` on one thread into one byte a ray, as `snell intersect` does (in
+/// `coherent` order: sorted, traced, each answer written to its input place), and count the
+/// hits (`nearest`: nearest-hit queries; else any-hit).
+fn trace(accel: &Accel, queries: &[Query], nearest: bool, coherent: bool) -> usize {
+    let f = |q: &Query, o: &mut [u8]| {
+        o[0] = if nearest {
+            accel.intersect(&q.ray, q.range).is_some()
+        } else {
+            accel.occluded(&q.ray, q.range)
+        } as u8;
+    };
+    let out = if coherent {
+        run_queries_in_order(queries, &coherent_order(queries, accel), 1, 1, f)
     } else {
-        rays.iter()
-            .filter(|r| accel.occluded(r, Interval::forward()))
-            .count()
-    }
+        run_queries(queries, 1, 1, f)
+    };
+    // One thread starts no pool, so this cannot fail.
+    out.expect("one-thread queries")
+        .iter()
+        .map(|&h| usize::from(h))
+        .sum()
 }
 
 /// One mesh's rows as a text table under a line naming the mesh.
@@ -239,14 +270,15 @@ pub(crate) fn table(info: &MeshInfo, rows: &[RaysRow]) -> String {
         info.name, info.triangles, info.build_s
     );
     out.push_str(&format!(
-        "{:<12} {:<10} {:>10} {:>10} {:>10} {:>8}\n",
-        "rays", "query", "count", "Mrays/s", "[worst]", "hit %"
+        "{:<12} {:<10} {:<10} {:>10} {:>10} {:>10} {:>8}\n",
+        "rays", "query", "order", "count", "Mrays/s", "[worst]", "hit %"
     ));
     for r in rows {
         out.push_str(&format!(
-            "{:<12} {:<10} {:>10} {:>10.2} {:>10} {:>7.1}%\n",
+            "{:<12} {:<10} {:<10} {:>10} {:>10.2} {:>10} {:>7.1}%\n",
             r.rays,
             r.query,
+            r.order,
             r.count,
             r.best_mrays,
             format!("[{:.2}]", r.worst_mrays),
@@ -275,6 +307,7 @@ mod tests {
             triangles: 1_310_720,
             rays: "incoherent".into(),
             query: query.into(),
+            order: "coherent".into(),
             count: 1 << 20,
             best_mrays: 1.0 / 3.0,
             worst_mrays: 0.1 + 0.2,

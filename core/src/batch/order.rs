@@ -12,8 +12,8 @@
 //! the first leaves on their paths are near each other. A ray that misses the box sorts last
 //! (its traversal ends at the root).
 //!
-//! The key (33 bits) and the ray's index (31 bits) share one `u64`, so the sort is of plain
-//! integers and ties fall to input order.
+//! The key (33 bits) and the ray's index (31 bits) share one `u64`, so the sort (a radix sort of the
+//! key bits) is of plain integers and ties fall to input order.
 
 use super::Query;
 use crate::accel::Accel;
@@ -70,13 +70,49 @@ pub fn coherent_order(queries: &[Query], accel: &Accel) -> Vec<u32> {
     }
     // The key's 33 bits above the index's 31: one u64 a ray, sorted without a comparator.
     assert!(queries.len() < 1 << 31, "too many queries to order");
-    let mut keyed: Vec<u64> = queries
+    let keyed: Vec<u64> = queries
         .iter()
         .enumerate()
         .map(|(i, q)| (key(q, bounds) << 31) | i as u64)
         .collect();
-    keyed.sort_unstable();
-    keyed.into_iter().map(|k| (k & ((1 << 31) - 1)) as u32).collect()
+    radix_sort_keys(keyed)
+        .into_iter()
+        .map(|k| (k & ((1 << 31) - 1)) as u32)
+        .collect()
+}
+
+/// Bits a pass of [`radix_sort_keys`] sorts by: three passes cover the key's 33 bits.
+const RADIX: u32 = 11;
+
+/// `packed` (key in bits 31–63 above an index in bits 0–30, indices ascending) sorted by key
+/// with ties in index order, which is the order of the packed integers: a least-significant-
+/// digit radix sort of the key bits, three stable passes of [`RADIX`] bits (a pass whose digit
+/// is the same for every ray is skipped).
+fn radix_sort_keys(packed: Vec<u64>) -> Vec<u64> {
+    let mask = (1u64 << RADIX) - 1;
+    let (mut src, mut dst) = (packed, Vec::new());
+    let mut shift = 31;
+    while shift < 64 {
+        let mut start = vec![0usize; 1 << RADIX];
+        for &x in &src {
+            start[((x >> shift) & mask) as usize] += 1;
+        }
+        if !start.contains(&src.len()) {
+            let mut sum = 0;
+            for c in start.iter_mut() {
+                (*c, sum) = (sum, sum + *c);
+            }
+            dst.resize(src.len(), 0);
+            for &x in &src {
+                let b = ((x >> shift) & mask) as usize;
+                dst[start[b]] = x;
+                start[b] += 1;
+            }
+            std::mem::swap(&mut src, &mut dst);
+        }
+        shift += RADIX;
+    }
+    src
 }
 
 #[cfg(test)]
@@ -94,6 +130,25 @@ mod tests {
 
     fn unit_box() -> Aabb {
         Aabb::new(Vec3A::ZERO, Vec3A::ONE)
+    }
+
+    /// The radix sort gives the comparison sort's order on packed keys with many ties, on
+    /// keys that share a digit (a skipped pass), and on an empty list.
+    #[test]
+    fn radix_sort_matches_a_comparison_sort() {
+        let mut rng = crate::sampling::SplitMix64::new(3);
+        for (n, key_bits) in [(0usize, 33u32), (1, 33), (5000, 33), (5000, 4), (5000, 15)] {
+            let packed: Vec<u64> = (0..n as u64)
+                .map(|i| ((rng.next_u64() & ((1 << key_bits) - 1)) << 31) | i)
+                .collect();
+            let mut want = packed.clone();
+            want.sort_unstable();
+            assert_eq!(
+                radix_sort_keys(packed),
+                want,
+                "{n} rays, {key_bits} key bits"
+            );
+        }
     }
 
     /// `spread` puts bit `i` at bit `3i`, as a bit-by-bit loop does.
