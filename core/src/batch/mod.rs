@@ -191,9 +191,10 @@ pub fn run_queries<T: Send + Copy + Default>(
 }
 
 /// [`run_queries`] tracing the queries in `order` (a permutation of their indices, e.g.
-/// [`coherent_order`]) instead of input order: the queries are gathered into that order, run,
-/// and each answer scattered back to its query's place, so the output is the same as
-/// [`run_queries`]'s whenever `f` depends on its query alone.
+/// [`coherent_order`]) instead of input order, each answer written to its query's place, so
+/// the output is the same as [`run_queries`]'s whenever `f` depends on its query alone. On one
+/// thread the queries are read in place, the one [`AHEAD`] places on prefetched; on more, they
+/// are gathered into that order, run in chunks, and the answers scattered back.
 pub fn run_queries_in_order<T: Send + Sync + Copy + Default>(
     queries: &[Query],
     order: &[u32],
@@ -206,6 +207,19 @@ pub fn run_queries_in_order<T: Send + Sync + Copy + Default>(
         queries.len(),
         "the order must be a permutation of the queries"
     );
+    if threads <= 1 {
+        let mut out = vec![T::default(); queries.len() * width];
+        for (k, &i) in order.iter().enumerate() {
+            if let Some(&next) = order.get(k + AHEAD) {
+                prefetch(&queries[next as usize]);
+            }
+            f(
+                &queries[i as usize],
+                &mut out[i as usize * width..][..width],
+            );
+        }
+        return Ok(out);
+    }
     let sorted: Vec<Query> = order.iter().map(|&i| queries[i as usize]).collect();
     let done = run_queries(&sorted, threads, width, f)?;
     let mut out = vec![T::default(); queries.len() * width];
@@ -213,6 +227,28 @@ pub fn run_queries_in_order<T: Send + Sync + Copy + Default>(
         out[i as usize * width..][..width].copy_from_slice(row);
     }
     Ok(out)
+}
+
+/// How many places ahead in the order [`run_queries_in_order`] prefetches a query: a few
+/// queries' worth of tracing covers a memory latency.
+const AHEAD: usize = 4;
+
+/// Start loading `q` into the cache (a query read out of order is rarely there).
+#[inline(always)]
+fn prefetch(q: &Query) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        // A query (48 bytes) may straddle two cache lines: fetch its first and last byte's.
+        let p = q as *const Query as *const i8;
+        // SAFETY: a prefetch never faults, and both addresses are inside the live query.
+        unsafe {
+            _mm_prefetch::<_MM_HINT_T0>(p);
+            _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(std::mem::size_of::<Query>() - 1));
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = q;
 }
 
 #[cfg(test)]
