@@ -4,8 +4,8 @@
 use super::CliError;
 use clap::{Args, ValueEnum};
 use snell_core::batch::{
-    HIT_COLS, MAX_TRIANGLES, Query, RAY_COLS, RowTable, coherent_order, mesh_accel, nearest_row,
-    parse_rays, run_queries, run_queries_in_order,
+    self, HIT_COLS, MAX_TRIANGLES, Query, RAY_COLS, RowTable, mesh_accel, nearest_row, parse_rays,
+    run_queries_ordered,
 };
 use snell_core::output::{npy, write_atomically};
 use snell_core::scene::mesh;
@@ -47,22 +47,13 @@ pub enum Order {
     Coherent,
 }
 
-/// [`run_queries`] in the order `order` asks for.
-fn run_ordered<T: Send + Sync + Copy + Default>(
-    queries: &[Query],
-    order: Order,
-    accel: &snell_core::accel::Accel,
-    threads: usize,
-    width: usize,
-    f: impl Fn(&Query, &mut [T]) + Sync,
-) -> Result<Vec<T>, CliError> {
-    match order {
-        Order::Input => run_queries(queries, threads, width, f),
-        Order::Coherent => {
-            run_queries_in_order(queries, &coherent_order(queries, accel), threads, width, f)
+impl From<Order> for batch::Order {
+    fn from(o: Order) -> Self {
+        match o {
+            Order::Input => batch::Order::Input,
+            Order::Coherent => batch::Order::Coherent,
         }
     }
-    .map_err(CliError::Input)
 }
 
 /// Largest rays file read: 2^22 rays of 32 bytes (128 MiB) and its header. Read through a
@@ -112,29 +103,31 @@ pub fn run(a: IntersectArgs) -> Result<(), CliError> {
 
     let t1 = Instant::now();
     let bytes = if a.occluded {
-        let out = run_ordered(
+        let out = run_queries_ordered(
             &queries,
-            a.order,
+            a.order.into(),
             &accel,
             a.threads,
             1,
             |q, o: &mut [u8]| {
                 o[0] = (q.range.max > q.range.min && accel.occluded(&q.ray, q.range)) as u8;
             },
-        )?;
+        )
+        .map_err(CliError::Input)?;
         let secs = t1.elapsed().as_secs_f64();
         report_timing(a.timing, queries.len(), build, secs);
         npy::encode_u8_1d(&out)
     } else {
         let table = table.as_ref().expect("built for nearest-hit queries");
-        let out = run_ordered(
+        let out = run_queries_ordered(
             &queries,
-            a.order,
+            a.order.into(),
             &accel,
             a.threads,
             HIT_COLS,
             |q, o: &mut [f32]| o.copy_from_slice(&nearest_row(&accel, table, q)),
-        )?;
+        )
+        .map_err(CliError::Input)?;
         let secs = t1.elapsed().as_secs_f64();
         report_timing(a.timing, queries.len(), build, secs);
         npy::encode_f32_2d(queries.len(), HIT_COLS, &out)

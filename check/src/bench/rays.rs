@@ -9,7 +9,7 @@ use crate::json::write_json;
 use glam::Vec3A;
 use serde::{Deserialize, Serialize};
 use snell_core::accel::Accel;
-use snell_core::batch::{Query, coherent_order, run_queries, run_queries_in_order};
+use snell_core::batch::{Order, Query, run_queries_ordered};
 use snell_core::math::{Interval, Ray};
 use snell_core::output::refuse_overwrite;
 use snell_core::sampling::SampleRng;
@@ -204,7 +204,7 @@ fn time_mesh(
             })
             .collect();
         for query in QUERIES {
-            for order in ORDERS {
+            for (order, how) in ORDERS {
                 say(format!(
                     "{}: {kind} {query}, {order} order x {repeat}",
                     info.name
@@ -212,7 +212,7 @@ fn time_mesh(
                 let (mut best, mut worst, mut hits) = (f64::INFINITY, 0.0f64, 0);
                 for _ in 0..repeat {
                     let t = Instant::now();
-                    hits = trace(accel, &queries, query == "nearest", order == "coherent");
+                    hits = trace(accel, &queries, query == "nearest", how);
                     let secs = t.elapsed().as_secs_f64();
                     best = best.min(secs);
                     worst = worst.max(secs);
@@ -236,13 +236,13 @@ fn time_mesh(
     rows
 }
 
-/// The orders a batch is traced in (`snell intersect --order`).
-const ORDERS: [&str; 2] = ["input", "coherent"];
+/// The orders a batch is traced in, by their names in the table (`snell intersect --order`).
+const ORDERS: [(&str, Order); 2] = [("input", Order::Input), ("coherent", Order::Coherent)];
 
 /// Trace `queries` on one thread into one byte a ray, as `snell intersect` does (in
 /// `coherent` order: sorted, traced, each answer written to its input place), and count the
 /// hits (`nearest`: nearest-hit queries; else any-hit).
-fn trace(accel: &Accel, queries: &[Query], nearest: bool, coherent: bool) -> usize {
+fn trace(accel: &Accel, queries: &[Query], nearest: bool, order: Order) -> usize {
     let f = |q: &Query, o: &mut [u8]| {
         o[0] = if nearest {
             accel.intersect(&q.ray, q.range).is_some()
@@ -250,13 +250,9 @@ fn trace(accel: &Accel, queries: &[Query], nearest: bool, coherent: bool) -> usi
             accel.occluded(&q.ray, q.range)
         } as u8;
     };
-    let out = if coherent {
-        run_queries_in_order(queries, &coherent_order(queries, accel), 1, 1, f)
-    } else {
-        run_queries(queries, 1, 1, f)
-    };
     // One thread starts no pool, so this cannot fail.
-    out.expect("one-thread queries")
+    run_queries_ordered(queries, order, accel, 1, 1, f)
+        .expect("one-thread queries")
         .iter()
         .map(|&h| usize::from(h))
         .sum()

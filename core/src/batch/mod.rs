@@ -190,6 +190,34 @@ pub fn run_queries<T: Send + Copy + Default>(
     Ok(out)
 }
 
+/// The order a batch is traced in (`snell intersect --order`); the answers are the same bits
+/// either way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Order {
+    /// One query after another, as given.
+    Input,
+    /// In [`coherent_order`] against the accelerator, the sort part of the run.
+    Coherent,
+}
+
+/// [`run_queries`] in `order`: as given, or sorted by [`coherent_order`] against `accel` and
+/// run by [`run_queries_in_order`].
+pub fn run_queries_ordered<T: Send + Sync + Copy + Default>(
+    queries: &[Query],
+    order: Order,
+    accel: &Accel,
+    threads: usize,
+    width: usize,
+    f: impl Fn(&Query, &mut [T]) + Sync,
+) -> Result<Vec<T>, String> {
+    match order {
+        Order::Input => run_queries(queries, threads, width, f),
+        Order::Coherent => {
+            run_queries_in_order(queries, &coherent_order(queries, accel), threads, width, f)
+        }
+    }
+}
+
 /// [`run_queries`] tracing the queries in `order` (a permutation of their indices, e.g.
 /// [`coherent_order`]) instead of input order, each answer written to its query's place, so
 /// the output is the same as [`run_queries`]'s whenever `f` depends on its query alone. On one

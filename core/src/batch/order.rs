@@ -59,10 +59,6 @@ pub(crate) fn key(q: &Query, bounds: &Aabb) -> u64 {
 /// The queries' indices in coherent order against `accel`'s bounds (ties in input order, so
 /// the order is a function of the batch and the mesh alone).
 pub fn coherent_order(queries: &[Query], accel: &Accel) -> Vec<u32> {
-    assert!(
-        queries.len() <= u32::MAX as usize,
-        "too many queries to order"
-    );
     let bounds = &accel.bounds();
     if !bounds.min.cmple(bounds.max).all() {
         // No bounded geometry: every ray misses, and input order is as good as any.
