@@ -212,6 +212,7 @@ fn run() -> Result<(), String> {
         width: s.width,
         height: s.height,
         channels,
+        variance_dof: None,
     };
     snell_core::output::write_exr(std::path::Path::new(out), &img).map_err(|e| e.to_string())?;
     println!(

@@ -122,6 +122,32 @@ fn pooled_test_catches_a_two_percent_loss_and_passes_re_renders() {
     }
 }
 
+/// The default batches at 1024 spp are 16 batches of 8×8, whose variance has 15 degrees of
+/// freedom: each pixel's z is referred to Student's t on the Welch–Satterthwaite dof of both
+/// images' variances (15 each, so between 15 and 30), and honest re-renders pass.
+#[test]
+fn re_renders_in_16_batches_are_referred_to_student_t_and_pass() {
+    let r = reference();
+    assert_eq!(r.variance_dof, Some(15), "1024 spp in 16 default batches");
+    for seed in [1, 2] {
+        let t = rendered(1024, seed);
+        let rep = stats_diff(r, &t);
+        let json = serde_json::to_value(&rep).unwrap();
+        let nu = json["stats"]["max_z_dof"]
+            .as_f64()
+            .expect("a dof for the worst pixel");
+        let raw = json["stats"]["max_z_raw"].as_f64().unwrap().abs();
+        let s = rep.stats.as_ref().unwrap();
+        eprintln!(
+            "seed {seed}: max|z| {:.2} = t {raw:.2} on {nu:.1} dof (critical {:.2})",
+            s.max_abs_z, s.max_z_critical
+        );
+        assert!((15.0..=30.0).contains(&nu), "{nu}");
+        assert!(s.max_abs_z < raw, "the normal equivalent of t is smaller");
+        assert_eq!(rep.verdict, Verdict::Pass, "{}", rep.summary_line());
+    }
+}
+
 #[test]
 fn shifted_and_blurred_images_fail_on_local_z_and_flip() {
     let r = reference();
@@ -267,6 +293,46 @@ fn power_table() {
                 );
             }
             eprintln!("{line}");
+        }
+    }
+}
+
+/// Calibration of the max-|z| test at the default batches: 128 honest re-renders at 64 and at
+/// 256 spp (16 batches of 2×2 and of 4×4) against the 1024-spp reference (16 batches of 8×8).
+/// Under H0 the Šidák-adjusted p of the largest |z| is uniform, or larger for a conservative
+/// test; printed for each z referred to Student's t (the images' `variance_dof`) and taken as
+/// normal (`variance_dof` dropped: the test before), with the KS test against uniform.
+/// `cargo test --release --test diff -- --ignored --nocapture max_z_calibration`
+#[test]
+#[ignore = "measurement: cargo test --release --test diff -- --ignored --nocapture max_z_calibration"]
+fn max_z_calibration() {
+    let r = reference();
+    let p_max = |a: &DiffImage, b: &DiffImage| {
+        let v = serde_json::to_value(stats_diff(a, b)).unwrap();
+        v["stats"]["max_z_p"].as_f64().unwrap()
+    };
+    for spp in [64, 256] {
+        let (mut with_t, mut normal) = (Vec::new(), Vec::new());
+        for seed in 1..=128 {
+            let t = rendered(spp, seed);
+            with_t.push(p_max(r, &t));
+            let (mut r0, mut t0) = (r.clone(), t);
+            (r0.variance_dof, t0.variance_dof) = (None, None);
+            normal.push(p_max(&r0, &t0));
+        }
+        for (what, ps) in [("Student t", &mut with_t), ("normal", &mut normal)] {
+            let ks = snell_oracle::stats::ks_uniform(ps).unwrap();
+            ps.sort_by(f64::total_cmp);
+            let below = |a: f64| ps.iter().filter(|&&p| p < a).count();
+            eprintln!(
+                "{spp} spp, {what:<9}: KS D {:.3} p {:.1e}; below 0.05: {}, below 0.001: {} of {}; smallest {:.4}",
+                ks.statistic,
+                ks.p_value,
+                below(0.05),
+                below(0.001),
+                ps.len(),
+                ps[0]
+            );
         }
     }
 }

@@ -31,8 +31,9 @@ exactly 1. Samplers: snell `jittered` against Mitsuba `stratified` (snell's ligh
 jittered too). snell's glass is raced with both dielectric splits (its default deterministic
 split, which traces both rays, and the stochastic one, which picks one as Mitsuba does).
 Batches: snell's default `render.batch` splits a pixel's samples into independent stratified
-batches (2×2 from 16 spp up) so that its variance channel is honest, which gives up most of
-the stratification at high spp; Mitsuba's `stratified` sampler stratifies all of a pixel's
+batches (the largest square leaving 16 batches, 2×2 at least from 16 spp up: 1024 spp is 16
+batches of 8×8) so that its variance channel is honest, which gives up some of the
+stratification; Mitsuba's `stratified` sampler stratifies all of a pixel's
 samples and estimates no variance. Every scene is raced both ways: snell's default, and
 `"batch" = spp` ("one batch": one stratified set per pixel, Mitsuba's design).
 

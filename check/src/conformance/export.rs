@@ -129,6 +129,7 @@ pub fn export(
                         .collect(),
                 ),
             ],
+            variance_dof: None,
         };
         let path = dir.join(&expected);
         write_exr(&path, &img).map_err(|e| io_err(&path, e))?;

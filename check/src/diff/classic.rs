@@ -190,6 +190,7 @@ mod tests {
             rgb: v.iter().map(|&x| [x; 3]).collect(),
             alpha: None,
             variance: None,
+            variance_dof: None,
             srgb8: None,
             kind: SourceKind::Exr,
             ignored_channels: vec![],

@@ -39,6 +39,9 @@ pub struct DiffImage {
     pub alpha: Option<Vec<f32>>,
     /// Per-pixel variance of the mean, per channel.
     pub variance: Option<Vec<[f32; 3]>>,
+    /// Degrees of freedom of `variance` (the EXR's `snell:varianceDof`), if known; unknown is
+    /// taken as many (a normal z per pixel).
+    pub variance_dof: Option<u32>,
     /// The original 8-bit sRGB bytes (RGB, tightly packed), for 8-bit PNGs.
     pub(crate) srgb8: Option<Vec<u8>>,
     pub(crate) kind: SourceKind,
@@ -131,6 +134,7 @@ impl DiffImage {
             layout,
             rgb,
             alpha,
+            variance_dof: exr.variance_dof.filter(|_| variance.is_some()),
             variance,
             srgb8: None,
             kind: SourceKind::Exr,
@@ -242,6 +246,7 @@ impl DiffImage {
             rgb,
             alpha,
             variance: None,
+            variance_dof: None,
             srgb8,
             kind,
             ignored_channels: Vec::new(),
@@ -259,6 +264,7 @@ impl DiffImage {
             rgb: film.mean.iter().map(|&v| f(v)).collect(),
             alpha: None,
             variance: Some(film.var_of_mean.iter().map(|&v| f(v)).collect()),
+            variance_dof: film.variance_dof,
             srgb8: None,
             kind: SourceKind::Film,
             ignored_channels: Vec::new(),
@@ -306,6 +312,7 @@ mod tests {
             width: 2,
             height: 1,
             channels: vec![("R".into(), vec![0.0; 2]), ("G".into(), vec![0.0; 2])],
+            variance_dof: None,
         };
         let e = DiffImage::from_exr(&exr).unwrap_err();
         assert!(e.to_string().contains("needs channels R, G, B"), "{e}");
@@ -322,6 +329,7 @@ mod tests {
             width: 2,
             height: 2,
             channels: ch,
+            variance_dof: None,
         };
         assert!(DiffImage::from_exr(&exr).is_err());
     }

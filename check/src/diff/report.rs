@@ -83,8 +83,14 @@ pub(crate) fn assemble(
                     ));
                 }
                 if !s.pass_max_z {
+                    let t = s.max_z_dof.map_or(String::new(), |nu| {
+                        format!(
+                            " (normal equivalent of t = {:.2} on {nu:.1} dof)",
+                            s.max_z_raw
+                        )
+                    });
                     reasons.push(format!(
-                        "local difference: max |z| = {:.2} at ({}, {}, {}) beyond {:.2}",
+                        "local difference: max |z| = {:.2}{t} at ({}, {}, {}) beyond {:.2}",
                         s.max_abs_z, s.max_z_at.0, s.max_z_at.1, s.max_z_at.2, s.max_z_critical
                     ));
                 }

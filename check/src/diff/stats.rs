@@ -13,8 +13,19 @@
 //!   fraction `f` shifts it by about `f·Σr/√(Σv)`, which grows like √(pixels) — a bias far
 //!   below any one pixel's noise is found.
 //! - **Max-|z| test** for local differences: the largest `|z|` against a Šidák-corrected
-//!   two-sided threshold, so that the whole image has false-alarm rate `MAX_Z_ALPHA`.
-//! - `χ²/dof = mean(z²)` is reported, not tested: with estimated variances `z` is only
+//!   two-sided threshold, so that the whole image has false-alarm rate `MAX_Z_ALPHA`. A
+//!   variance estimated from `B` batches has `B − 1` degrees of freedom (the EXR's
+//!   `snell:varianceDof`), and `d/√v` is then Student-like, not normal. So each `z` is
+//!   referred to Student's t on the Welch–Satterthwaite degrees of freedom of `v`,
+//!   `ν = v² / (var_r²/ν_r + var_t²/ν_t)` (Welch 1947; Satterthwaite 1946), and reported and
+//!   tested as its *normal equivalent* `Φ⁻¹(1 − p/2)` for `p = P(|T_ν| ≥ |z|)`, so one
+//!   critical value serves every pixel. An image that states no degrees of freedom (another
+//!   renderer's) counts as having many: its term drops out of `ν`; with neither stating any,
+//!   `z` is taken as normal. Calibration (`max_z_calibration` in tests/diff.rs, 128 honest
+//!   re-renders of tests/scenes/soft_shadow_64.json at 64 and at 256 spp against a 1024-spp
+//!   reference, all in 16 default batches): referred to t, no Šidák p below 0.05 (smallest
+//!   0.09–0.10, so the test is conservative); taken as normal, 81 and 44 of 128 below 0.05.
+//! - `χ²/dof = mean(z²)` (of the raw `z`) is reported, not tested: with estimated variances `z` is only
 //!   approximately normal (Student-like tails from a few batches per pixel, and the floor
 //!   below), so a χ² test of many thousand values would be decided by those approximations,
 //!   not by the images. snell's variance channels are unbiased for every sampler
@@ -26,13 +37,18 @@
 //! otherwise it is an unexplained difference and fails the diff by itself. Such values are
 //! counted and excluded from `Z` and from the max-|z| test.
 //!
-//! TEST's variance floor: a per-pixel sample variance from few samples is itself very noisy,
-//! and small exactly when the samples missed a rare bright feature — the same event that
-//! makes `d` large — so `z` computed with it has heavy tails (at 64 spp, max |z| over a
-//! 160×120 image reached 8.5 on honest re-renders). REF's variance, from many more samples,
-//! predicts TEST's at every pixel once scaled by the global ratio `k = Σvar_t / Σvar_r`
-//! (≈ spp_ref / spp_test); we use `var_t ← max(var_t, k·var_r)`, which keeps any genuinely
-//! larger TEST variance and only ever makes the tests more conservative.
+//! TEST's variance floor: a per-pixel sample variance from few samples is itself very noisy, and small exactly when
+//! the samples missed a rare bright feature — the same event that makes `d` large — so `z`
+//! computed with it has heavy tails (at 64 spp, max |z| over a 160×120 image reached 8.5 on
+//! honest re-renders). REF's variance, from many more samples, predicts TEST's at every pixel
+//! once scaled by the global ratio `k = Σvar_t / Σvar_r` (≈ spp_ref / spp_test); we use
+//! `var_t ← max(var_t, k·var_r)`, which keeps any genuinely larger TEST variance and only ever
+//! makes the tests more conservative. Where the floor is taken, TEST's degrees of freedom are
+//! REF's (`k` is a ratio of sums over the whole image, known far better than any one pixel's
+//! variance). The floor is kept with Student's t: TEST's own variance on its own degrees of
+//! freedom, without the floor, put 108 of the 128 Šidák p-values at 64 spp below 0.05, some
+//! below 0.0005 (batches of 2×2 strata give discrete batch means, far from the normal the t
+//! assumes); 8 of 128 at 256 spp.
 //!
 //! If TEST has no variance channels it is treated as exact (`var_t = 0`): right for a converged
 //! or deterministic image, too strict for a noisy one — the report says which was used.
@@ -41,6 +57,7 @@
 
 use super::DiffImage;
 use serde::Serialize;
+use snell_oracle::stats::special::t_two_sided_p;
 use snell_oracle::stats::{FamilyBudget, normal_two_sided_p, normal_upper_quantile};
 
 /// Family-wise false-alarm rate of the pooled bias tests (overall + R, G, B; Bonferroni over
@@ -78,13 +95,17 @@ pub struct StatsReport {
     pub(crate) mean_diff: f64,
     pub(crate) mean_diff_stderr: f64,
     pub relative_bias: f64,
+    /// The largest normal-equivalent |z| (the raw |z| where `z` is taken as normal).
     pub max_abs_z: f64,
+    /// That value's raw `d/√v` and the degrees of freedom it was referred to (`None`: normal).
+    pub(crate) max_z_raw: f64,
+    pub(crate) max_z_dof: Option<f64>,
     pub(crate) max_z_at: (usize, usize, String),
     /// Šidák-adjusted p-value of the largest |z|.
     pub(crate) max_z_p: f64,
     pub max_z_critical: f64,
     pub(crate) chi2_per_dof: f64,
-    /// Values with |z| > 3 and > 5.
+    /// Values whose normal-equivalent |z| is > 3 and > 5.
     pub(crate) over_3_sigma: u64,
     pub(crate) over_5_sigma: u64,
     pub pass_pooled: bool,
@@ -107,6 +128,44 @@ fn sidak_level(alpha: f64, m: u64) -> f64 {
     FamilyBudget::new(alpha, m.max(1) as usize).map_or(alpha, |b| b.sidak())
 }
 
+/// Welch–Satterthwaite degrees of freedom of `v = var_r + var_t` whose parts have `dof_r` and
+/// `dof_t` degrees of freedom (`None`: many, so the part drops out). `None` when neither part
+/// states any, or `v = 0`.
+pub(crate) fn welch_dof(
+    var_r: f64,
+    dof_r: Option<f64>,
+    var_t: f64,
+    dof_t: Option<f64>,
+) -> Option<f64> {
+    let v = var_r + var_t;
+    let term = |var: f64, dof: Option<f64>| dof.map(|d| var * var / d.max(1.0));
+    match (term(var_r, dof_r), term(var_t, dof_t)) {
+        (None, None) => None,
+        (a, b) => {
+            let den = a.unwrap_or(0.0) + b.unwrap_or(0.0);
+            (v > 0.0 && den > 0.0).then(|| v * v / den)
+        }
+    }
+}
+
+/// The normal-equivalent `|z|` of a Student-t statistic on `dof` degrees of freedom: the
+/// `|z|` with the same two-sided p-value, `Φ⁻¹(1 − p/2)`. `None` (many degrees of freedom)
+/// leaves `|z|` as is; a p-value below f64's range (|t| far beyond any critical value) keeps
+/// the raw `|z|`, which can only be larger.
+pub(crate) fn normal_equivalent(z: f64, dof: Option<f64>) -> f64 {
+    match dof {
+        None => z.abs(),
+        Some(nu) => {
+            let p = t_two_sided_p(z, nu);
+            if p > 0.0 && p.is_finite() {
+                normal_upper_quantile(0.5 * p.min(1.0)).min(z.abs())
+            } else {
+                z.abs()
+            }
+        }
+    }
+}
+
 /// `Σ var_t / Σ var_r` over values where both are finite and positive: how much noisier TEST
 /// is than REF overall (≈ spp_ref / spp_test for two renders of one scene).
 pub(crate) fn variance_ratio(var_r: &[[f32; 3]], var_t: &[[f32; 3]]) -> f64 {
@@ -125,11 +184,14 @@ pub(crate) fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<Sta
     let var_r = reference.variance.as_ref()?;
     let var_t = test.variance.as_ref();
     let k = var_t.map_or(0.0, |vt| variance_ratio(var_r, vt));
+    let dof_r = reference.variance_dof.map(f64::from);
+    let dof_t = test.variance_dof.map(f64::from);
     let names = ["R", "G", "B"];
     let (mut sd, mut sv) = ([0.0f64; 3], [0.0f64; 3]);
     let (mut sum_r, mut sum_z2) = (0.0f64, 0.0f64);
     let (mut values, mut zmatch, mut zmismatch, mut over3, mut over5) = (0u64, 0, 0, 0, 0);
     let (mut max_z, mut max_at) = (0.0f64, (0usize, 0usize, 0usize));
+    let (mut max_raw, mut max_dof) = (0.0f64, None);
     for i in 0..reference.pixels() {
         for c in 0..3 {
             let r = reference.rgb[i][c] as f64;
@@ -138,7 +200,20 @@ pub(crate) fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<Sta
                 continue; // counted and failed by the caller
             }
             let vr = var_r[i][c].max(0.0) as f64;
-            let v = vr + var_t.map_or(0.0, |vt| (vt[i][c].max(0.0) as f64).max(k * vr));
+            // TEST's variance and its degrees of freedom: its own, or the floor `k·var_r`
+            // with REF's (module doc).
+            let (vt, dt) = match var_t {
+                None => (0.0, None),
+                Some(vt) => {
+                    let own = vt[i][c].max(0.0) as f64;
+                    if own >= k * vr {
+                        (own, dof_t)
+                    } else {
+                        (k * vr, dof_r)
+                    }
+                }
+            };
+            let v = vr + vt;
             let d = t - r;
             if v <= 0.0 || !v.is_finite() {
                 if d.abs() <= ZERO_VARIANCE_TOLERANCE * r.abs().max(t.abs()).max(1e-30) {
@@ -154,11 +229,17 @@ pub(crate) fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<Sta
             sv[c] += v;
             sum_r += r;
             sum_z2 += z * z;
-            over3 += (z.abs() > 3.0) as u64;
-            over5 += (z.abs() > 5.0) as u64;
-            if z.abs() > max_z {
-                max_z = z.abs();
-                max_at = (i % reference.width, i / reference.width, c);
+            // The normal equivalent is at most |z|, so it is only needed where |z| could
+            // count or set a new maximum.
+            if z.abs() > 3.0 || z.abs() > max_z {
+                let dof = welch_dof(vr, dof_r, vt, dt);
+                let ze = normal_equivalent(z, dof);
+                over3 += (ze > 3.0) as u64;
+                over5 += (ze > 5.0) as u64;
+                if ze > max_z {
+                    (max_z, max_raw, max_dof) = (ze, z, dof);
+                    max_at = (i % reference.width, i / reference.width, c);
+                }
             }
         }
     }
@@ -189,6 +270,8 @@ pub(crate) fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<Sta
         mean_diff_stderr: v_all.sqrt() / n,
         relative_bias: if sum_r != 0.0 { d_all / sum_r } else { 0.0 },
         max_abs_z: max_z,
+        max_z_raw: max_raw,
+        max_z_dof: max_dof,
         max_z_at: (max_at.0, max_at.1, names[max_at.2].to_string()),
         max_z_p: max_z_p.clamp(0.0, 1.0),
         max_z_critical,
@@ -214,5 +297,36 @@ mod tests {
         assert!((sidak_level(1e-3, 1) - 1e-3).abs() < 1e-15);
         let s = sidak_level(1e-3, 10_000);
         assert!((s / 1e-7 - 1.0).abs() < 1e-3, "{s}");
+    }
+
+    /// Welch–Satterthwaite by hand: equal parts on ν each give 2ν; a part without degrees of
+    /// freedom drops out; neither stating any is `None` (normal).
+    #[test]
+    fn welch_dof_matches_hand_values() {
+        assert_eq!(welch_dof(1.0, Some(15.0), 1.0, Some(15.0)), Some(30.0));
+        // (1 + 3)² / (1/15 + 9/5) = 16 / (28/15) = 60/7.
+        let nu = welch_dof(1.0, Some(15.0), 3.0, Some(5.0)).unwrap();
+        assert!((nu - 60.0 / 7.0).abs() < 1e-12, "{nu}");
+        // Only TEST states ν: (1 + 1)² / (1/15) = 60.
+        assert_eq!(welch_dof(1.0, None, 1.0, Some(15.0)), Some(60.0));
+        assert_eq!(welch_dof(1.0, None, 1.0, None), None);
+        assert_eq!(welch_dof(0.0, Some(3.0), 0.0, Some(3.0)), None);
+    }
+
+    /// The normal equivalent of t keeps its p-value: t = 2.131 on 15 dof is the two-sided 5 %
+    /// point (Student's table), so its equivalent is 1.960; many dof is the identity; it never
+    /// exceeds |t|, and an astronomically large t stays finite.
+    #[test]
+    fn normal_equivalent_matches_the_t_table() {
+        let ze = normal_equivalent(2.131_449_5, Some(15.0));
+        assert!((ze - 1.959_964).abs() < 1e-4, "{ze}");
+        let ze = normal_equivalent(-4.072_8, Some(15.0)); // two-sided 0.1 % point
+        assert!((ze - 3.290_527).abs() < 1e-3, "{ze}");
+        assert_eq!(normal_equivalent(-2.5, None), 2.5);
+        for t in [0.0, 0.5, 3.0, 8.0, 40.0] {
+            assert!(normal_equivalent(t, Some(4.0)) <= t);
+        }
+        let huge = normal_equivalent(1e200, Some(15.0));
+        assert!(huge.is_finite() && huge > 10.0, "{huge}");
     }
 }

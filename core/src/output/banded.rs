@@ -63,7 +63,8 @@ fn exr_banded(
     }
     let mut non_finite = 0u64;
     let mut staged = Staged::new();
-    stage_exr_streamed(&mut staged, path, width, height, names, |sink| {
+    let dof = variance.then(|| s.variance_dof());
+    stage_exr_streamed(&mut staged, path, width, height, names, dof, |sink| {
         render_banded(scene, on_row, |first_row, band: &[PixelStats]| {
             planes.iter_mut().for_each(Vec::clear);
             for p in band {

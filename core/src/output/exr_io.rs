@@ -1,6 +1,7 @@
 //! OpenEXR through the `exr` crate. Channels `R`, `G`, `B` hold linear radiance (f32,
 //! unclamped); with `--variance`, `variance.R`, `variance.G`, `variance.B` hold the per-pixel
-//! variance of the mean (from the pixel's batch means: docs/conventions.md#variance-of-the-mean).
+//! variance of the mean (from the pixel's batch means: docs/conventions.md#variance-of-the-mean),
+//! and the layer attribute [`VARIANCE_DOF_ATTRIBUTE`] (an `int`) their degrees of freedom.
 
 use super::{Staged, WriteError};
 use crate::render::Film;
@@ -16,12 +17,19 @@ pub const MAX_IMAGE_PIXELS: u64 = 1 << 26;
 /// channels (6 channels).
 pub const MAX_EXR_SAMPLES: u64 = 6 * MAX_IMAGE_PIXELS;
 
+/// The layer attribute that carries the variance channels' degrees of freedom
+/// ([`crate::scene::Settings::variance_dof`]). A namespaced name, as OpenImageIO's `oiio:*`.
+pub const VARIANCE_DOF_ATTRIBUTE: &str = "snell:varianceDof";
+
 /// Named f32 channels of one image, row-major, row 0 at the top.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExrImage {
     pub width: usize,
     pub height: usize,
     pub channels: Vec<(String, Vec<f32>)>,
+    /// Degrees of freedom of the `variance.*` channels, if the file says
+    /// ([`VARIANCE_DOF_ATTRIBUTE`]).
+    pub variance_dof: Option<u32>,
 }
 
 impl ExrImage {
@@ -46,6 +54,7 @@ impl ExrImage {
             width: film.width as usize,
             height: film.height as usize,
             channels,
+            variance_dof: film.variance_dof.filter(|_| variance),
         }
     }
 
@@ -105,11 +114,23 @@ fn exr_image(img: ExrImage) -> Image<Layer<AnyChannels<FlatSamples>>> {
         .collect();
     let layer = Layer::new(
         (width, height),
-        LayerAttributes::default(),
+        layer_attributes(img.variance_dof),
         Encoding::SMALL_LOSSLESS,
         AnyChannels::sort(list),
     );
     Image::from_layer(layer)
+}
+
+/// Layer attributes: the defaults, plus [`VARIANCE_DOF_ATTRIBUTE`] when known.
+pub(crate) fn layer_attributes(variance_dof: Option<u32>) -> LayerAttributes {
+    let mut attributes = LayerAttributes::default();
+    if let Some(dof) = variance_dof {
+        attributes.other.insert(
+            Text::from(VARIANCE_DOF_ATTRIBUTE),
+            AttributeValue::I32(i32::try_from(dof).unwrap_or(i32::MAX)),
+        );
+    }
+    attributes
 }
 
 /// Refuse, from its header alone, an EXR too large to read: every layer's data window at most
@@ -147,6 +168,15 @@ pub fn read_exr(path: &Path) -> io::Result<ExrImage> {
         .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e.to_string()))?;
     let layer = image.layer_data;
     let size = layer.size;
+    // A negative or non-integer value is no statement about the degrees of freedom.
+    let variance_dof = match layer
+        .attributes
+        .other
+        .get(&Text::from(VARIANCE_DOF_ATTRIBUTE))
+    {
+        Some(AttributeValue::I32(d)) => u32::try_from(*d).ok(),
+        _ => None,
+    };
     let channels = layer
         .channel_data
         .list
@@ -157,6 +187,7 @@ pub fn read_exr(path: &Path) -> io::Result<ExrImage> {
         width: size.width(),
         height: size.height(),
         channels,
+        variance_dof,
     })
 }
 
@@ -170,9 +201,28 @@ mod tests {
             width: 1,
             height: 1,
             channels: vec![("R".into(), vec![1.0]), ("G".into(), vec![2.0])],
+            variance_dof: None,
         };
         assert_eq!(img.channel("G"), Some(&[2.0f32][..]));
         assert_eq!(img.channel("R"), Some(&[1.0f32][..]));
         assert_eq!(img.channel("B"), None);
+    }
+
+    /// The variance channels' degrees of freedom travel in the header: written with the
+    /// variance, read back; without variance channels (or the attribute) there is none.
+    #[test]
+    fn variance_dof_round_trips_through_the_header() {
+        let dir = std::env::temp_dir().join(format!("snell-exr-dof-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut film = Film::try_new(2, 1).unwrap();
+        film.variance_dof = Some(15);
+        for (name, variance, want) in [("v.exr", true, Some(15)), ("n.exr", false, None)] {
+            let path = dir.join(name);
+            write_exr(&path, &ExrImage::from_film(&film, variance)).unwrap();
+            let back = read_exr(&path).unwrap();
+            assert_eq!(back.variance_dof, want, "{name}");
+            assert_eq!(back.channel("variance.R").is_some(), variance);
+        }
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

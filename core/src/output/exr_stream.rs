@@ -18,14 +18,14 @@ const BLOCK_ROWS: usize = 16;
 
 /// The headers `stage_exr_owned` would write for f32 channels `names` of a `width × height`
 /// image (only the channel descriptions matter, so the sample lists stay empty).
-fn headers(width: usize, height: usize, names: &[&str]) -> Headers {
+fn headers(width: usize, height: usize, names: &[&str], variance_dof: Option<u32>) -> Headers {
     let list: SmallVec<[AnyChannel<FlatSamples>; 4]> = names
         .iter()
         .map(|n| AnyChannel::new(*n, FlatSamples::F32(Vec::new())))
         .collect();
     let layer = Layer::new(
         (width, height),
-        LayerAttributes::default(),
+        super::exr_io::layer_attributes(variance_dof),
         Encoding::SMALL_LOSSLESS,
         AnyChannels::sort(list),
     );
@@ -50,9 +50,10 @@ pub(crate) fn stage_exr_streamed(
     width: usize,
     height: usize,
     names: &[&str],
+    variance_dof: Option<u32>,
     produce: impl FnOnce(&mut dyn FnMut(Band<'_>)),
 ) -> std::result::Result<(), WriteError> {
-    let headers = headers(width, height, names);
+    let headers = headers(width, height, names, variance_dof);
     // The header stores the channels sorted by name; `order[k]` is the plane of channel k.
     let order: Vec<usize> = headers[0]
         .channels

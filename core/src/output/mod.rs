@@ -16,7 +16,8 @@ pub use atomic::{Staged, WriteError, write_atomically};
 pub use banded::render_to_file;
 pub use clobber::refuse_overwrite;
 pub use exr_io::{
-    ExrImage, MAX_EXR_SAMPLES, MAX_IMAGE_PIXELS, encode_exr, read_exr, stage_exr, write_exr,
+    ExrImage, MAX_EXR_SAMPLES, MAX_IMAGE_PIXELS, VARIANCE_DOF_ATTRIBUTE, encode_exr, read_exr,
+    stage_exr, write_exr,
 };
 pub use png::{srgb_encode, write_png, write_rgb8_png};
 

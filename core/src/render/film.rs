@@ -11,6 +11,9 @@ pub struct Film {
     pub var_of_mean: Vec<DVec3>,
     /// Samples that came out NaN or infinite and were dropped (a bug if ever nonzero).
     pub non_finite: u64,
+    /// Degrees of freedom of `var_of_mean` ([`crate::scene::Settings::variance_dof`]); `None`
+    /// when unknown (a film not made by one render).
+    pub variance_dof: Option<u32>,
 }
 
 impl Film {
@@ -34,6 +37,7 @@ impl Film {
             mean: zeros()?,
             var_of_mean: zeros()?,
             non_finite: 0,
+            variance_dof: None,
         })
     }
 

@@ -32,6 +32,7 @@ pub fn render(scene: &Scene, on_row: &(dyn Fn() + Sync)) -> Film {
 pub(crate) fn try_render(scene: &Scene, on_row: &(dyn Fn() + Sync)) -> Result<Film, String> {
     let s = scene.settings;
     let mut film = Film::try_new(s.width, s.height)?;
+    film.variance_dof = Some(s.variance_dof());
     render_banded(scene, on_row, |first_row, band| {
         let at = first_row as usize * s.width as usize;
         for (k, p) in band.iter().enumerate() {
