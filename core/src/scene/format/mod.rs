@@ -14,16 +14,17 @@ mod load;
 pub mod mesh;
 #[cfg(feature = "schema")]
 mod schema;
+mod settings;
 mod spans;
 mod tagged;
 
 pub use desc::{
     CameraDesc, CsgOp, FresnelKind, LensDesc, LensShape, LightDesc, MaterialDesc, ObjectDesc,
-    Projection, Rotation, SamplerKind, Scale, SceneDesc, Settings, ShadowKind, SplitKind,
-    TransformStep, V3,
+    Projection, Rotation, Scale, SceneDesc, ShadowKind, SplitKind, TransformStep, V3,
 };
 pub use error::SceneError;
 pub use load::{MAX_SCENE_FILE_BYTES, load_scene, parse_scene, read_scene_text};
 #[cfg(feature = "schema")]
 pub use schema::scene_schema;
+pub use settings::{SamplerKind, Settings};
 pub use spans::{find, find_or_parent, locate};
