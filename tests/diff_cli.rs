@@ -176,6 +176,48 @@ fn png_pairs_use_ldr_flip_and_the_map_is_written() {
     assert_eq!((m.width(), m.height()), (32, 16));
 }
 
+/// Two renders written by `snell render --variance` carry their degrees of freedom
+/// (`snell:varianceDof`: 256 spp in 16 default batches of 4×4, so 15), and `snell diff`
+/// refers the worst pixel to Student's t on them: 15 where TEST's variance is floored to REF's,
+/// up to 30 (Welch–Satterthwaite of two 15s) where TEST's own is used.
+#[test]
+fn rendered_exrs_are_diffed_on_their_stated_degrees_of_freedom() {
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/soft_shadow_64.json");
+    let (a, b, json) = (tmp("dof-a.exr"), tmp("dof-b.exr"), tmp("dof.json"));
+    for (out, seed) in [(&a, "1"), (&b, "2")] {
+        let o = snell(&[
+            "render",
+            s(&scene),
+            "-o",
+            s(out),
+            "--spp",
+            "256",
+            "--seed",
+            seed,
+            "--variance",
+            "-q",
+        ]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    let o = snell(&["diff", s(&a), s(&b), "--json", s(&json)]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let st = &v["stats"];
+    let nu = st["max_z_dof"].as_f64().expect("the worst pixel's dof");
+    assert!((15.0..=30.0).contains(&nu), "{nu}");
+    assert!(st["max_abs_z"].as_f64().unwrap() < st["max_z_raw"].as_f64().unwrap().abs());
+}
+
 #[test]
 fn fixtures_check_passes_then_reports_a_stale_reference() {
     let dir = tmp("fixtures");

@@ -9,9 +9,10 @@ Three independent implementations look at the same files:
    - the mean over R, G, B must equal `snell diff X X --json`'s `mean_ref`;
    - OpenImageIO writes back what it read, and `snell diff X COPY` must find max |diff| = 0;
    - variance channels: a TEST image `R,G,B + c·sqrt(variance)` (as OpenImageIO read them) is
-     diffed against X; snell's chi²/dof, max |z| and per-channel pooled z, computed from
-     *its* reading of the variance, must equal the same figures computed here from
-     OpenImageIO's reading.
+     diffed against X; snell's chi²/dof, max |z| (the raw `max_z_raw`: snell tests the normal
+     equivalent of its Student t on the file's `snell:varianceDof`) and per-channel pooled z,
+     computed from *its* reading of the variance, must equal the same figures computed here
+     from OpenImageIO's reading.
 2. **idiff.** `snell diff --verdict classic` and OpenImageIO's `idiff` agree on the verdict
    (PASS / WARN / FAIL), the number of failing pixels, and the mean, RMS and max error, for
    image pairs that are identical, a noisy re-render, biased (light 3 % brighter) and shifted
@@ -239,10 +240,10 @@ def variance_probe(snell, path, spec, px, tmp: Path, t: Tally, label: str) -> No
     pooled = [float(d[..., c][live[..., c]].sum() / math.sqrt(v[..., c][live[..., c]].sum()))
               for c in range(3)]
     ok = (s["values"] == int(live.sum()) and agree(s["chi2_per_dof"], chi2, 1e-9)
-          and agree(s["max_abs_z"], zmax, 1e-9)
+          and agree(abs(s["max_z_raw"]), zmax, 1e-9)
           and all(agree(a, b, 1e-9) for a, b in zip(s["pooled_z_rgb"], pooled)))
     t.check(ok, f"{label}: variance as snell reads it: chi2/dof {s['chi2_per_dof']:.9f} "
-                f"(ours {chi2:.9f}), max|z| {s['max_abs_z']:.6f} ({zmax:.6f}), "
+                f"(ours {chi2:.9f}), max|z| {abs(s['max_z_raw']):.6f} ({zmax:.6f}), "
                 f"{s['values']} values ({int(live.sum())})")
 
 

@@ -2,7 +2,8 @@
 
 Renders a fixture scene to EXR (with variance channels) and to PNG, then checks with
 OpenImageIO, an independent reader: channel names, size, float type, finite non-negative
-values, and that the PNG preview is the sRGB encoding of the clamped EXR to within one 8-bit
+values, the variance channels' degrees of freedom in the layer attribute `snell:varianceDof`
+(an int: 3 for the 4 spp rendered here, in 4 batches of one sample), and that the PNG preview is the sRGB encoding of the clamped EXR to within one 8-bit
 step. Exit status 1 on any mismatch.
 
 usage: python tools/oiio_readback.py path/to/snell
@@ -51,6 +52,9 @@ def main() -> int:
                 continue
             if spec.format != oiio.FLOAT:
                 failures.append(f"{exr.name}: stored as {spec.format}, expected float")
+            dof = spec.getattribute("snell:varianceDof")
+            if dof != 3 or not isinstance(dof, int):
+                failures.append(f"{exr.name}: snell:varianceDof is {dof!r}, expected the int 3")
             if not np.all(np.isfinite(pixels)) or np.any(pixels < 0):
                 failures.append(f"{exr.name}: non-finite or negative values")
             rgb = np.stack([pixels[:, :, names.index(c)] for c in "RGB"], axis=-1)
@@ -72,7 +76,7 @@ def main() -> int:
             if worst > 1.0:
                 failures.append(f"{png.name}: preview differs from sRGB(EXR) by {worst} steps")
             print(f"  {scene.stem}: {spec.width}x{spec.height}, channels {sorted(names)}, "
-                  f"mean {rgb.mean():.4f}, PNG within {worst:.0f} step(s) of sRGB(EXR)")
+                  f"variance dof {dof}, mean {rgb.mean():.4f}, PNG within {worst:.0f} step(s) of sRGB(EXR)")
     for f in failures:
         print("FAIL", f)
     print(f"oiio_readback: {checks - len(failures)} passed, {len(failures)} failed")

@@ -24,7 +24,7 @@
 //!   `z` is taken as normal. Calibration (`max_z_calibration` in tests/diff.rs, 128 honest
 //!   re-renders of tests/scenes/soft_shadow_64.json at 64 and at 256 spp against a 1024-spp
 //!   reference, all in 16 default batches): referred to t, no Šidák p below 0.05 (smallest
-//!   0.09–0.10, so the test is conservative); taken as normal, 81 and 44 of 128 below 0.05.
+//!   0.09–0.12, so the test is conservative); taken as normal, 81 and 44 of 128 below 0.05.
 //! - `χ²/dof = mean(z²)` (of the raw `z`) is reported, not tested: with estimated variances `z` is only
 //!   approximately normal (Student-like tails from a few batches per pixel, and the floor
 //!   below), so a χ² test of many thousand values would be decided by those approximations,
@@ -43,9 +43,9 @@
 //! honest re-renders). REF's variance, from many more samples, predicts TEST's at every pixel
 //! once scaled by the global ratio `k = Σvar_t / Σvar_r` (≈ spp_ref / spp_test); we use
 //! `var_t ← max(var_t, k·var_r)`, which keeps any genuinely larger TEST variance and only ever
-//! makes the tests more conservative. Where the floor is taken, TEST's degrees of freedom are
-//! REF's (`k` is a ratio of sums over the whole image, known far better than any one pixel's
-//! variance). The floor is kept with Student's t: TEST's own variance on its own degrees of
+//! makes the tests more conservative. Where the floor is taken, `v = (1 + k)·var_r` is REF's
+//! one estimate, on REF's degrees of freedom (`k` is a ratio of sums over the whole image,
+//! known far better than any one pixel's variance). The floor is kept with Student's t: TEST's own variance on its own degrees of
 //! freedom, without the floor, put 108 of the 128 Šidák p-values at 64 spp below 0.05, some
 //! below 0.0005 (batches of 2×2 strata give discrete batch means, far from the normal the t
 //! assumes); 8 of 128 at 256 spp.
@@ -68,6 +68,11 @@ pub(crate) const POOLED_ALPHA: f64 = 1e-3;
 pub(crate) const POOLED_TESTS: usize = 4;
 /// Family-wise false-alarm rate of the max-|z| test, Šidák-corrected over all tested values.
 pub(crate) const MAX_Z_ALPHA: f64 = 1e-3;
+/// Degrees of freedom above which `z` is taken as normal: Student's t on 10⁴ differs from the
+/// normal by under 0.1 % at the Šidák levels of any image (`(z³ + z)/(4ν)`, A&S 26.7.5), and
+/// its p-value's continued fraction needs `O(√ν)` terms, which a hostile `snell:varianceDof`
+/// of 2³¹ would make a CPU trap.
+pub(crate) const MAX_STUDENT_DOF: f64 = 1e4;
 /// Relative size of a difference that a zero-variance value may have and still match
 /// (f32 rounding of equal estimates).
 pub(crate) const ZERO_VARIANCE_TOLERANCE: f64 = 1e-6;
@@ -202,14 +207,14 @@ pub(crate) fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<Sta
             let vr = var_r[i][c].max(0.0) as f64;
             // TEST's variance and its degrees of freedom: its own, or the floor `k·var_r`
             // with REF's (module doc).
-            let (vt, dt) = match var_t {
-                None => (0.0, None),
+            let (vt, floored) = match var_t {
+                None => (0.0, false),
                 Some(vt) => {
                     let own = vt[i][c].max(0.0) as f64;
                     if own >= k * vr {
-                        (own, dof_t)
+                        (own, false)
                     } else {
-                        (k * vr, dof_r)
+                        (k * vr, true)
                     }
                 }
             };
@@ -232,12 +237,21 @@ pub(crate) fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<Sta
             // The normal equivalent is at most |z|, so it is only needed where |z| could
             // count or set a new maximum.
             if z.abs() > 3.0 || z.abs() > max_z {
-                let dof = welch_dof(vr, dof_r, vt, dt);
+                // Floored, `v = (1 + k)·var_r` is REF's one estimate, on REF's dof.
+                let dof = if floored {
+                    dof_r
+                } else {
+                    welch_dof(vr, dof_r, vt, dof_t)
+                }
+                .filter(|&nu| nu <= MAX_STUDENT_DOF);
                 let ze = normal_equivalent(z, dof);
                 over3 += (ze > 3.0) as u64;
                 over5 += (ze > 5.0) as u64;
                 if ze > max_z {
-                    (max_z, max_raw, max_dof) = (ze, z, dof);
+                    // A raw |z| kept by `normal_equivalent` (p below f64's range) was not
+                    // referred to t.
+                    let referred = dof.filter(|_| ze < z.abs());
+                    (max_z, max_raw, max_dof) = (ze, z, referred);
                     max_at = (i % reference.width, i / reference.width, c);
                 }
             }
@@ -313,6 +327,56 @@ mod tests {
         assert_eq!(welch_dof(0.0, Some(3.0), 0.0, Some(3.0)), None);
     }
 
+    /// Two pixels (grey, so each is three equal values), variances REF 1 and 1, TEST 1.5 and
+    /// 0.5, so `k = 1`; TEST's second pixel is floored to 1. `gap` is added to TEST's pixel
+    /// `at`.
+    fn pair(at: usize, gap: f32, dof_r: Option<u32>, dof_t: Option<u32>) -> StatsReport {
+        use crate::diff::SourceKind;
+        let image = |rgb: [f32; 2], var: [f32; 2], dof| DiffImage {
+            width: 2,
+            height: 1,
+            layout: vec!["R".into(), "G".into(), "B".into()],
+            rgb: rgb.iter().map(|&v| [v; 3]).collect(),
+            alpha: None,
+            variance: Some(var.iter().map(|&v| [v; 3]).collect()),
+            variance_dof: dof,
+            srgb8: None,
+            kind: SourceKind::Exr,
+            ignored_channels: vec![],
+        };
+        let mut t = [10.0f32; 2];
+        t[at] += gap;
+        statistical(
+            &image([10.0; 2], [1.0; 2], dof_r),
+            &image(t, [1.5, 0.5], dof_t),
+        )
+        .unwrap()
+    }
+
+    /// Where TEST's own variance is used, `z` is referred to the Welch–Satterthwaite dof of
+    /// both parts; where it is floored, `v = (1 + k)·var_r` is one estimate on REF's dof, not
+    /// two independent ones; beyond `MAX_STUDENT_DOF`, and without dof, `z` is normal.
+    #[test]
+    fn each_value_is_referred_to_the_dof_of_its_variance() {
+        // Own: (1 + 1.5)² / (1/15 + 1.5²/15) = 6.25 · 15 / 3.25.
+        let own = pair(0, 10.0, Some(15), Some(15));
+        let nu = own.max_z_dof.unwrap();
+        assert!((nu - 6.25 * 15.0 / 3.25).abs() < 1e-9, "{nu}");
+        assert_eq!(own.max_z_raw, 10.0 / 2.5f64.sqrt());
+        assert!((own.max_abs_z - normal_equivalent(own.max_z_raw, Some(nu))).abs() < 1e-12);
+        // Floored: REF's 15, whatever TEST states.
+        let floored = pair(1, 8.0, Some(15), Some(40));
+        assert_eq!(floored.max_z_dof, Some(15.0));
+        assert_eq!(floored.max_z_raw, 8.0 / 2.0f64.sqrt());
+        // Normal: no dof, or too many to matter.
+        for (r, t) in [(None, None), (Some(100_000), Some(100_000))] {
+            let n = pair(1, 8.0, r, t);
+            assert_eq!((n.max_z_dof, n.max_abs_z), (None, 8.0 / 2.0f64.sqrt()));
+        }
+        // Referred to t, the same gap is a smaller normal equivalent.
+        assert!(floored.max_abs_z < 8.0 / 2.0f64.sqrt());
+    }
+
     /// The normal equivalent of t keeps its p-value: t = 2.131 on 15 dof is the two-sided 5 %
     /// point (Student's table), so its equivalent is 1.960; many dof is the identity; it never
     /// exceeds |t|, and an astronomically large t stays finite.
@@ -323,8 +387,17 @@ mod tests {
         let ze = normal_equivalent(-4.072_8, Some(15.0)); // two-sided 0.1 % point
         assert!((ze - 3.290_527).abs() < 1e-3, "{ze}");
         assert_eq!(normal_equivalent(-2.5, None), 2.5);
-        for t in [0.0, 0.5, 3.0, 8.0, 40.0] {
-            assert!(normal_equivalent(t, Some(4.0)) <= t);
+        // Increasing in |t|, and in ν toward |t| itself.
+        let grid = [0.0, 0.5, 1.0, 3.0, 8.0, 40.0, 1e3];
+        for w in grid.windows(2) {
+            assert!(normal_equivalent(w[0], Some(4.0)) < normal_equivalent(w[1], Some(4.0)));
+        }
+        for nu in [3.0, 15.0, 60.0, 1e3] {
+            let (a, b) = (
+                normal_equivalent(5.0, Some(nu)),
+                normal_equivalent(5.0, Some(4.0 * nu)),
+            );
+            assert!(a < b && b < 5.0, "{nu}: {a} {b}");
         }
         let huge = normal_equivalent(1e200, Some(15.0));
         assert!(huge.is_finite() && huge > 10.0, "{huge}");

@@ -225,4 +225,34 @@ mod tests {
         }
         let _ = std::fs::remove_dir_all(&dir);
     }
+
+    /// A `snell:varianceDof` that is negative or not an `int` states nothing: read as `None`.
+    #[test]
+    fn a_negative_or_mistyped_variance_dof_is_no_statement() {
+        let dir = std::env::temp_dir().join(format!("snell-exr-baddof-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let bad = [AttributeValue::I32(-5), AttributeValue::F32(15.0)];
+        for (k, value) in bad.into_iter().enumerate() {
+            let mut attributes = LayerAttributes::default();
+            attributes
+                .other
+                .insert(Text::from(VARIANCE_DOF_ATTRIBUTE), value);
+            let channels: SmallVec<[AnyChannel<FlatSamples>; 4]> = ["R", "G", "B"]
+                .iter()
+                .map(|n| AnyChannel::new(*n, FlatSamples::F32(vec![0.5; 2])))
+                .collect();
+            let layer = Layer::new(
+                (2, 1),
+                attributes,
+                Encoding::UNCOMPRESSED,
+                AnyChannels::sort(channels),
+            );
+            let path = dir.join(format!("{k}.exr"));
+            Image::from_layer(layer).write().to_file(&path).unwrap();
+            let back = read_exr(&path).unwrap();
+            assert_eq!(back.variance_dof, None, "attribute {k}");
+            assert_eq!(back.channel("R"), Some(&[0.5f32; 2][..]));
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

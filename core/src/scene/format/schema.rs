@@ -1,7 +1,8 @@
 //! The JSON Schema of the scene file (feature `schema`; `snell schema` prints it, and
 //! docs/scene.schema.json is its committed copy).
 //!
-//! It is derived with `schemars` from the serde description types in `desc.rs`, so it follows
+//! It is derived with `schemars` from the serde description types in `desc.rs` and
+//! `settings.rs`, so it follows
 //! them: field names, types, defaults, required fields, the choices of every enum, the `type`
 //! tag of materials, lights and objects, and `additionalProperties: false` where the loader
 //! refuses unknown fields. The limits a schema can state are added to it: the render settings'

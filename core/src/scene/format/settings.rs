@@ -51,11 +51,10 @@ impl Settings {
         } else {
             1
         };
-        let largest = (1..)
-            .map(|side: u32| side * side)
-            .take_while(|&b| b.saturating_mul(DEFAULT_MIN_BATCHES) <= spp)
-            .filter(|&b| spp.is_multiple_of(b))
-            .last()
+        let largest = (1..=(spp / DEFAULT_MIN_BATCHES).isqrt())
+            .rev()
+            .map(|side| side * side)
+            .find(|&b| spp.is_multiple_of(b))
             .unwrap_or(1);
         largest.max(floor)
     }
@@ -71,7 +70,8 @@ impl Settings {
     }
 }
 
-/// Fewest batches the default batch leaves a pixel with (from 144 spp up): 16 batches give the
+/// Fewest batches the default batch leaves a pixel with (from 64 spp up; from 144 spp the batch
+/// is larger than 2×2, where `spp` allows a larger square): 16 batches give the
 /// variance 15 degrees of freedom, so `snell diff`'s per-pixel Student-t critical value on the
 /// 15–30 degrees of freedom of one or two such images is 1.3–1.8× the normal one at the Šidák
 /// level of a 64 × 64 image (7.0–9.6 against 5.36), while each batch keeps `spp / 16` samples
@@ -138,6 +138,11 @@ mod tests {
             (Jittered, 4096, 256),
             (Jittered, 400, 25),
             (Jittered, 144, 9),
+            (Jittered, 225, 9),
+            (Jittered, 81, 1),
+            (Jittered, 169, 1),
+            (Jittered, 196, 4),
+            (Jittered, 1 << 20, 1 << 16),
             (Regular, 64, 4),
             (Regular, 1024, 64),
             (Jittered, 9, 1),
@@ -154,6 +159,9 @@ mod tests {
             assert_eq!(s.batch_size(), want, "{kind:?} at {spp} spp");
             assert!(spp.is_multiple_of(want));
         }
+        // Beyond the format's limits it still ends, with a square that divides.
+        assert_eq!(Settings::auto_batch(Jittered, u32::MAX), 1);
+        assert_eq!(Settings::auto_batch(Jittered, 1 << 30), 1 << 26);
         let own = Settings {
             spp: 64,
             batch: Some(16),
