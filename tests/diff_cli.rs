@@ -23,6 +23,14 @@ fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
+/// `snell diff A B --json JSON`, which must pass (exit 0); the JSON report.
+fn passing_diff(a: &Path, b: &Path, json: &Path) -> serde_json::Value {
+    let o = snell(&["diff", s(a), s(b), "--json", s(json)]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(0), "{out}");
+    serde_json::from_slice(&std::fs::read(json).unwrap()).unwrap()
+}
+
 /// A smooth 16×8 test pattern, exactly representable in half precision.
 fn pattern(x: usize, y: usize, c: usize) -> f32 {
     ((x * 3 + y * 5 + c * 7) % 16) as f32 / 8.0
@@ -73,15 +81,7 @@ fn channels_are_matched_by_name_whatever_the_order_and_sample_type() {
     let b = tmp("bgr_f16.exr");
     write_layout(&a, &["R", "G", "B"], false, 1.0);
     write_layout(&b, &["B", "R", "G"], true, 1.0);
-    let json = tmp("order.json");
-    let o = snell(&["diff", s(&a), s(&b), "--json", s(&json)]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stdout)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let v = passing_diff(&a, &b, &tmp("order.json"));
     assert_eq!(v["classic"]["max_abs"], 0.0);
     assert_eq!(v["verdict"], "PASS");
     assert_eq!(v["deciding"][0], "classic");
@@ -204,14 +204,7 @@ fn rendered_exrs_are_diffed_on_their_stated_degrees_of_freedom() {
             String::from_utf8_lossy(&o.stderr)
         );
     }
-    let o = snell(&["diff", s(&a), s(&b), "--json", s(&json)]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stdout)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let v = passing_diff(&a, &b, &json);
     let st = &v["stats"];
     let nu = st["max_z_dof"].as_f64().expect("the worst pixel's dof");
     assert!((15.0..=30.0).contains(&nu), "{nu}");
