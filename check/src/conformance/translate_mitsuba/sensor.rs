@@ -16,7 +16,8 @@
 //!   a `square` lens is refused. A lens of size 0 is a pinhole (`perspective`; Mitsuba's
 //!   `thinlens` would replace a zero radius by ε).
 
-use super::{Mistranslation, num, vec3};
+use super::Mistranslation;
+use super::xml::{num, vec3};
 use serde_json::Value;
 
 /// The `<sensor>` element of `desc` (its camera, film and sampler), `spp` samples per pixel
