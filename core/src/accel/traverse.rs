@@ -5,7 +5,7 @@
 
 pub(crate) use super::slab::TraversalRay;
 use super::slab::{FAR_SCALE, slab8};
-use super::wide::{Child, Node, WIDTH, WideBvh};
+use super::wide::{Child, WIDTH, WideBvh};
 use crate::math::Ray;
 use std::mem::MaybeUninit;
 
@@ -13,26 +13,11 @@ use std::mem::MaybeUninit;
 /// in cache, and the wait for them dominates traversal).
 #[inline(always)]
 fn prefetch(bvh: &WideBvh, word: u32) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-        let (ptr, bytes) = match Child::decode(word) {
-            Child::Node(i) => (&bvh.nodes[i as usize] as *const Node as *const i8, 256),
-            Child::Packet(p) => (
-                &bvh.packets[p as usize] as *const _ as *const i8,
-                std::mem::size_of::<crate::geometry::TrianglePacket>(),
-            ),
-            Child::Leaf { .. } => return,
-        };
-        let mut off = 0;
-        while off < bytes {
-            // SAFETY: a prefetch never faults; the address is inside the element.
-            unsafe { _mm_prefetch::<_MM_HINT_T0>(ptr.wrapping_add(off)) };
-            off += 64;
-        }
+    match Child::decode(word) {
+        Child::Node(i) => crate::math::prefetch(&bvh.nodes[i as usize]),
+        Child::Packet(p) => crate::math::prefetch(&bvh.packets[p as usize]),
+        Child::Leaf { .. } => {}
     }
-    #[cfg(not(target_arch = "x86_64"))]
-    let _ = (bvh, word);
 }
 
 /// Entries kept inline; deeper trees spill to the heap (never for sane inputs).

@@ -45,7 +45,7 @@
 
 use crate::accel::Accel;
 use crate::geometry::Triangle;
-use crate::math::{Interval, Ray};
+use crate::math::{Interval, Ray, prefetch};
 use crate::output::npy;
 use crate::primitive::{Prim, Shape};
 use crate::scene::mesh;
@@ -260,24 +260,6 @@ pub fn run_queries_in_order<T: Send + Sync + Copy + Default>(
 /// How many places ahead in the order [`run_queries_in_order`] prefetches a query: a few
 /// queries' worth of tracing covers a memory latency.
 const AHEAD: usize = 4;
-
-/// Start loading `q` into the cache (a query read out of order is rarely there).
-#[inline(always)]
-fn prefetch(q: &Query) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-        // A query (48 bytes) may straddle two cache lines: fetch its first and last byte's.
-        let p = q as *const Query as *const i8;
-        // SAFETY: a prefetch never faults, and both addresses are inside the live query.
-        unsafe {
-            _mm_prefetch::<_MM_HINT_T0>(p);
-            _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(std::mem::size_of::<Query>() - 1));
-        }
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    let _ = q;
-}
 
 #[cfg(test)]
 mod tests {
