@@ -128,6 +128,32 @@ fn plan_describes_what_the_scene_needs_and_skips() {
     let text = String::from_utf8(o.stdout).unwrap();
     assert!(text.contains("81921 triangles"), "{text}");
     assert!(text.contains("pinhole (no lens samples)"), "{text}");
+    // The scene names no batch: its default, and the variance's degrees of freedom.
+    assert!(text.contains("batches:"), "{text}");
+}
+
+/// `snell plan` states the default batch the scene's spp gives: 1024 jittered spp are 16
+/// batches of 8×8 strata, 15 degrees of freedom.
+#[test]
+fn plan_states_the_default_batch_and_its_degrees_of_freedom() {
+    let dir = std::env::temp_dir().join(format!("snell-plan-batch-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("s.json");
+    std::fs::write(
+        &scene,
+        r#"{"render": {"width": 4, "height": 4, "spp": 1024}, "camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0]}}"#,
+    )
+    .unwrap();
+    let o = snell().arg("plan").arg(&scene).output().unwrap();
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        text.contains(
+            "batches:       16 of 64 sample(s) (8×8 strata), variance of the mean on 15 dof"
+        ),
+        "{text}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

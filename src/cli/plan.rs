@@ -5,6 +5,7 @@ use super::render::load;
 use snell_core::light::Light;
 use snell_core::primitive::Shape;
 use snell_core::render::Plan;
+use snell_core::scene::format::SamplerKind;
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -20,6 +21,18 @@ pub fn run(path: &Path) -> Result<(), CliError> {
         s.sampler.name(),
         s.seed,
         s.max_depth
+    );
+    let batch = s.batch_size().clamp(1, s.spp.max(1));
+    let side = batch.isqrt();
+    let strata = if s.sampler != SamplerKind::Random && batch > 1 {
+        format!(" ({side}×{side} strata)")
+    } else {
+        String::new()
+    };
+    println!(
+        "  batches:       {} of {batch} sample(s){strata}, variance of the mean on {} dof",
+        s.spp / batch,
+        s.variance_dof()
     );
     let mut kinds: BTreeMap<&str, usize> = BTreeMap::new();
     for p in scene.accel.prims() {
