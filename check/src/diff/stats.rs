@@ -25,10 +25,10 @@
 //!   re-renders of tests/scenes/soft_shadow_64.json at 64 and at 256 spp against a 1024-spp
 //!   reference, all in 16 default batches): referred to t, no Šidák p below 0.05 (smallest
 //!   0.09–0.12, so the test is conservative); taken as normal, 81 and 44 of 128 below 0.05.
-//! - `χ²/dof = mean(z²)` (of the raw `z`) is reported, not tested: with estimated variances `z` is only
-//!   approximately normal (Student-like tails from a few batches per pixel, and the floor
-//!   below), so a χ² test of many thousand values would be decided by those approximations,
-//!   not by the images. snell's variance channels are unbiased for every sampler
+//! - `χ²/dof = mean(z²)` (of the raw `z`) is reported, not tested: with estimated variances
+//!   `z` is only approximately normal (Student-like tails from a few batches per pixel, and
+//!   the floor below), so a χ² test of many thousand values would be decided by those
+//!   approximations, not by the images. snell's variance channels are unbiased for every sampler
 //!   (docs/conventions.md#variance-of-the-mean), which is what the pooled test needs; a render
 //!   made in one batch of a stratified sampler overstates it, making the tests conservative.
 //!
@@ -37,18 +37,19 @@
 //! otherwise it is an unexplained difference and fails the diff by itself. Such values are
 //! counted and excluded from `Z` and from the max-|z| test.
 //!
-//! TEST's variance floor: a per-pixel sample variance from few samples is itself very noisy, and small exactly when
-//! the samples missed a rare bright feature — the same event that makes `d` large — so `z`
-//! computed with it has heavy tails (at 64 spp, max |z| over a 160×120 image reached 8.5 on
-//! honest re-renders). REF's variance, from many more samples, predicts TEST's at every pixel
-//! once scaled by the global ratio `k = Σvar_t / Σvar_r` (≈ spp_ref / spp_test); we use
-//! `var_t ← max(var_t, k·var_r)`, which keeps any genuinely larger TEST variance and only ever
-//! makes the tests more conservative. Where the floor is taken, `v = (1 + k)·var_r` is REF's
-//! one estimate, on REF's degrees of freedom (`k` is a ratio of sums over the whole image,
-//! known far better than any one pixel's variance). The floor is kept with Student's t: TEST's own variance on its own degrees of
-//! freedom, without the floor, put 108 of the 128 Šidák p-values at 64 spp below 0.05, some
-//! below 0.0005 (batches of 2×2 strata give discrete batch means, far from the normal the t
-//! assumes); 8 of 128 at 256 spp.
+//! TEST's variance floor: a per-pixel sample variance from few samples is itself very noisy,
+//! and small exactly when the samples missed a rare bright feature — the same event that
+//! makes `d` large — so `z` computed with it has heavy tails (at 64 spp, max |z| over a
+//! 160×120 image reached 8.5 on honest re-renders). REF's variance, from many more samples,
+//! predicts TEST's at every pixel once scaled by the global ratio `k = Σvar_t / Σvar_r`
+//! (≈ spp_ref / spp_test); we use `var_t ← max(var_t, k·var_r)`, which keeps any genuinely
+//! larger TEST variance and only ever makes the tests more conservative. Where the floor is
+//! taken, `v = (1 + k)·var_r` is REF's one estimate, on REF's degrees of freedom (`k` is a
+//! ratio of sums over the whole image, known far better than any one pixel's variance). The
+//! floor is kept with Student's t: TEST's own variance on its own degrees of freedom, without
+//! the floor, put 108 of the 128 Šidák p-values at 64 spp below 0.05, some below 0.0005
+//! (batches of 2×2 strata give discrete batch means, far from the normal the t assumes); 8 of
+//! 128 at 256 spp.
 //!
 //! If TEST has no variance channels it is treated as exact (`var_t = 0`): right for a converged
 //! or deterministic image, too strict for a noisy one — the report says which was used.
