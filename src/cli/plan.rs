@@ -31,7 +31,7 @@ pub fn run(path: &Path) -> Result<(), CliError> {
     };
     println!(
         "  batches:       {} of {batch} sample(s){strata}, variance of the mean on {} dof",
-        s.spp / batch,
+        s.batches(),
         s.variance_dof()
     );
     let mut kinds: BTreeMap<&str, usize> = BTreeMap::new();

@@ -155,11 +155,11 @@ pub(crate) fn welch_dof(
 }
 
 /// The normal-equivalent `|z|` of a Student-t statistic on `dof` degrees of freedom: the
-/// `|z|` with the same two-sided p-value, `Φ⁻¹(1 − p/2)`. `None` (many degrees of freedom)
-/// leaves `|z|` as is; a p-value below f64's range (|t| far beyond any critical value) keeps
-/// the raw `|z|`, which can only be larger.
+/// `|z|` with the same two-sided p-value, `Φ⁻¹(1 − p/2)`. `None`, or more than
+/// [`MAX_STUDENT_DOF`], leaves `|z|` as is (normal); so does a p-value below f64's range (|t|
+/// far beyond any critical value), keeping the raw `|z|`, which can only be larger.
 pub(crate) fn normal_equivalent(z: f64, dof: Option<f64>) -> f64 {
-    match dof {
+    match dof.filter(|&nu| nu <= MAX_STUDENT_DOF) {
         None => z.abs(),
         Some(nu) => {
             let p = t_two_sided_p(z, nu);
@@ -243,14 +243,13 @@ pub(crate) fn statistical(reference: &DiffImage, test: &DiffImage) -> Option<Sta
                     dof_r
                 } else {
                     welch_dof(vr, dof_r, vt, dof_t)
-                }
-                .filter(|&nu| nu <= MAX_STUDENT_DOF);
+                };
                 let ze = normal_equivalent(z, dof);
                 over3 += (ze > 3.0) as u64;
                 over5 += (ze > 5.0) as u64;
                 if ze > max_z {
-                    // A raw |z| kept by `normal_equivalent` (p below f64's range) was not
-                    // referred to t.
+                    // A raw |z| kept by `normal_equivalent` (normal, or p below f64's range)
+                    // was not referred to t.
                     let referred = dof.filter(|_| ze < z.abs());
                     (max_z, max_raw, max_dof) = (ze, z, referred);
                     max_at = (i % reference.width, i / reference.width, c);

@@ -64,9 +64,19 @@ impl Settings {
     /// set, so a test that takes it at face value is conservative). Written into the EXR
     /// header as `snell:varianceDof`, so `snell diff` can use Student's t for each pixel.
     pub fn variance_dof(&self) -> u32 {
+        let batches = self.batches();
+        if batches >= 2 {
+            batches - 1
+        } else {
+            self.spp.max(1) - 1
+        }
+    }
+
+    /// Independent batches a pixel's samples make: `spp / batch`, the batch taken within
+    /// `1..=spp`.
+    pub fn batches(&self) -> u32 {
         let spp = self.spp.max(1);
-        let batches = spp / self.batch_size().clamp(1, spp);
-        if batches >= 2 { batches - 1 } else { spp - 1 }
+        spp / self.batch_size().clamp(1, spp)
     }
 }
 
