@@ -5,14 +5,14 @@
 
 pub(crate) use super::slab::TraversalRay;
 use super::slab::{FAR_SCALE, slab8};
-use super::wide::{Child, WIDTH, WideBvh};
+use super::wide::{Child, Node, WIDTH, WideBvh};
 use crate::math::Ray;
 use std::mem::MaybeUninit;
 
 /// Start loading a child that will be visited soon (boxes hit by incoherent rays are rarely
 /// in cache, and the wait for them dominates traversal).
 #[inline(always)]
-fn prefetch(bvh: &WideBvh, word: u32) {
+pub(crate) fn prefetch(bvh: &WideBvh, word: u32) {
     match Child::decode(word) {
         Child::Node(i) => crate::math::prefetch(&bvh.nodes[i as usize]),
         Child::Packet(p) => crate::math::prefetch(&bvh.packets[p as usize]),
@@ -24,15 +24,26 @@ fn prefetch(bvh: &WideBvh, word: u32) {
 const INLINE: usize = 64;
 
 /// The traversal stack: child words with their entry t. Entries below `len` are initialised.
-struct Stack {
+pub(crate) struct Stack {
     inline: [MaybeUninit<(u32, f32)>; INLINE],
     len: usize,
     spill: Vec<(u32, f32)>,
 }
 
 impl Stack {
+    /// An empty stack (nothing on the heap until it spills).
     #[inline(always)]
-    fn push(&mut self, e: (u32, f32)) {
+    pub(crate) fn new() -> Self {
+        Stack {
+            inline: [const { MaybeUninit::uninit() }; INLINE],
+            len: 0,
+            spill: Vec::new(),
+        }
+    }
+
+    /// Push an entry (onto the heap past [`INLINE`] entries).
+    #[inline(always)]
+    pub(crate) fn push(&mut self, e: (u32, f32)) {
         if self.len < INLINE {
             self.inline[self.len].write(e);
         } else {
@@ -41,8 +52,9 @@ impl Stack {
         self.len += 1;
     }
 
+    /// The last entry pushed, taken off; `None` when empty.
     #[inline(always)]
-    fn pop(&mut self) -> Option<(u32, f32)> {
+    pub(crate) fn pop(&mut self) -> Option<(u32, f32)> {
         if self.len == 0 {
             return None;
         }
@@ -98,47 +110,16 @@ pub(crate) fn traverse<const AVX: bool>(
     mut tmax: f32,
     visit: &mut impl Visit,
 ) {
-    let mut stack = Stack {
-        inline: [const { MaybeUninit::uninit() }; INLINE],
-        len: 0,
-        spill: Vec::new(),
-    };
+    let mut stack = Stack::new();
     let mut cur = 0u32;
     'visit: loop {
         match Child::decode(cur) {
             Child::Node(i) => {
                 let node = &bvh.nodes[i as usize];
                 let mut entry = [0.0; WIDTH];
-                let mut mask = slab8::<AVX>(node, r, tmin, tmax, &mut entry);
-                if mask != 0 {
-                    let first = mask.trailing_zeros() as usize;
-                    mask &= mask - 1;
-                    if mask == 0 {
-                        cur = node.child[first];
-                        continue 'visit;
-                    }
-                    // Two or more: sort by entry t (insertion sort of at most 8), push all
-                    // but the nearest, farthest first.
-                    let mut items = [(0u32, 0.0f32); WIDTH];
-                    items[0] = (node.child[first], entry[first]);
-                    let mut n = 1;
-                    while mask != 0 {
-                        let l = mask.trailing_zeros() as usize;
-                        mask &= mask - 1;
-                        let item = (node.child[l], entry[l]);
-                        let mut j = n;
-                        while j > 0 && items[j - 1].1 > item.1 {
-                            items[j] = items[j - 1];
-                            j -= 1;
-                        }
-                        items[j] = item;
-                        n += 1;
-                    }
-                    for &item in items[1..n].iter().rev() {
-                        prefetch(bvh, item.0);
-                        stack.push(item);
-                    }
-                    cur = items[0].0;
+                let mask = slab8::<AVX>(node, r, tmin, tmax, &mut entry);
+                if let Some(c) = descend(bvh, node, mask, &entry, &mut stack) {
+                    cur = c;
                     continue 'visit;
                 }
             }
@@ -159,6 +140,49 @@ pub(crate) fn traverse<const AVX: bool>(
     }
 }
 
+/// After a node's slab test: the child to visit next, the nearest (least entry t) of those in
+/// `mask`, with the others pushed onto `stack`, farthest first, each prefetched; `None` if the
+/// ray hits no child.
+#[inline(always)]
+pub(crate) fn descend(
+    bvh: &WideBvh,
+    node: &Node,
+    mut mask: u32,
+    entry: &[f32; WIDTH],
+    stack: &mut Stack,
+) -> Option<u32> {
+    if mask == 0 {
+        return None;
+    }
+    let first = mask.trailing_zeros() as usize;
+    mask &= mask - 1;
+    if mask == 0 {
+        return Some(node.child[first]);
+    }
+    // Two or more: sort by entry t (insertion sort of at most 8), push all but the nearest,
+    // farthest first.
+    let mut items = [(0u32, 0.0f32); WIDTH];
+    items[0] = (node.child[first], entry[first]);
+    let mut n = 1;
+    while mask != 0 {
+        let l = mask.trailing_zeros() as usize;
+        mask &= mask - 1;
+        let item = (node.child[l], entry[l]);
+        let mut j = n;
+        while j > 0 && items[j - 1].1 > item.1 {
+            items[j] = items[j - 1];
+            j -= 1;
+        }
+        items[j] = item;
+        n += 1;
+    }
+    for &item in items[1..n].iter().rev() {
+        prefetch(bvh, item.0);
+        stack.push(item);
+    }
+    Some(items[0].0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -167,11 +191,7 @@ mod tests {
     /// first-out across the boundary.
     #[test]
     fn stack_pops_in_reverse_across_the_inline_boundary() {
-        let mut stack = Stack {
-            inline: [const { MaybeUninit::uninit() }; INLINE],
-            len: 0,
-            spill: Vec::new(),
-        };
+        let mut stack = Stack::new();
         let n = INLINE as u32 + 5;
         for i in 0..n {
             stack.push((i, i as f32));
