@@ -36,6 +36,29 @@ pub(super) fn any(accel: &Accel, ray: &Ray, range: Interval) -> bool {
     }
 }
 
+/// [`Accel::intersect_packet`] in the copy for this CPU.
+#[multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn nearest_packet(
+    accel: &Accel,
+    rays: &[Ray],
+    ranges: &[Interval],
+    out: &mut [Option<Hit>],
+) {
+    match_target! {
+        "x86_64+avx2" => accel.intersect_packet_impl::<true>(rays, ranges, out),
+        _ => accel.intersect_packet_impl::<false>(rays, ranges, out),
+    }
+}
+
+/// [`Accel::occluded_packet`] in the copy for this CPU.
+#[multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn any_packet(accel: &Accel, rays: &[Ray], ranges: &[Interval], out: &mut [bool]) {
+    match_target! {
+        "x86_64+avx2" => accel.occluded_packet_impl::<true>(rays, ranges, out),
+        _ => accel.occluded_packet_impl::<false>(rays, ranges, out),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -10,6 +10,7 @@
 mod build;
 mod crossings;
 mod dispatch;
+mod packet;
 mod query;
 mod slab;
 mod traverse;
@@ -20,12 +21,14 @@ use crate::primitive::{Csg, Hit, Instance, Prim, Shape};
 use crate::geometry::{Aabb, SurfacePoint, TriangleHit, WatertightRay};
 use crate::math::{Interval, Ray};
 use build::build_bvh2;
+pub use packet::PACKET_RAYS;
 use std::ops::Range;
 use traverse::visit_leaves;
 use wide::{Child, WideBvh};
 
 /// The best hit so far during traversal: primitive index, and either a small leaf hit or a
 /// nested hit with its path.
+#[derive(Clone, Copy)]
 pub(crate) struct Best {
     k: usize,
     leaf: TriangleHit,

@@ -1,0 +1,319 @@
+//! Packets: up to [`PACKET_RAYS`] rays traced at once, interleaved. Each ray traverses the
+//! [`WideBvh`] alone, exactly as `traverse::traverse` does (its own slab tests, child order,
+//! stack and leaf tests, through the single-ray leaf bodies of `query`), so each answer is the
+//! single-ray query's, bit for bit; but the rays take turns one step (a node or a leaf) at a
+//! time, and each prefetches the node it will visit next before handing over. For random rays
+//! each step starts with a cache miss, and one ray's traversal is a chain of them (the next
+//! node is known only once this one is tested); with eight chains in turn, the misses overlap
+//! instead of adding up (memory-level parallelism). Eight rays beat four and match sixteen on
+//! random rays (benchmarks/RESULTS.md §3, where a shared-traversal packet is measured too).
+
+use super::query::{any_leaf, nearest_leaf};
+use super::slab::{FAR_SCALE, TraversalRay, slab8};
+use super::traverse::{Stack, descend, prefetch};
+use super::wide::{Child, WIDTH, WideBvh};
+use super::{Accel, Best};
+use crate::geometry::{TriangleHit, WatertightRay};
+use crate::math::{Interval, Ray};
+use crate::primitive::Hit;
+
+/// Rays a packet holds.
+pub const PACKET_RAYS: usize = 8;
+
+/// What to do at a leaf for ray `lane` of the packet: given its current `tmax`, return the new
+/// one (smaller after a hit; below the ray's `tmin`, e.g. −∞, to retire the ray).
+pub(crate) trait PacketVisit {
+    fn leaf(&mut self, leaf: Child, lane: usize, t_max: f32) -> f32;
+}
+
+/// The set bits of a mask, lowest first.
+#[inline(always)]
+fn bits(mut mask: u32) -> impl Iterator<Item = usize> {
+    std::iter::from_fn(move || {
+        (mask != 0).then(|| {
+            let l = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            l
+        })
+    })
+}
+
+/// One ray's traversal in [`traverse_stream`]: its stack and the child it visits next.
+struct Lane {
+    stack: Stack,
+    cur: u32,
+}
+
+/// Visit, for each ray of `active` (bit `i` is ray `i`), the leaves it may meet within
+/// `[tmin[i], tmax[i]]` (`tmax` updated as the visitor returns), each ray traversing alone, exactly as
+/// `traverse::traverse` does (the same nodes and leaves, in the same order, so the same
+/// answers, bit for bit), the rays interleaved one step (a node or a leaf) at a time, so that
+/// while one ray waits for its next node to arrive from memory the others work.
+#[inline(always)]
+pub(crate) fn traverse_stream<const AVX: bool>(
+    bvh: &WideBvh,
+    rays: &[TraversalRay; PACKET_RAYS],
+    tmin: &[f32; PACKET_RAYS],
+    tmax: &mut [f32; PACKET_RAYS],
+    active: u32,
+    visit: &mut impl PacketVisit,
+) {
+    if let Some(leaf) = bvh.lone_leaf {
+        for r in bits(active) {
+            tmax[r] = visit.leaf(leaf, r, tmax[r]);
+        }
+        return;
+    }
+    let mut st: [Lane; PACKET_RAYS] = std::array::from_fn(|_| Lane {
+        stack: Stack::new(),
+        cur: 0,
+    });
+    let mut live = active;
+    while live != 0 {
+        for r in bits(live) {
+            let lane = &mut st[r];
+            match Child::decode(lane.cur) {
+                Child::Node(i) => {
+                    let node = &bvh.nodes[i as usize];
+                    let mut entry = [0.0; WIDTH];
+                    let mask = slab8::<AVX>(node, &rays[r], tmin[r], tmax[r], &mut entry);
+                    if let Some(c) = descend(bvh, node, mask, &entry, &mut lane.stack) {
+                        lane.cur = c;
+                        prefetch(bvh, c);
+                        continue;
+                    }
+                }
+                leaf => {
+                    tmax[r] = visit.leaf(leaf, r, tmax[r]);
+                    if tmax[r] < tmin[r] {
+                        live &= !(1 << r);
+                        continue;
+                    }
+                }
+            }
+            loop {
+                match lane.stack.pop() {
+                    Some((c, t0)) if t0 <= tmax[r] * FAR_SCALE => {
+                        lane.cur = c;
+                        break;
+                    }
+                    Some(_) => {}
+                    None => {
+                        live &= !(1 << r);
+                        break;
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The per-ray state of a packet query: rays, their watertight and traversal constants, and
+/// the lanes in use (rays with an empty interval are left out: they hit nothing).
+struct Lanes<'a> {
+    rays: &'a [Ray],
+    ranges: &'a [Interval],
+    wr: [WatertightRay; PACKET_RAYS],
+    tr: [TraversalRay; PACKET_RAYS],
+    tmin: [f32; PACKET_RAYS],
+    tmax: [f32; PACKET_RAYS],
+    active: u32,
+}
+
+impl<'a> Lanes<'a> {
+    #[inline(always)]
+    fn new(accel: &Accel, rays: &'a [Ray], ranges: &'a [Interval]) -> Self {
+        assert!(
+            rays.len() <= PACKET_RAYS && ranges.len() == rays.len() && !rays.is_empty(),
+            "a packet is 1 to {PACKET_RAYS} rays, each with its interval"
+        );
+        let mut l = Lanes {
+            rays,
+            ranges,
+            wr: [WatertightRay::unused(&rays[0]); PACKET_RAYS],
+            tr: [TraversalRay::new(&rays[0]); PACKET_RAYS],
+            tmin: [0.0; PACKET_RAYS],
+            tmax: [f32::NEG_INFINITY; PACKET_RAYS],
+            active: 0,
+        };
+        for (i, (ray, range)) in rays.iter().zip(ranges).enumerate() {
+            if range.max > range.min {
+                l.wr[i] = accel.watertight(ray);
+                l.tr[i] = TraversalRay::new(ray);
+                (l.tmin[i], l.tmax[i]) = (range.min, range.max);
+                l.active |= 1 << i;
+            }
+        }
+        l
+    }
+}
+
+/// Nearest hit for each ray of a packet.
+struct NearestPacket<'a, 'b> {
+    accel: &'a Accel,
+    bvh: &'a WideBvh,
+    lanes: &'b Lanes<'a>,
+    best: &'b mut [Best; PACKET_RAYS],
+}
+
+impl PacketVisit for NearestPacket<'_, '_> {
+    #[inline(always)]
+    fn leaf(&mut self, leaf: Child, r: usize, _t_max: f32) -> f32 {
+        let l = self.lanes;
+        nearest_leaf(
+            self.accel,
+            self.bvh,
+            &l.rays[r],
+            &l.wr[r],
+            l.ranges[r],
+            &mut self.best[r],
+            leaf,
+        )
+    }
+}
+
+/// Any hit for each ray of a packet: a ray retires (−∞) at its first.
+struct AnyPacket<'a, 'b> {
+    accel: &'a Accel,
+    bvh: &'a WideBvh,
+    lanes: &'b Lanes<'a>,
+    hit: u32,
+}
+
+impl PacketVisit for AnyPacket<'_, '_> {
+    #[inline(always)]
+    fn leaf(&mut self, leaf: Child, r: usize, t_max: f32) -> f32 {
+        let l = self.lanes;
+        if any_leaf(
+            self.accel,
+            self.bvh,
+            &l.rays[r],
+            &l.wr[r],
+            l.ranges[r],
+            leaf,
+        ) {
+            self.hit |= 1 << r;
+            f32::NEG_INFINITY
+        } else {
+            t_max
+        }
+    }
+}
+
+impl Accel {
+    /// [`Accel::intersect`] of each ray in `rays` (at most [`PACKET_RAYS`]) within its range,
+    /// into `out`, traced as one packet: each answer is `intersect`'s, bit for bit.
+    ///
+    /// # Panics
+    ///
+    /// If there are more than [`PACKET_RAYS`] rays, or `ranges` or `out` is not as long as
+    /// `rays`.
+    pub fn intersect_packet(&self, rays: &[Ray], ranges: &[Interval], out: &mut [Option<Hit>]) {
+        super::dispatch::nearest_packet(self, rays, ranges, out)
+    }
+
+    /// [`Accel::occluded`] of each ray in `rays` (at most [`PACKET_RAYS`]) within its range,
+    /// into `out`, traced as one packet: each answer is `occluded`'s.
+    ///
+    /// # Panics
+    ///
+    /// As [`Accel::intersect_packet`].
+    pub fn occluded_packet(&self, rays: &[Ray], ranges: &[Interval], out: &mut [bool]) {
+        super::dispatch::any_packet(self, rays, ranges, out)
+    }
+
+    /// [`Accel::intersect_packet`], inlined into each instruction-set variant (`dispatch`).
+    #[inline(always)]
+    pub(super) fn intersect_packet_impl<const AVX: bool>(
+        &self,
+        rays: &[Ray],
+        ranges: &[Interval],
+        out: &mut [Option<Hit>],
+    ) {
+        assert_eq!(out.len(), rays.len(), "one answer a ray");
+        if rays.is_empty() {
+            return;
+        }
+        let mut lanes = Lanes::new(self, rays, ranges);
+        let none = TriangleHit {
+            t: 0.0,
+            b1: 0.0,
+            b2: 0.0,
+        };
+        let mut best = [Best {
+            k: usize::MAX,
+            leaf: none,
+            nested: None,
+        }; PACKET_RAYS];
+        for r in bits(lanes.active) {
+            best[r].leaf.t = ranges[r].max;
+            // The unbounded primitives first, as `intersect` does.
+            for k in self.bounded..self.prims.len() {
+                let range = Interval::new(ranges[r].min, lanes.tmax[r]);
+                let t = self.test_prim(k, &rays[r], &lanes.wr[r], range, &mut best[r]);
+                lanes.tmax[r] = lanes.tmax[r].min(t);
+            }
+        }
+        if let Some(bvh) = &self.bvh {
+            let (tmin, mut tmax, active) = (lanes.tmin, lanes.tmax, lanes.active);
+            let mut v = NearestPacket {
+                accel: self,
+                bvh,
+                lanes: &lanes,
+                best: &mut best,
+            };
+            traverse_stream::<AVX>(bvh, &lanes.tr, &tmin, &mut tmax, active, &mut v);
+        }
+        for (o, b) in out.iter_mut().zip(&best) {
+            *o = (b.k != usize::MAX).then(|| match b.nested {
+                Some(h) => h.prepend(b.k as u32),
+                None => Hit::top(b.leaf.t, b.leaf.b1, b.leaf.b2, b.k as u32),
+            });
+        }
+    }
+
+    /// [`Accel::occluded_packet`], inlined into each instruction-set variant (`dispatch`).
+    #[inline(always)]
+    pub(super) fn occluded_packet_impl<const AVX: bool>(
+        &self,
+        rays: &[Ray],
+        ranges: &[Interval],
+        out: &mut [bool],
+    ) {
+        assert_eq!(out.len(), rays.len(), "one answer a ray");
+        if rays.is_empty() {
+            return;
+        }
+        let lanes = Lanes::new(self, rays, ranges);
+        let mut hit = 0u32;
+        for r in bits(lanes.active) {
+            let blocked = (self.bounded..self.prims.len())
+                .any(|k| self.any_t(k, &rays[r], &lanes.wr[r], ranges[r]).is_finite());
+            hit |= u32::from(blocked) << r;
+        }
+        if let Some(bvh) = &self.bvh {
+            let (tmin, mut tmax) = (lanes.tmin, lanes.tmax);
+            let mut v = AnyPacket {
+                accel: self,
+                bvh,
+                lanes: &lanes,
+                hit,
+            };
+            traverse_stream::<AVX>(
+                bvh,
+                &lanes.tr,
+                &tmin,
+                &mut tmax,
+                lanes.active & !hit,
+                &mut v,
+            );
+            hit = v.hit;
+        }
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = hit & (1 << i) != 0;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

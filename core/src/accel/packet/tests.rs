@@ -1,0 +1,247 @@
+use super::*;
+use crate::accel::{Prim, Shape};
+use crate::geometry::{Plane, Sphere, Triangle};
+use crate::sampling::SampleRng;
+use glam::{DVec3, Vec3A};
+
+fn prim(shape: Shape, index: u32) -> Prim {
+    Prim {
+        shape,
+        material: 0,
+        object: 0,
+        index,
+    }
+}
+
+/// A soup of 2 000 triangles over 300 shared vertices (many shared edges and vertices, so
+/// many exact ties), and rays half aimed at a vertex, half at random points.
+fn soup() -> (Accel, Vec<Vec3A>) {
+    let mut rng = SampleRng::new(3, 0, 0);
+    let mut r = || rng.next_f32() * 2.0 - 1.0;
+    let verts: Vec<Vec3A> = (0..300).map(|_| Vec3A::new(r(), r(), r())).collect();
+    let prims = (0..2000)
+        .map(|i| {
+            let v = |k: usize| verts[(i * 7 + k * 13 + i / 3) % verts.len()];
+            prim(Shape::Triangle(Triangle::new(v(0), v(1), v(2))), i as u32)
+        })
+        .collect();
+    (Accel::build(prims), verts)
+}
+
+/// Rays from a shell around the soup: `coherent` ones from one point over a small cone (as a
+/// camera's), the others from anywhere; every third ray aimed at a vertex.
+fn rays(n: usize, coherent: bool, verts: &[Vec3A], seed: u64) -> Vec<(Ray, Interval)> {
+    let mut rng = SampleRng::new(seed, 0, 0);
+    let mut r = || rng.next_f32() * 2.0 - 1.0;
+    let eye = Vec3A::new(0.4, 0.5, 3.0);
+    (0..n)
+        .map(|i| {
+            let o = if coherent {
+                eye
+            } else {
+                Vec3A::new(r(), r(), r()) * 3.0
+            };
+            let target = if i % 3 == 0 {
+                verts[(i * 11) % verts.len()]
+            } else if coherent {
+                Vec3A::new(r(), r(), 0.0) * 0.8
+            } else {
+                Vec3A::new(r(), r(), r())
+            };
+            let range = match i % 5 {
+                0 => Interval::new(0.2, 0.9),
+                1 => Interval::new(0.5, 0.5),
+                _ => Interval::forward(),
+            };
+            (Ray::new(o, target - o), range)
+        })
+        .collect()
+}
+
+/// Packets of every size from 1 to 8 give each ray the single-ray query's answer bit for bit
+/// (t, barycentrics, primitive; occlusion), on coherent and random rays, through vertices
+/// (exact ties between neighbours, which only the same visiting order breaks the same way) and
+/// with empty and bounded intervals. `packet` runs the packets in one instruction-set copy.
+fn packets_agree_with_single_rays(
+    packet: impl Fn(&Accel, &[Ray], &[Interval], &mut [Option<Hit>], &mut [bool]),
+) {
+    let (accel, verts) = soup();
+    let (mut hits, mut blocked) = (0, 0);
+    for coherent in [true, false] {
+        let all = rays(6_000, coherent, &verts, 7 + coherent as u64);
+        let mut start = 0;
+        let mut size = 1;
+        while start < all.len() {
+            let chunk = &all[start..(start + size).min(all.len())];
+            let (rs, gs): (Vec<Ray>, Vec<Interval>) = chunk.iter().copied().unzip();
+            let mut near = vec![None; rs.len()];
+            let mut occ = vec![false; rs.len()];
+            packet(&accel, &rs, &gs, &mut near, &mut occ);
+            for i in 0..rs.len() {
+                let bits = |h: Option<Hit>| {
+                    h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()))
+                };
+                let one = accel.intersect(&rs[i], gs[i]);
+                assert_eq!(bits(near[i]), bits(one), "ray {} nearest", start + i);
+                let occluded = accel.occluded(&rs[i], gs[i]);
+                assert_eq!(occ[i], occluded, "ray {} occluded", start + i);
+                hits += one.is_some() as u32;
+                blocked += occluded as u32;
+            }
+            start += size;
+            size = size % PACKET_RAYS + 1;
+        }
+    }
+    assert!(
+        hits > 3_000 && blocked > 3_000,
+        "{hits} hits, {blocked} blocked"
+    );
+}
+
+#[test]
+fn packets_give_single_ray_answers_in_the_dispatched_copy() {
+    packets_agree_with_single_rays(|a, rs, gs, near, occ| {
+        a.intersect_packet(rs, gs, near);
+        a.occluded_packet(rs, gs, occ);
+    });
+}
+
+#[test]
+fn packets_give_single_ray_answers_in_the_baseline_copy() {
+    packets_agree_with_single_rays(|a, rs, gs, near, occ| {
+        a.intersect_packet_impl::<false>(rs, gs, near);
+        a.occluded_packet_impl::<false>(rs, gs, occ);
+    });
+}
+
+/// Scenes with unbounded primitives and non-triangle leaves (a plane under spheres), and the
+/// one-leaf tree of a plane beside one sphere: packets give the single-ray bits, for rays that
+/// cross the plane (blocked before any traversal) and rays going up from it or stopping short
+/// of it (which traverse the spheres' leaves).
+#[test]
+fn packets_handle_planes_spheres_and_a_lone_leaf() {
+    let plane = || prim(Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y)), 0);
+    let sphere = |x: f64, z: f64| prim(Shape::Sphere(Sphere::new(DVec3::new(x, 0.6, z), 0.4)), 1);
+    let many: Vec<Prim> = std::iter::once(plane())
+        .chain((0..40).map(|i| sphere((i % 7) as f64 - 3.0, (i / 7) as f64 - 3.0)))
+        .collect();
+    for accel in [
+        Accel::build(many),
+        Accel::build(vec![plane(), sphere(0.0, 0.0)]),
+    ] {
+        let mut rng = SampleRng::new(21, 0, 0);
+        let mut r = || rng.next_f32() * 2.0 - 1.0;
+        let (mut blocked, mut hits, mut n) = (0, 0, 0);
+        for i in 0..600 {
+            let rs: Vec<Ray> = (0..PACKET_RAYS)
+                .map(|j| {
+                    let o = Vec3A::new(r() * 4.0, 1.0 + r().abs() * 3.0, r() * 4.0);
+                    let target = Vec3A::new(r() * 3.0, 0.6, r() * 3.0);
+                    // Every third ray goes up from just above the plane, through the spheres.
+                    if (i + j) % 3 == 0 {
+                        let o = Vec3A::new(target.x, 0.1, target.z);
+                        Ray::new(o, Vec3A::Y)
+                    } else {
+                        Ray::new(o, target - o)
+                    }
+                })
+                .collect();
+            // Half the packets stop where their rays reach y = 0.6, short of the plane.
+            let gs = vec![
+                if i % 2 == 0 {
+                    Interval::forward()
+                } else {
+                    Interval::new(1e-3, 1.0)
+                };
+                PACKET_RAYS
+            ];
+            let (mut near, mut occ) = ([None; PACKET_RAYS], [false; PACKET_RAYS]);
+            accel.intersect_packet(&rs, &gs, &mut near);
+            accel.occluded_packet(&rs, &gs, &mut occ);
+            for i in 0..PACKET_RAYS {
+                let bits = |h: Option<Hit>| h.map(|h| (h.t.to_bits(), h.prim()));
+                let one = accel.intersect(&rs[i], gs[i]);
+                assert_eq!(bits(near[i]), bits(one));
+                assert_eq!(occ[i], accel.occluded(&rs[i], gs[i]));
+                blocked += occ[i] as u32;
+                hits += one.is_some_and(|h| h.prim() < accel.bounded as u32) as u32;
+                n += 1;
+            }
+        }
+        // (Fixed rays: 71 % and 35 % blocked, 3 001 and 131 bounded hits of 4 800.)
+        assert!(
+            blocked > n / 5 && blocked < n * 4 / 5 && hits > n / 50,
+            "{blocked} of {n} blocked, {hits} bounded hits"
+        );
+    }
+}
+
+/// Empty packets are answered with nothing (and touch nothing).
+#[test]
+fn an_empty_packet_answers_nothing() {
+    let (accel, _) = soup();
+    accel.intersect_packet(&[], &[], &mut []);
+    accel.occluded_packet(&[], &[], &mut []);
+}
+
+/// The interleaved traversal is each ray's own, step for step: with a visitor that shrinks
+/// `tmax` or retires the ray at some leaves, every ray meets the same leaves in the same
+/// order with the same `tmax` as `traverse::traverse` gives it alone (so a wrong cull, a
+/// skipped pop or a lost `tmax` would show here even where the final answer hides it).
+#[test]
+fn each_ray_meets_the_leaves_of_its_own_traversal_in_order() {
+    use crate::accel::traverse::traverse;
+    let (accel, verts) = soup();
+    let bvh = accel.bvh.as_ref().unwrap();
+    // What a leaf does to `tmax`: a function of the leaf and the ray alone.
+    let at_leaf = |leaf: Child, r: usize, t: f32| {
+        let h = crate::sampling::splitmix64(u64::from(format!("{leaf:?}").len() as u32) ^ r as u64);
+        match h % 7 {
+            0 => f32::NEG_INFINITY,
+            1 | 2 => t.min(1.5 + (h % 100) as f32 * 0.01),
+            _ => t,
+        }
+    };
+    struct Log<'a, F> {
+        steps: [Vec<(Child, u32)>; PACKET_RAYS],
+        at_leaf: &'a F,
+        base: usize,
+    }
+    impl<F: Fn(Child, usize, f32) -> f32> PacketVisit for Log<'_, F> {
+        fn leaf(&mut self, leaf: Child, lane: usize, t_max: f32) -> f32 {
+            self.steps[lane].push((leaf, t_max.to_bits()));
+            (self.at_leaf)(leaf, self.base + lane, t_max)
+        }
+    }
+    let all = rays(4_000, false, &verts, 31);
+    let (mut steps, mut retired) = (0, 0);
+    for (k, chunk) in all.chunks(PACKET_RAYS).enumerate() {
+        let base = k * PACKET_RAYS;
+        let tr: [TraversalRay; PACKET_RAYS] =
+            std::array::from_fn(|i| TraversalRay::new(&chunk[i % chunk.len()].0));
+        let tmin = [0.0; PACKET_RAYS];
+        let mut tmax = [f32::INFINITY; PACKET_RAYS];
+        let mut log = Log {
+            steps: Default::default(),
+            at_leaf: &at_leaf,
+            base,
+        };
+        let active = (1u32 << chunk.len()) - 1;
+        traverse_stream::<false>(bvh, &tr, &tmin, &mut tmax, active, &mut log);
+        for (i, lane) in log.steps.iter().enumerate().take(chunk.len()) {
+            let mut alone = Vec::new();
+            let mut visit = |leaf: Child, t: f32| {
+                alone.push((leaf, t.to_bits()));
+                at_leaf(leaf, base + i, t)
+            };
+            traverse::<false>(bvh, &tr[i], 0.0, f32::INFINITY, &mut visit);
+            assert_eq!(*lane, alone, "ray {}", base + i);
+            steps += lane.len();
+            retired += (tmax[i] == f32::NEG_INFINITY) as usize;
+        }
+    }
+    assert!(
+        steps > 10_000 && retired > 300,
+        "{steps} leaf steps, {retired} retired"
+    );
+}
