@@ -29,7 +29,7 @@ fn default_set_reports_both_kinds_and_queries_as_table_and_json() {
     assert!(table.starts_with("mesh fixtures/meshes/icosphere.obj (81920 triangles)"));
     assert_eq!(
         table.lines().filter(|l| l.contains(" 1024 ")).count(),
-        8,
+        16,
         "{table}"
     );
     assert!(String::from_utf8_lossy(&o.stderr).contains("BVH build"));
@@ -39,13 +39,16 @@ fn default_set_reports_both_kinds_and_queries_as_table_and_json() {
     let rows = v["rows"].as_array().unwrap();
     let got: Vec<String> = rows
         .iter()
-        .map(|r| format!("{} {} {}", r["rays"], r["query"], r["order"]).replace('"', ""))
+        .map(|r| {
+            let (k, q, o, p) = (&r["rays"], &r["query"], &r["order"], &r["packet"]);
+            format!("{k} {q} {o} {p}").replace('"', "")
+        })
         .collect();
     let mut want = Vec::new();
     for kind in ["coherent", "incoherent"] {
         for query in ["nearest", "any-hit"] {
-            for order in ["input", "coherent"] {
-                want.push(format!("{kind} {query} {order}"));
+            for (order, packet) in [("input", 1), ("coherent", 1), ("input", 8), ("coherent", 8)] {
+                want.push(format!("{kind} {query} {order} {packet}"));
             }
         }
     }
@@ -60,11 +63,12 @@ fn default_set_reports_both_kinds_and_queries_as_table_and_json() {
         let hit = r["hit_fraction"].as_f64().unwrap();
         assert!(hit > 0.0 && hit <= 1.0, "{r}");
     }
-    // Nearest-hit and any-hit agree on which rays hit, in either order.
-    for kind in [0, 4] {
+    // Nearest-hit and any-hit agree on which rays hit, in either order, with or without
+    // packets.
+    for kind in [0, 8] {
         let h = &rows[kind]["hit_fraction"];
         assert!(
-            (kind..kind + 4).all(|i| &rows[i]["hit_fraction"] == h),
+            (kind..kind + 8).all(|i| &rows[i]["hit_fraction"] == h),
             "{rows:?}"
         );
     }

@@ -181,11 +181,12 @@ fn occluded_writes_one_byte_per_ray_and_threads_do_not_change_output() {
     assert!(hits(&a).iter().any(|r| r[0].is_finite()));
 }
 
-/// `--order coherent` traces the rays sorted and writes each answer to its input row: the
-/// nearest-hit and occluded files are byte-identical to input order's, on rays from every side
-/// (every direction octant, some missing the mesh's bounds), on 1 and 2 threads.
+/// `--order coherent` traces the rays sorted and writes each answer to its input row, and
+/// `--packets` traces them 8 at a time: the nearest-hit and occluded files are byte-identical
+/// to input order's, on rays from every side (every direction octant, some missing the mesh's
+/// bounds), on 1 and 2 threads.
 #[test]
-fn coherent_order_writes_the_same_bytes_as_input_order() {
+fn coherent_order_and_packets_write_the_same_bytes_as_input_order() {
     let rays: Vec<[f32; 8]> = (0..6000)
         .map(|k| {
             let a = k as f32 * 0.618;
@@ -207,18 +208,31 @@ fn coherent_order_writes_the_same_bytes_as_input_order() {
     for occluded in [false, true] {
         let q: &[&str] = if occluded { &["--occluded"] } else { &[] };
         let mut files = Vec::new();
-        for (order, threads) in [("input", "1"), ("coherent", "1"), ("coherent", "2")] {
-            let out = tmp(&format!("order-{order}-{threads}-{occluded}.npy"));
+        let runs = [
+            ("input", "1", false),
+            ("coherent", "1", false),
+            ("coherent", "2", false),
+            ("input", "1", true),
+            ("input", "2", true),
+            ("coherent", "1", true),
+            ("coherent", "2", true),
+        ];
+        for (order, threads, packets) in runs {
+            let out = tmp(&format!("order-{order}-{threads}-{packets}-{occluded}.npy"));
             let mut args = vec!["--order", order, "--threads", threads];
+            if packets {
+                args.push("--packets");
+            }
             args.extend_from_slice(q);
             let o = run(&args, &rays, &out);
             assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
             files.push(std::fs::read(&out).unwrap());
         }
-        assert_eq!(files[0], files[1], "occluded {occluded}");
-        assert_eq!(files[0], files[2], "occluded {occluded}");
+        for (f, run) in files.iter().zip(runs).skip(1) {
+            assert!(*f == files[0], "occluded {occluded}: {run:?} differs");
+        }
     }
-    let h = hits(&tmp("order-input-1-false.npy"));
+    let h = hits(&tmp("order-input-1-false-false.npy"));
     let n_hit = h.iter().filter(|r| r[0].is_finite()).count();
     assert!(
         n_hit > 500 && n_hit < h.len() - 500,

@@ -31,10 +31,13 @@ the whole process (and so the snell subprocess) is pinned to a single CPU with
 `os.sched_setaffinity`. Embree is timed in its default mode and in robust mode
 (`RTC_SCENE_FLAG_ROBUST`, watertight, as snell's test is). The ratio snell/Embree is reported,
 not checked: it measures speed, not correctness. snell is timed twice: tracing the rays in
-input order, one after another as the Embree loop does (the baseline), and with
-`--order coherent` (`sorted`: the rays sorted by direction octant and entry point so that
-consecutive rays share cached nodes, the sort timed with the queries, the answers written in
-input order); the two must give identical answers, which counts as a check.
+input order, one after another as the Embree loop does (the baseline), with `--order coherent`
+(`sorted`: the rays sorted by direction octant and entry point so that consecutive rays share
+cached nodes, the sort timed with the queries, the answers written in input order), and each
+of those with `--packets` (`packets`, `sorted+pk`: 8 rays at a time, their traversals
+interleaved so that their memory waits overlap); all four must give identical answers, which
+counts as a check. Only `snell` is Embree's baseline (one ray after another); the other three
+are batch-ordered figures, reported apart.
 
 `--full` times more (issue 13's table; not run by tools/test.sh): three meshes, the fixture
 icosphere, a level-8 icosphere of 1 310 720 triangles and a non-convex stack of 32 wavy sheets
@@ -438,14 +441,16 @@ class Hits:
         return self.prim >= 0
 
 
-def run_snell(snell, mesh, ray_array, tmp, occluded=False, order="input"):
+def run_snell(snell, mesh, ray_array, tmp, occluded=False, order="input", packets=False):
     """`snell intersect` on one thread, tracing the rays in `order` (`input`, or `coherent`:
-    sorted, the sort timed with the queries); returns (Hits or occluded bool array, query
-    seconds)."""
+    sorted, the sort timed with the queries), with `packets` 8 at a time; returns (Hits or
+    occluded bool array, query seconds)."""
     rp, hp = Path(tmp) / "rays.npy", Path(tmp) / "hits.npy"
     np.save(rp, ray_array)
     cmd = [snell, "intersect", "--mesh", str(mesh.obj), "--rays", str(rp), "--out", str(hp),
            "--threads", "1", "--timing", "--order", order] + (["--occluded"] if occluded else [])
+    if packets:
+        cmd.append("--packets")
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         raise RuntimeError(f"snell intersect failed ({p.returncode}): {p.stderr.strip()}")
@@ -677,7 +682,8 @@ def timing(snell, mesh, tmp, rng, side, n_incoherent, repeat, check_answers=Fals
     engine, (best, worst) over `repeat` runs. With `check_answers`, also the agreement counts
     of the last runs' answers (snell against robust Embree) per ray set. `snell` traces the
     rays in input order, as the Embree loop does; `snell-sorted` in coherent order (the sort
-    timed), whose answers must equal input order's exactly (else a failure in `mismatches`)."""
+    timed); `snell-packets` and `snell-sorted-packets` the same with `--packets`. Their answers
+    must equal input order's exactly (else a failure in `mismatches`)."""
     sets = {"coherent": camera_rays(mesh.center, mesh.radius, side),
             "incoherent": incoherent_rays(mesh, rng, n_incoherent)}
     engines = {"embree": Embree(mesh, robust=False), "embree-robust": Embree(mesh, robust=True)}
@@ -687,13 +693,15 @@ def timing(snell, mesh, tmp, rng, side, n_incoherent, repeat, check_answers=Fals
         for query in ("nearest", "occluded"):
             runs = {}
             for _ in range(repeat):
-                for name, order in (("snell", "input"), ("snell-sorted", "coherent")):
+                for name, order, packets in SNELL_RUNS:
                     ans, secs = run_snell(snell, mesh, r, tmp, occluded=query == "occluded",
-                                          order=order)
+                                          order=order, packets=packets)
                     runs.setdefault(name, []).append(secs)
                     answers[(name, query)] = ans
-            if not same_answers(answers[("snell", query)], answers[("snell-sorted", query)]):
-                mismatches.append(f"{kind} {query}: coherent order changed snell's answers")
+            for name, order, packets in SNELL_RUNS[1:]:
+                if not same_answers(answers[("snell", query)], answers[(name, query)]):
+                    mismatches.append(f"{kind} {query}: --order {order}"
+                                      f"{' --packets' if packets else ''} changed snell's answers")
             for name, eng in engines.items():
                 f = eng.nearest if query == "nearest" else eng.occluded
                 for _ in range(repeat):
@@ -710,6 +718,11 @@ def timing(snell, mesh, tmp, rng, side, n_incoherent, repeat, check_answers=Fals
     return rows, {k: e.build_s for k, e in engines.items()}, checks, mismatches
 
 
+# snell's timed runs: (engine name, --order, --packets); the first is Embree's baseline.
+SNELL_RUNS = (("snell", "input", False), ("snell-sorted", "coherent", False),
+              ("snell-packets", "input", True), ("snell-sorted-packets", "coherent", True))
+
+
 def same_answers(a, b):
     """Whether two snell answers (Hits, or occluded bool arrays) are identical, bit for bit."""
     if isinstance(a, np.ndarray):
@@ -721,21 +734,25 @@ def same_answers(a, b):
 
 def print_timing(mesh, rows, builds, repeat):
     """The timing table of one mesh: best Mrays/s [worst] per engine, and the ratios of the
-    best runs (snell in input order, as Embree's loop, and `sorted`: snell in coherent order,
-    the sort included)."""
+    best runs (snell in input order, as Embree's loop; `sorted`: snell in coherent order, the
+    sort included; `packets` and `sorted+pk`: each of those 8 rays at a time)."""
     print(f"\ntiming on {mesh.name} ({len(mesh.faces)} triangles), one thread, queries only, "
           f"best [worst] of {repeat} (Embree BVH build: "
           + ", ".join(f"{k} {v:.3f} s" for k, v in builds.items()) + ")")
-    print(f"{'rays':<11} {'query':<9} {'count':>7} {'snell':>15} {'sorted':>15} {'embree':>15} "
-          f"{'robust':>15} {'snell/embree':>12} {'snell/robust':>12} {'sorted/embree':>13}"
-          f"   (Mrays/s)")
+    print(f"{'rays':<11} {'query':<9} {'count':>7} {'snell':>15} {'sorted':>15} "
+          f"{'packets':>15} {'sorted+pk':>15} {'embree':>15} {'robust':>15} "
+          f"{'snell/embree':>12} {'snell/robust':>12} {'sorted/embree':>13} "
+          f"{'packets/embree':>14} {'sorted+pk/embree':>16}   (Mrays/s)")
     for kind, query, count, m in rows:
         cell = {k: f"{v[0]:.2f} [{v[1]:.2f}]" for k, v in m.items()}
+        ratio = {k: m[k][0] / m["embree"][0] for k in m}
         print(f"{kind:<11} {query:<9} {count:>7} {cell['snell']:>15} {cell['snell-sorted']:>15} "
+              f"{cell['snell-packets']:>15} {cell['snell-sorted-packets']:>15} "
               f"{cell['embree']:>15} {cell['embree-robust']:>15} "
-              f"{m['snell'][0] / m['embree'][0]:>11.2f}x "
+              f"{ratio['snell']:>11.2f}x "
               f"{m['snell'][0] / m['embree-robust'][0]:>11.2f}x "
-              f"{m['snell-sorted'][0] / m['embree'][0]:>12.2f}x")
+              f"{ratio['snell-sorted']:>12.2f}x {ratio['snell-packets']:>13.2f}x "
+              f"{ratio['snell-sorted-packets']:>15.2f}x")
 
 
 # ---------------------------------------------------------------------------------------------

@@ -4,8 +4,8 @@
 use super::CliError;
 use clap::{Args, ValueEnum};
 use snell_core::batch::{
-    self, HIT_COLS, MAX_TRIANGLES, Query, RAY_COLS, RowTable, mesh_accel, nearest_row, parse_rays,
-    run_queries_ordered,
+    self, HIT_COLS, MAX_TRIANGLES, Query, RAY_COLS, RowTable, mesh_accel, nearest_row,
+    nearest_rows_packet, occluded_packet, parse_rays, run_packets_ordered, run_queries_ordered,
 };
 use snell_core::output::{npy, write_atomically};
 use snell_core::scene::mesh;
@@ -35,6 +35,10 @@ pub struct IntersectArgs {
     /// Order the rays are traced in. The output is identical for either.
     #[arg(long, value_enum, default_value_t = Order::Input)]
     pub order: Order,
+    /// Trace 8 rays (consecutive in the order) at a time, their traversals interleaved so
+    /// that their memory waits overlap. The output is identical.
+    #[arg(long)]
+    pub packets: bool,
 }
 
 /// The order `snell intersect` traces a batch in.
@@ -102,31 +106,32 @@ pub fn run(a: IntersectArgs) -> Result<(), CliError> {
     let build = t0.elapsed().as_secs_f64();
 
     let t1 = Instant::now();
+    let order = a.order.into();
     let bytes = if a.occluded {
-        let out = run_queries_ordered(
-            &queries,
-            a.order.into(),
-            &accel,
-            a.threads,
-            1,
-            |q, o: &mut [u8]| {
+        let out = if a.packets {
+            run_packets_ordered(&queries, order, &accel, a.threads, 1, |qs, o: &mut [u8]| {
+                occluded_packet(&accel, qs, o)
+            })
+        } else {
+            run_queries_ordered(&queries, order, &accel, a.threads, 1, |q, o: &mut [u8]| {
                 o[0] = (q.range.max > q.range.min && accel.occluded(&q.ray, q.range)) as u8;
-            },
-        )
+            })
+        }
         .map_err(CliError::Input)?;
         let secs = t1.elapsed().as_secs_f64();
         report_timing(a.timing, queries.len(), build, secs);
         npy::encode_u8_1d(&out)
     } else {
         let table = table.as_ref().expect("built for nearest-hit queries");
-        let out = run_queries_ordered(
-            &queries,
-            a.order.into(),
-            &accel,
-            a.threads,
-            HIT_COLS,
-            |q, o: &mut [f32]| o.copy_from_slice(&nearest_row(&accel, table, q)),
-        )
+        let out = if a.packets {
+            run_packets_ordered(&queries, order, &accel, a.threads, HIT_COLS, |qs, o| {
+                nearest_rows_packet(&accel, table, qs, o)
+            })
+        } else {
+            run_queries_ordered(&queries, order, &accel, a.threads, HIT_COLS, |q, o| {
+                o.copy_from_slice(&nearest_row(&accel, table, q))
+            })
+        }
         .map_err(CliError::Input)?;
         let secs = t1.elapsed().as_secs_f64();
         report_timing(a.timing, queries.len(), build, secs);

@@ -9,7 +9,10 @@ use crate::json::write_json;
 use glam::Vec3A;
 use serde::{Deserialize, Serialize};
 use snell_core::accel::Accel;
-use snell_core::batch::{Order, Query, run_queries_ordered};
+use snell_core::accel::PACKET_RAYS;
+use snell_core::batch::{
+    Order, Query, occluded_packet, packet_rays, run_packets_ordered, run_queries_ordered,
+};
 use snell_core::math::{Interval, Ray};
 use snell_core::output::refuse_overwrite;
 use snell_core::sampling::SampleRng;
@@ -47,6 +50,8 @@ pub struct RaysRow {
     /// `input` (one ray after another, as generated) or `coherent` (sorted by
     /// `snell_core::batch::coherent_order` first, the sort timed with the queries).
     pub(crate) order: String,
+    /// Rays traced together: 1 (one after another) or `PACKET_RAYS` (`snell intersect --packets`).
+    pub(crate) packet: usize,
     pub(crate) count: usize,
     /// Millions of rays per second of the fastest and the slowest run.
     pub(crate) best_mrays: f64,
@@ -204,15 +209,15 @@ fn time_mesh(
             })
             .collect();
         for query in QUERIES {
-            for (order, how) in ORDERS {
+            for (order, how, packet) in ORDERS {
                 say(format!(
-                    "{}: {kind} {query}, {order} order x {repeat}",
+                    "{}: {kind} {query}, {order} order, packets of {packet} x {repeat}",
                     info.name
                 ));
                 let (mut best, mut worst, mut hits) = (f64::INFINITY, 0.0f64, 0);
                 for _ in 0..repeat {
                     let t = Instant::now();
-                    hits = trace(accel, &queries, query == "nearest", how);
+                    hits = trace(accel, &queries, query == "nearest", how, packet);
                     let secs = t.elapsed().as_secs_f64();
                     best = best.min(secs);
                     worst = worst.max(secs);
@@ -224,6 +229,7 @@ fn time_mesh(
                     rays: kind.into(),
                     query: query.into(),
                     order: order.into(),
+                    packet,
                     count,
                     best_mrays: count as f64 / best / 1e6,
                     worst_mrays: count as f64 / worst / 1e6,
@@ -236,23 +242,46 @@ fn time_mesh(
     rows
 }
 
-/// The orders a batch is traced in, by their names in the table (`snell intersect --order`).
-const ORDERS: [(&str, Order); 2] = [("input", Order::Input), ("coherent", Order::Coherent)];
+/// The orders a batch is traced in, by their names in the table (`snell intersect --order`),
+/// each one ray at a time and in packets (`--packets`).
+const ORDERS: [(&str, Order, usize); 4] = [
+    ("input", Order::Input, 1),
+    ("coherent", Order::Coherent, 1),
+    ("input", Order::Input, PACKET_RAYS),
+    ("coherent", Order::Coherent, PACKET_RAYS),
+];
 
 /// Trace `queries` on one thread into one byte a ray, as `snell intersect` does (in
-/// `coherent` order: sorted, traced, each answer written to its input place), and count the
-/// hits (`nearest`: nearest-hit queries; else any-hit).
-fn trace(accel: &Accel, queries: &[Query], nearest: bool, order: Order) -> usize {
-    let f = |q: &Query, o: &mut [u8]| {
-        o[0] = if nearest {
-            accel.intersect(&q.ray, q.range).is_some()
-        } else {
-            accel.occluded(&q.ray, q.range)
-        } as u8;
+/// `coherent` order: sorted, traced, each answer written to its input place; `packet` rays
+/// at a time), and count the hits (`nearest`: nearest-hit queries; else any-hit).
+fn trace(accel: &Accel, queries: &[Query], nearest: bool, order: Order, packet: usize) -> usize {
+    // One thread starts no pool, so neither can fail.
+    let out = if packet == 1 {
+        let f = |q: &Query, o: &mut [u8]| {
+            o[0] = if nearest {
+                accel.intersect(&q.ray, q.range).is_some()
+            } else {
+                accel.occluded(&q.ray, q.range)
+            } as u8;
+        };
+        run_queries_ordered(queries, order, accel, 1, 1, f)
+    } else {
+        let f = |qs: &[Query], o: &mut [u8]| {
+            if nearest {
+                let (rays, ranges) = packet_rays(qs);
+                let mut hits = [None; PACKET_RAYS];
+                let n = qs.len();
+                accel.intersect_packet(&rays[..n], &ranges[..n], &mut hits[..n]);
+                for (o, h) in o.iter_mut().zip(hits) {
+                    *o = h.is_some() as u8;
+                }
+            } else {
+                occluded_packet(accel, qs, o);
+            }
+        };
+        run_packets_ordered(queries, order, accel, 1, 1, f)
     };
-    // One thread starts no pool, so this cannot fail.
-    run_queries_ordered(queries, order, accel, 1, 1, f)
-        .expect("one-thread queries")
+    out.expect("one-thread queries")
         .iter()
         .map(|&h| usize::from(h))
         .sum()
@@ -266,15 +295,16 @@ pub(crate) fn table(info: &MeshInfo, rows: &[RaysRow]) -> String {
         info.name, info.triangles, info.build_s
     );
     out.push_str(&format!(
-        "{:<12} {:<10} {:<10} {:>10} {:>10} {:>10} {:>8}\n",
-        "rays", "query", "order", "count", "Mrays/s", "[worst]", "hit %"
+        "{:<12} {:<10} {:<10} {:>6} {:>10} {:>10} {:>10} {:>8}\n",
+        "rays", "query", "order", "packet", "count", "Mrays/s", "[worst]", "hit %"
     ));
     for r in rows {
         out.push_str(&format!(
-            "{:<12} {:<10} {:<10} {:>10} {:>10.2} {:>10} {:>7.1}%\n",
+            "{:<12} {:<10} {:<10} {:>6} {:>10} {:>10.2} {:>10} {:>7.1}%\n",
             r.rays,
             r.query,
             r.order,
+            r.packet,
             r.count,
             r.best_mrays,
             format!("[{:.2}]", r.worst_mrays),
@@ -304,6 +334,7 @@ mod tests {
             rays: "incoherent".into(),
             query: query.into(),
             order: "coherent".into(),
+            packet: 8,
             count: 1 << 20,
             best_mrays: 1.0 / 3.0,
             worst_mrays: 0.1 + 0.2,

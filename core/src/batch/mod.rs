@@ -31,12 +31,14 @@
 //! **Output, `--occluded`** (any-hit): uint8, shape `(N,)`: 1 if anything blocks the ray
 //! within its interval, else 0.
 //!
-//! Queries are independent, so the output is the same for any `--threads` (default 1) and
-//! either `--order`: `input` traces the rays one after another as given (as a loop over
-//! Embree's `rtcIntersect1` does); `coherent` first sorts them by direction octant and the
-//! Morton code of their entry point into the mesh's bounds ([`coherent_order`]), traces them in
-//! that order, so consecutive rays share the nodes and leaves in cache, and returns each answer
-//! in its input row; the sort is timed with the queries.
+//! Queries are independent, so the output is the same for any `--threads` (default 1),
+//! either `--order` and with or without `--packets`: `input` traces the rays one after another
+//! as given (as a loop over Embree's `rtcIntersect1` does); `coherent` first sorts them by
+//! direction octant and the Morton code of their entry point into the mesh's bounds
+//! ([`coherent_order`]), traces them in that order, so consecutive rays share the nodes and
+//! leaves in cache, and returns each answer in its input row; the sort is timed with the
+//! queries. `--packets` traces 8 rays consecutive in the order at a time, their traversals
+//! interleaved ([`run_packets_ordered`]), each ray's answer its single-ray answer bit for bit.
 //! `--timing` prints one line to stderr, `timing: rays=N build_s=B query_s=Q mrays_per_s=M`,
 //! timing the queries alone (no file I/O, no BVH build, but allocating the output, as embreex's
 //! timed `run` does; the per-triangle [`RowTable`] is built, and timed, with the BVH). Bad input (an unreadable or malformed
@@ -53,7 +55,9 @@ use glam::Vec3A;
 use rayon::prelude::*;
 
 mod order;
+mod packets;
 pub use order::coherent_order;
+pub use packets::{nearest_rows_packet, occluded_packet, packet_rays, run_packets_ordered};
 
 /// Columns of a ray row and of a hit row.
 pub const RAY_COLS: usize = 8;
@@ -121,7 +125,7 @@ pub fn mesh_accel(data: &mesh::MeshData) -> Accel {
 /// `Prim`, so that a hit costs one small read (for random rays the `Prim` was a cache miss).
 /// Built once, with the BVH, before the queries are timed.
 pub struct RowTable {
-    rows: Vec<[f32; 4]>,
+    pub(crate) rows: Vec<[f32; 4]>,
 }
 
 impl RowTable {
@@ -156,7 +160,7 @@ pub fn nearest_row(accel: &Accel, table: &RowTable, q: &Query) -> [f32; HIT_COLS
     }
 }
 
-fn miss_row() -> [f32; HIT_COLS] {
+pub(crate) fn miss_row() -> [f32; HIT_COLS] {
     [f32::INFINITY, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
 }
 
@@ -168,26 +172,38 @@ pub fn run_queries<T: Send + Copy + Default>(
     f: impl Fn(&Query, &mut [T]) + Sync,
 ) -> Result<Vec<T>, String> {
     let mut out = vec![T::default(); queries.len() * width];
-    if threads <= 1 {
-        for (q, o) in queries.iter().zip(out.chunks_exact_mut(width)) {
+    run_chunked(queries, &mut out, threads, width, 1024, |qs, o| {
+        for (q, o) in qs.iter().zip(o.chunks_exact_mut(width)) {
             f(q, o);
         }
-    } else {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .map_err(|e| format!("cannot start threads: {e}"))?;
-        pool.install(|| {
-            out.par_chunks_mut(width * 1024)
-                .zip(queries.par_chunks(1024))
-                .for_each(|(o, qs)| {
-                    for (q, o) in qs.iter().zip(o.chunks_exact_mut(width)) {
-                        f(q, o);
-                    }
-                })
-        });
-    }
+    })?;
     Ok(out)
+}
+
+/// Run `f` over `queries` and their rows in `out` (`width` values a query): on one thread the
+/// whole batch at once, on more in slices of `chunk` queries (the last may be shorter).
+fn run_chunked<T: Send>(
+    queries: &[Query],
+    out: &mut [T],
+    threads: usize,
+    width: usize,
+    chunk: usize,
+    f: impl Fn(&[Query], &mut [T]) + Sync,
+) -> Result<(), String> {
+    if threads <= 1 {
+        f(queries, out);
+        return Ok(());
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| format!("cannot start threads: {e}"))?;
+    pool.install(|| {
+        out.par_chunks_mut(width * chunk)
+            .zip(queries.par_chunks(chunk))
+            .for_each(|(o, qs)| f(qs, o))
+    });
+    Ok(())
 }
 
 /// The order a batch is traced in (`snell intersect --order`); the answers are the same bits
@@ -248,13 +264,22 @@ pub fn run_queries_in_order<T: Send + Sync + Copy + Default>(
         }
         return Ok(out);
     }
-    let sorted: Vec<Query> = order.iter().map(|&i| queries[i as usize]).collect();
-    let done = run_queries(&sorted, threads, width, f)?;
-    let mut out = vec![T::default(); queries.len() * width];
+    let done = run_queries(&gather(queries, order), threads, width, f)?;
+    Ok(scatter(order, &done, width))
+}
+
+/// The queries in `order`.
+fn gather(queries: &[Query], order: &[u32]) -> Vec<Query> {
+    order.iter().map(|&i| queries[i as usize]).collect()
+}
+
+/// Answers `done` (`width` values a query, in `order`) put back in input order.
+fn scatter<T: Copy + Default>(order: &[u32], done: &[T], width: usize) -> Vec<T> {
+    let mut out = vec![T::default(); order.len() * width];
     for (&i, row) in order.iter().zip(done.chunks_exact(width)) {
         out[i as usize * width..][..width].copy_from_slice(row);
     }
-    Ok(out)
+    out
 }
 
 /// How many places ahead in the order [`run_queries_in_order`] prefetches a query: a few
