@@ -245,3 +245,50 @@ fn each_ray_meets_the_leaves_of_its_own_traversal_in_order() {
         "{steps} leaf steps, {retired} retired"
     );
 }
+
+/// Instances (nested accelerators behind a transform) and CSG (interval lists) answer through
+/// the nested-hit path: packets give the single-ray bits on the fixture scenes that use them,
+/// for rays from the camera's side at random targets in the scene's bounds.
+#[test]
+fn packets_give_single_ray_answers_through_instances_and_csg() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fixtures/scenes");
+    for name in ["instancing.json", "csg.json"] {
+        let scene = crate::scene::load(&dir.join(name)).unwrap();
+        let accel = &scene.accel;
+        let b = accel.bounds();
+        let mut rng = SampleRng::new(41, 0, 0);
+        let mut u = || Vec3A::new(rng.next_f32(), rng.next_f32(), rng.next_f32());
+        let (mut nested, mut n) = (0, 0);
+        for _ in 0..500 {
+            let rs: Vec<Ray> = (0..PACKET_RAYS)
+                .map(|_| {
+                    let o = b.min + (b.max - b.min) * (u() * 3.0 - 1.0);
+                    Ray::new(o, b.min + (b.max - b.min) * u() - o)
+                })
+                .collect();
+            let gs = vec![Interval::forward(); PACKET_RAYS];
+            let (mut near, mut occ) = ([None; PACKET_RAYS], [false; PACKET_RAYS]);
+            accel.intersect_packet(&rs, &gs, &mut near);
+            accel.occluded_packet(&rs, &gs, &mut occ);
+            for i in 0..PACKET_RAYS {
+                let bits = |h: Option<Hit>| {
+                    h.map(|h| {
+                        (
+                            h.t.to_bits(),
+                            h.b1.to_bits(),
+                            h.b2.to_bits(),
+                            h.path().to_vec(),
+                            h.flip,
+                        )
+                    })
+                };
+                let one = accel.intersect(&rs[i], gs[i]);
+                assert_eq!(bits(near[i]), bits(one), "{name}: ray {i}");
+                assert_eq!(occ[i], accel.occluded(&rs[i], gs[i]), "{name}: ray {i}");
+                nested += one.is_some_and(|h| h.path().len() > 1) as u32;
+                n += 1;
+            }
+        }
+        assert!(nested > n / 20, "{name}: {nested} nested hits of {n}");
+    }
+}
