@@ -159,7 +159,20 @@ pub(crate) fn descend(
     if mask == 0 {
         return Some(node.child[first]);
     }
-    // Two or more: sort by entry t (insertion sort of at most 8), push all but the nearest,
+    if mask & (mask - 1) == 0 {
+        // Two (the common case), ordered as the sort below orders them: the later lane
+        // first only if strictly nearer.
+        let second = mask.trailing_zeros() as usize;
+        let (near, far) = if entry[second] < entry[first] {
+            (second, first)
+        } else {
+            (first, second)
+        };
+        prefetch(bvh, node.child[far]);
+        stack.push((node.child[far], entry[far]));
+        return Some(node.child[near]);
+    }
+    // Three or more: sort by entry t (insertion sort of at most 8), push all but the nearest,
     // farthest first.
     let mut items = [(0u32, 0.0f32); WIDTH];
     items[0] = (node.child[first], entry[first]);
