@@ -36,7 +36,8 @@
 //! as given (as a loop over Embree's `rtcIntersect1` does); `coherent` first sorts them by
 //! direction octant and the Morton code of their entry point into the mesh's bounds
 //! ([`coherent_order`]), traces them in that order, so consecutive rays share the nodes and
-//! leaves in cache, and returns each answer in its input row; the sort is timed with the
+//! leaves in cache, and returns each answer in its input row (a batch whose input order is
+//! coherent already, as a camera's scanlines, is left in it); the sort is timed with the
 //! queries. `--packets` traces 8 rays consecutive in the order at a time, their traversals
 //! interleaved ([`run_packets_ordered`]), each ray's answer its single-ray answer bit for bit.
 //! `--timing` prints one line to stderr, `timing: rays=N build_s=B query_s=Q mrays_per_s=M`,
@@ -212,7 +213,8 @@ fn run_chunked<T: Send>(
 pub enum Order {
     /// One query after another, as given.
     Input,
-    /// In [`coherent_order`] against the accelerator, the sort part of the run.
+    /// In [`coherent_order`] against the accelerator (input order where that is coherent
+    /// already), the sort part of the run.
     Coherent,
 }
 
@@ -228,9 +230,10 @@ pub fn run_queries_ordered<T: Send + Sync + Copy + Default>(
 ) -> Result<Vec<T>, String> {
     match order {
         Order::Input => run_queries(queries, threads, width, f),
-        Order::Coherent => {
-            run_queries_in_order(queries, &coherent_order(queries, accel), threads, width, f)
-        }
+        Order::Coherent => match coherent_order(queries, accel) {
+            Some(order) => run_queries_in_order(queries, &order, threads, width, f),
+            None => run_queries(queries, threads, width, f),
+        },
     }
 }
 

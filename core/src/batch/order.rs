@@ -14,6 +14,10 @@
 //!
 //! The key (33 bits) and the ray's index (31 bits) share one `u64`, so the sort (a radix sort of the
 //! key bits) is of plain integers and ties fall to input order.
+//!
+//! A batch whose input order is coherent already (most neighbours share the octant and an entry
+//! cell of a 32³ grid, as a camera's rays in scanline order do) is not sorted: its scanlines are
+//! more coherent than the Morton order would be, and the sort would only cost.
 
 use super::Query;
 use crate::accel::Accel;
@@ -57,12 +61,13 @@ pub(crate) fn key(q: &Query, bounds: &Aabb) -> u64 {
 }
 
 /// The queries' indices in coherent order against `accel`'s bounds (ties in input order, so
-/// the order is a function of the batch and the mesh alone).
-pub fn coherent_order(queries: &[Query], accel: &Accel) -> Vec<u32> {
+/// the order is a function of the batch and the mesh alone), or `None` where input order is
+/// as coherent already ([`already_coherent`]; also when there is no bounded geometry, which
+/// every ray misses).
+pub fn coherent_order(queries: &[Query], accel: &Accel) -> Option<Vec<u32>> {
     let bounds = &accel.bounds();
     if !bounds.min.cmple(bounds.max).all() {
-        // No bounded geometry: every ray misses, and input order is as good as any.
-        return (0..queries.len() as u32).collect();
+        return None;
     }
     // The key's 33 bits above the index's 31: one u64 a ray, sorted without a comparator.
     assert!(queries.len() < 1 << 31, "too many queries to order");
@@ -71,10 +76,38 @@ pub fn coherent_order(queries: &[Query], accel: &Accel) -> Vec<u32> {
         .enumerate()
         .map(|(i, q)| (key(q, bounds) << 31) | i as u64)
         .collect();
-    radix_sort_keys(keyed)
-        .into_iter()
-        .map(|k| (k & ((1 << 31) - 1)) as u32)
-        .collect()
+    if already_coherent(&keyed) {
+        return None;
+    }
+    Some(
+        radix_sort_keys(keyed)
+            .into_iter()
+            .map(|k| (k & ((1 << 31) - 1)) as u32)
+            .collect(),
+    )
+}
+
+/// Morton bits below the cell that [`already_coherent`] compares (5 an axis: cells of a 32³
+/// grid of the bounds).
+const NEAR_BITS: u32 = 15;
+
+/// Fraction of adjacent rays in one cell above which input order counts as coherent. A camera
+/// grid's neighbours enter the bounds a pixel apart (well above 0.9 of its pairs share a cell,
+/// misses pairing with misses); two random rays share one of the 8 · 32³ cells with odds
+/// below 10⁻⁵, so a random batch scores about the square of its miss fraction.
+const COHERENT_PAIRS: f64 = 0.75;
+
+/// Whether the queries, in input order, already go where their neighbours go: at least
+/// [`COHERENT_PAIRS`] of adjacent pairs (`packed` as [`coherent_order`] builds it) share the
+/// octant and the entry cell of a 32³ grid (or both miss). Sorting such a batch (a camera's
+/// rays in scanline order) only costs: the Morton order of entry points is less coherent
+/// than the scanlines (benchmarks/RESULTS.md §3).
+fn already_coherent(packed: &[u64]) -> bool {
+    let near = packed
+        .windows(2)
+        .filter(|w| (w[0] ^ w[1]) >> (31 + NEAR_BITS) == 0)
+        .count();
+    near as f64 >= COHERENT_PAIRS * packed.len().saturating_sub(1) as f64 && packed.len() > 1
 }
 
 /// Bits a pass of [`radix_sort_keys`] sorts by: three passes cover the key's 33 bits.
@@ -206,11 +239,11 @@ mod tests {
                 )
             })
             .collect();
-        let order = coherent_order(&qs, &accel);
+        let order = coherent_order(&qs, &accel).expect("a batch that is not coherent");
         let mut seen = order.clone();
         seen.sort_unstable();
         assert_eq!(seen, (0..500).collect::<Vec<u32>>());
-        assert_eq!(order, coherent_order(&qs, &accel));
+        assert_eq!(Some(&order), coherent_order(&qs, &accel).as_ref());
         let keys: Vec<u64> = order
             .iter()
             .map(|&i| key(&qs[i as usize], &accel.bounds()))
@@ -218,6 +251,52 @@ mod tests {
         assert!(keys.windows(2).all(|w| w[0] <= w[1]));
         assert!(keys.iter().any(|&k| k != MISS));
         let empty = Accel::build(Vec::new());
-        assert_eq!(coherent_order(&qs, &empty), (0..500).collect::<Vec<u32>>());
+        assert_eq!(coherent_order(&qs, &empty), None);
+    }
+
+    /// A camera's rays in scanline order are kept in input order (no sort); the same rays
+    /// shuffled, or rays from random points, are sorted.
+    #[test]
+    fn a_camera_grid_keeps_input_order_and_shuffled_rays_are_sorted() {
+        let tri = |a: Vec3A, b: Vec3A, c: Vec3A| crate::primitive::Prim {
+            shape: crate::primitive::Shape::Triangle(crate::geometry::Triangle::new(a, b, c)),
+            material: 0,
+            object: 0,
+            index: 0,
+        };
+        let accel = Accel::build(vec![
+            tri(Vec3A::ZERO, Vec3A::X, Vec3A::Y),
+            tri(Vec3A::X, Vec3A::ONE, Vec3A::Y),
+        ]);
+        let side = 256;
+        let grid: Vec<Query> = (0..side * side)
+            .map(|k| {
+                let (i, j) = ((k % side) as f32, (k / side) as f32);
+                let target = [
+                    1.4 * i / side as f32 - 0.2,
+                    1.4 * j / side as f32 - 0.2,
+                    0.0,
+                ];
+                query([0.5, 0.5, 3.0], [target[0] - 0.5, target[1] - 0.5, -3.0])
+            })
+            .collect();
+        assert_eq!(coherent_order(&grid, &accel), None);
+        let mut rng = crate::sampling::SplitMix64::new(9);
+        let mut shuffled = grid.clone();
+        for i in (1..shuffled.len()).rev() {
+            shuffled.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
+        }
+        assert!(coherent_order(&shuffled, &accel).is_some());
+        let random: Vec<Query> = (0..4096)
+            .map(|_| {
+                let mut u = || (rng.next_u64() >> 40) as f32 / (1u64 << 24) as f32;
+                let o = [u() * 4.0 - 1.5, u() * 4.0 - 1.5, u() * 4.0 - 1.5];
+                let t = [u(), u(), 0.0];
+                query(o, [t[0] - o[0], t[1] - o[1], t[2] - o[2]])
+            })
+            .collect();
+        assert!(coherent_order(&random, &accel).is_some());
+        // One ray, or none, is no reason to sort either way: nothing to compare.
+        assert!(!already_coherent(&[]) && !already_coherent(&[7]));
     }
 }

@@ -75,7 +75,9 @@ pub fn run_packets_ordered<T: Send + Sync + Copy + Default>(
     match order {
         Order::Input => run_packets(queries, threads, width, f),
         Order::Coherent => {
-            let order = coherent_order(queries, accel);
+            let Some(order) = coherent_order(queries, accel) else {
+                return run_packets(queries, threads, width, f);
+            };
             if threads <= 1 {
                 return Ok(run_packets_in_place(queries, &order, width, f));
             }
