@@ -69,6 +69,9 @@ pub fn coherent_order(queries: &[Query], accel: &Accel) -> Option<Vec<u32>> {
     if !bounds.min.cmple(bounds.max).all() {
         return None;
     }
+    if already_coherent(queries, bounds) {
+        return None;
+    }
     // The key's 33 bits above the index's 31: one u64 a ray, sorted without a comparator.
     assert!(queries.len() < 1 << 31, "too many queries to order");
     let keyed: Vec<u64> = queries
@@ -76,9 +79,6 @@ pub fn coherent_order(queries: &[Query], accel: &Accel) -> Option<Vec<u32>> {
         .enumerate()
         .map(|(i, q)| (key(q, bounds) << 31) | i as u64)
         .collect();
-    if already_coherent(&keyed) {
-        return None;
-    }
     Some(
         radix_sort_keys(keyed)
             .into_iter()
@@ -91,23 +91,36 @@ pub fn coherent_order(queries: &[Query], accel: &Accel) -> Option<Vec<u32>> {
 /// grid of the bounds).
 const NEAR_BITS: u32 = 15;
 
-/// Fraction of adjacent rays in one cell above which input order counts as coherent. A camera
-/// grid's neighbours enter the bounds a pixel apart (well above 0.9 of its pairs share a cell,
-/// misses pairing with misses); two random rays share one of the 8 · 32³ cells with odds
-/// below 10⁻⁵, so a random batch scores about the square of its miss fraction.
+/// Fraction of sampled neighbours in one cell above which input order counts as coherent. A
+/// camera grid's neighbours enter the bounds a pixel apart (well above 0.9 of its pairs share
+/// a cell, misses pairing with misses); two random rays share one of the 8 · 32³ cells with
+/// odds below 10⁻⁵, so a random batch scores about the square of its miss fraction.
 const COHERENT_PAIRS: f64 = 0.75;
 
+/// Neighbouring pairs [`already_coherent`] samples, evenly spaced through the batch: enough to
+/// put the fraction within ±0.05 of the batch's (a binomial standard deviation below 0.016),
+/// few enough that a coherent batch costs no key array and no sort.
+const SAMPLE_PAIRS: usize = 1024;
+
 /// Whether the queries, in input order, already go where their neighbours go: at least
-/// [`COHERENT_PAIRS`] of adjacent pairs (`packed` as [`coherent_order`] builds it) share the
-/// octant and the entry cell of a 32³ grid (or both miss). Sorting such a batch (a camera's
-/// rays in scanline order) only costs: the Morton order of entry points is less coherent
-/// than the scanlines (benchmarks/RESULTS.md §3).
-fn already_coherent(packed: &[u64]) -> bool {
-    let near = packed
-        .windows(2)
-        .filter(|w| (w[0] ^ w[1]) >> (31 + NEAR_BITS) == 0)
+/// [`COHERENT_PAIRS`] of [`SAMPLE_PAIRS`] neighbouring pairs `(i, i + 1)`, evenly spaced, share
+/// the octant and the entry cell of a 32³ grid of `bounds` (or both miss). Sorting such a batch
+/// (a camera's rays in scanline order) only costs: the Morton order of entry points is less
+/// coherent than the scanlines (benchmarks/RESULTS.md §3).
+fn already_coherent(queries: &[Query], bounds: &Aabb) -> bool {
+    let n = queries.len();
+    if n < 2 {
+        return false;
+    }
+    let pairs = (n - 1).min(SAMPLE_PAIRS);
+    let step = (n - 1) / pairs;
+    let near = (0..pairs)
+        .filter(|&k| {
+            let i = k * step;
+            (key(&queries[i], bounds) ^ key(&queries[i + 1], bounds)) >> NEAR_BITS == 0
+        })
         .count();
-    near as f64 >= COHERENT_PAIRS * packed.len().saturating_sub(1) as f64 && packed.len() > 1
+    near as f64 >= COHERENT_PAIRS * pairs as f64
 }
 
 /// Bits a pass of [`radix_sort_keys`] sorts by: three passes cover the key's 33 bits.
@@ -296,7 +309,9 @@ mod tests {
             })
             .collect();
         assert!(coherent_order(&random, &accel).is_some());
-        // One ray, or none, is no reason to sort either way: nothing to compare.
-        assert!(!already_coherent(&[]) && !already_coherent(&[7]));
+        // One ray, or none, has no neighbours to judge by.
+        let b = accel.bounds();
+        assert!(!already_coherent(&[], &b) && !already_coherent(&grid[..1], &b));
+        assert!(already_coherent(&grid[..2], &b));
     }
 }
