@@ -35,6 +35,31 @@ pub(crate) struct Best {
     nested: Option<Hit>,
 }
 
+impl Best {
+    /// Nothing found yet, below `t_max`.
+    #[inline(always)]
+    fn new(t_max: f32) -> Self {
+        Best {
+            k: usize::MAX,
+            leaf: TriangleHit {
+                t: t_max,
+                b1: 0.0,
+                b2: 0.0,
+            },
+            nested: None,
+        }
+    }
+
+    /// The hit found, if any, as the queries return it.
+    #[inline(always)]
+    fn hit(&self) -> Option<Hit> {
+        (self.k != usize::MAX).then(|| match self.nested {
+            Some(h) => h.prepend(self.k as u32),
+            None => Hit::top(self.leaf.t, self.leaf.b1, self.leaf.b2, self.k as u32),
+        })
+    }
+}
+
 /// A set of primitives with a BVH over the bounded ones.
 #[derive(Debug)]
 pub struct Accel {
@@ -179,20 +204,8 @@ impl Accel {
     #[inline(always)]
     fn intersect_impl<const AVX: bool>(&self, ray: &Ray, range: Interval) -> Option<Hit> {
         let wr = self.watertight(ray);
-        let mut best = Best {
-            k: usize::MAX,
-            leaf: TriangleHit {
-                t: range.max,
-                b1: 0.0,
-                b2: 0.0,
-            },
-            nested: None,
-        };
-        let mut t_max = range.max;
-        for k in self.bounded..self.prims.len() {
-            let t = self.test_prim(k, ray, &wr, Interval::new(range.min, t_max), &mut best);
-            t_max = t_max.min(t);
-        }
+        let mut best = Best::new(range.max);
+        let t_max = self.nearest_unbounded(ray, &wr, range, &mut best);
         if let Some(bvh) = &self.bvh {
             let mut v = query::Nearest {
                 accel: self,
@@ -204,13 +217,31 @@ impl Accel {
             };
             visit_leaves::<AVX>(bvh, ray, range.min, t_max, &mut v);
         }
-        if best.k == usize::MAX {
-            return None;
+        best.hit()
+    }
+
+    /// The unbounded primitives (kept out of the BVH), tested before it: record the nearest
+    /// hit in `best` and return the `tmax` the traversal starts with.
+    #[inline(always)]
+    fn nearest_unbounded(
+        &self,
+        ray: &Ray,
+        wr: &WatertightRay,
+        range: Interval,
+        best: &mut Best,
+    ) -> f32 {
+        let mut t_max = range.max;
+        for k in self.bounded..self.prims.len() {
+            let t = self.test_prim(k, ray, wr, Interval::new(range.min, t_max), best);
+            t_max = t_max.min(t);
         }
-        Some(match best.nested {
-            Some(h) => h.prepend(best.k as u32),
-            None => Hit::top(best.leaf.t, best.leaf.b1, best.leaf.b2, best.k as u32),
-        })
+        t_max
+    }
+
+    /// Whether an unbounded primitive blocks the ray within `range`.
+    #[inline(always)]
+    fn unbounded_blocks(&self, ray: &Ray, wr: &WatertightRay, range: Interval) -> bool {
+        (self.bounded..self.prims.len()).any(|k| self.any_t(k, ray, wr, range).is_finite())
     }
 
     /// The watertight triangle test's per-ray constants, set up only if there are triangles:
@@ -244,7 +275,7 @@ impl Accel {
     #[inline(always)]
     fn occluded_impl<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
         let wr = self.watertight(ray);
-        if (self.bounded..self.prims.len()).any(|k| self.any_t(k, ray, &wr, range).is_finite()) {
+        if self.unbounded_blocks(ray, &wr, range) {
             return true;
         }
         match &self.bvh {

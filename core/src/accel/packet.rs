@@ -9,11 +9,11 @@
 //! random rays (benchmarks/RESULTS.md §3, where a shared-traversal packet is measured too).
 
 use super::query::{any_leaf, nearest_leaf};
-use super::slab::{FAR_SCALE, TraversalRay, slab8};
+use super::slab::{TraversalRay, slab8};
 use super::traverse::{Stack, descend, prefetch};
 use super::wide::{Child, WIDTH, WideBvh};
 use super::{Accel, Best};
-use crate::geometry::{TriangleHit, WatertightRay};
+use crate::geometry::WatertightRay;
 use crate::math::{Interval, Ray};
 use crate::primitive::Hit;
 
@@ -91,18 +91,9 @@ pub(crate) fn traverse_stream<const AVX: bool>(
                     }
                 }
             }
-            loop {
-                match lane.stack.pop() {
-                    Some((c, t0)) if t0 <= tmax[r] * FAR_SCALE => {
-                        lane.cur = c;
-                        break;
-                    }
-                    Some(_) => {}
-                    None => {
-                        live &= !(1 << r);
-                        break;
-                    }
-                }
+            match lane.stack.pop_within(tmax[r]) {
+                Some(c) => lane.cur = c,
+                None => live &= !(1 << r),
             }
         }
     }
@@ -235,24 +226,10 @@ impl Accel {
             return;
         }
         let mut lanes = Lanes::new(self, rays, ranges);
-        let none = TriangleHit {
-            t: 0.0,
-            b1: 0.0,
-            b2: 0.0,
-        };
-        let mut best = [Best {
-            k: usize::MAX,
-            leaf: none,
-            nested: None,
-        }; PACKET_RAYS];
+        let mut best = [Best::new(f32::NEG_INFINITY); PACKET_RAYS];
         for r in bits(lanes.active) {
-            best[r].leaf.t = ranges[r].max;
-            // The unbounded primitives first, as `intersect` does.
-            for k in self.bounded..self.prims.len() {
-                let range = Interval::new(ranges[r].min, lanes.tmax[r]);
-                let t = self.test_prim(k, &rays[r], &lanes.wr[r], range, &mut best[r]);
-                lanes.tmax[r] = lanes.tmax[r].min(t);
-            }
+            best[r] = Best::new(ranges[r].max);
+            lanes.tmax[r] = self.nearest_unbounded(&rays[r], &lanes.wr[r], ranges[r], &mut best[r]);
         }
         if let Some(bvh) = &self.bvh {
             let (tmin, mut tmax, active) = (lanes.tmin, lanes.tmax, lanes.active);
@@ -265,10 +242,7 @@ impl Accel {
             traverse_stream::<AVX>(bvh, &lanes.tr, &tmin, &mut tmax, active, &mut v);
         }
         for (o, b) in out.iter_mut().zip(&best) {
-            *o = (b.k != usize::MAX).then(|| match b.nested {
-                Some(h) => h.prepend(b.k as u32),
-                None => Hit::top(b.leaf.t, b.leaf.b1, b.leaf.b2, b.k as u32),
-            });
+            *o = b.hit();
         }
     }
 
@@ -287,8 +261,7 @@ impl Accel {
         let lanes = Lanes::new(self, rays, ranges);
         let mut hit = 0u32;
         for r in bits(lanes.active) {
-            let blocked = (self.bounded..self.prims.len())
-                .any(|k| self.any_t(k, &rays[r], &lanes.wr[r], ranges[r]).is_finite());
+            let blocked = self.unbounded_blocks(&rays[r], &lanes.wr[r], ranges[r]);
             hit |= u32::from(blocked) << r;
         }
         if let Some(bvh) = &self.bvh {

@@ -52,9 +52,22 @@ impl Stack {
         self.len += 1;
     }
 
+    /// The child of the last entry pushed whose box the ray still reaches, its entry t within
+    /// `tmax` (scaled up by [`FAR_SCALE`], as the slab test's exit is), the entries above it
+    /// discarded; `None` when none is left.
+    #[inline(always)]
+    pub(crate) fn pop_within(&mut self, tmax: f32) -> Option<u32> {
+        while let Some((c, t0)) = self.pop() {
+            if t0 <= tmax * FAR_SCALE {
+                return Some(c);
+            }
+        }
+        None
+    }
+
     /// The last entry pushed, taken off; `None` when empty.
     #[inline(always)]
-    pub(crate) fn pop(&mut self) -> Option<(u32, f32)> {
+    fn pop(&mut self) -> Option<(u32, f32)> {
         if self.len == 0 {
             return None;
         }
@@ -130,13 +143,10 @@ pub(crate) fn traverse<const AVX: bool>(
                 }
             }
         }
-        while let Some((c, t0)) = stack.pop() {
-            if t0 <= tmax * FAR_SCALE {
-                cur = c;
-                continue 'visit;
-            }
+        match stack.pop_within(tmax) {
+            Some(c) => cur = c,
+            None => return,
         }
-        return;
     }
 }
 
