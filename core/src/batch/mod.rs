@@ -152,7 +152,13 @@ pub fn nearest_row(accel: &Accel, table: &RowTable, q: &Query) -> [f32; HIT_COLS
     if q.range.max <= q.range.min {
         return miss_row();
     }
-    match accel.intersect(&q.ray, q.range) {
+    hit_row(table, accel.intersect(&q.ray, q.range))
+}
+
+/// The output row of a nearest hit, or of a miss.
+#[inline]
+pub(crate) fn hit_row(table: &RowTable, hit: Option<crate::primitive::Hit>) -> [f32; HIT_COLS] {
+    match hit {
         None => miss_row(),
         Some(h) => {
             let [index, ngx, ngy, ngz] = table.rows[h.prim() as usize];
@@ -161,7 +167,7 @@ pub fn nearest_row(accel: &Accel, table: &RowTable, q: &Query) -> [f32; HIT_COLS
     }
 }
 
-pub(crate) fn miss_row() -> [f32; HIT_COLS] {
+fn miss_row() -> [f32; HIT_COLS] {
     [f32::INFINITY, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
 }
 

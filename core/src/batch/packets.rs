@@ -6,7 +6,7 @@
 //! as without packets, in either order and on any thread count.
 
 use super::{
-    HIT_COLS, Order, Query, RowTable, coherent_order, gather, miss_row, run_chunked, scatter,
+    HIT_COLS, Order, Query, RowTable, coherent_order, gather, hit_row, run_chunked, scatter,
 };
 use crate::accel::{Accel, PACKET_RAYS};
 use crate::math::{Interval, Ray, prefetch};
@@ -22,14 +22,8 @@ pub fn nearest_rows_packet(accel: &Accel, table: &RowTable, qs: &[Query], out: &
     let mut hits = [None; PACKET_RAYS];
     let n = qs.len();
     accel.intersect_packet(&rays[..n], &ranges[..n], &mut hits[..n]);
-    for (h, o) in hits[..n].iter().zip(out.chunks_exact_mut(HIT_COLS)) {
-        o.copy_from_slice(&match h {
-            None => miss_row(),
-            Some(h) => {
-                let [index, ngx, ngy, ngz] = table.rows[h.prim() as usize];
-                [h.t, index, h.b1, h.b2, ngx, ngy, ngz, 0.0]
-            }
-        });
+    for (&h, o) in hits[..n].iter().zip(out.chunks_exact_mut(HIT_COLS)) {
+        o.copy_from_slice(&hit_row(table, h));
     }
 }
 
