@@ -62,56 +62,46 @@ pub(super) fn any_packet(accel: &Accel, rays: &[Ray], ranges: &[Interval], out: 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::accel::{Prim, Shape};
-    use crate::geometry::Triangle;
+    use crate::accel::{Shape, fixtures};
+    use crate::geometry::Plane;
     use crate::sampling::SampleRng;
-    use glam::Vec3A;
+    use glam::DVec3;
 
     /// The AVX2 + FMA copy (the one dispatched on this CPU, when it has them) gives the bits of
     /// the baseline copy (t, barycentrics, path), for rays at random and through vertices,
-    /// where ties and the watertight test's f64 fallback happen.
+    /// where ties and the watertight test's f64 fallback happen: in a plain mesh (its own
+    /// query) and in the same mesh beside a plane (the general one).
     #[test]
     fn variants_agree_bit_for_bit() {
         #[cfg(target_arch = "x86_64")]
         if !(is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")) {
             return;
         }
+        let (prims, verts) = fixtures::soup(3);
+        let mut with_plane = prims.clone();
+        let plane = Plane::new(DVec3::new(0.0, -0.5, 0.0), DVec3::new(0.1, 1.0, 0.2));
+        with_plane.push(fixtures::prim(Shape::Plane(plane), 2000));
+        let (mesh, general) = (Accel::build(prims), Accel::build(with_plane));
+        assert!(mesh.mesh().is_some() && general.mesh().is_none());
         let mut rng = SampleRng::new(3, 0, 0);
         let mut r = || rng.next_f32() * 2.0 - 1.0;
-        let verts: Vec<Vec3A> = (0..300).map(|_| Vec3A::new(r(), r(), r())).collect();
-        let prims: Vec<Prim> = (0..2000)
-            .map(|i| {
-                let v = |k: usize| verts[(i * 7 + k * 13 + i / 3) % verts.len()];
-                Prim {
-                    shape: Shape::Triangle(Triangle::new(v(0), v(1), v(2))),
-                    material: 0,
-                    object: 0,
-                    index: i as u32,
-                }
-            })
-            .collect();
-        let accel = Accel::build(prims);
-        for i in 0..20_000 {
-            let o = Vec3A::new(r(), r(), r()) * 3.0;
-            let target = if i % 2 == 0 {
-                verts[i % verts.len()]
-            } else {
-                Vec3A::new(r(), r(), r())
-            };
-            let ray = Ray::new(o, target - o);
-            let range = Interval::new(0.0, f32::INFINITY);
-            let (a, b) = (
-                accel.intersect_impl::<false>(&ray, range),
-                nearest(&accel, &ray, range),
-            );
-            let bits = |h: Option<Hit>| {
-                h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()))
-            };
-            assert_eq!(bits(a), bits(b), "ray {i}");
-            assert_eq!(
-                accel.occluded_impl::<false>(&ray, range),
-                any(&accel, &ray, range)
-            );
+        for accel in [&mesh, &general] {
+            for i in 0..20_000 {
+                let ray = fixtures::soup_ray(&mut r, &verts, i);
+                let range = Interval::new(0.0, f32::INFINITY);
+                let (a, b) = (
+                    accel.intersect_impl::<false>(&ray, range),
+                    nearest(accel, &ray, range),
+                );
+                let bits = |h: Option<Hit>| {
+                    h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()))
+                };
+                assert_eq!(bits(a), bits(b), "ray {i}");
+                assert_eq!(
+                    accel.occluded_impl::<false>(&ray, range),
+                    any(accel, &ray, range)
+                );
+            }
         }
     }
 }

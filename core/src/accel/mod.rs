@@ -18,12 +18,11 @@ mod wide;
 
 use crate::primitive::{Csg, Hit, Instance, Prim, Shape};
 
-use crate::geometry::{Aabb, SurfacePoint, TriangleHit, WatertightRay};
+use crate::geometry::{Aabb, SurfacePoint, TriangleHit};
 use crate::math::{Interval, Ray};
 use build::build_bvh2;
 pub use packet::PACKET_RAYS;
 use std::ops::Range;
-use traverse::visit_leaves;
 use wide::{Child, WideBvh};
 
 /// The best hit so far during traversal: primitive index, and either a small leaf hit or a
@@ -162,137 +161,14 @@ impl Accel {
         }
     }
 
-    /// Test primitive `k`; on a hit record it in `best` and return its t (else ∞). Leaf hits
-    /// stay small (`TriangleHit`); only nested ones carry a path.
-    #[inline(always)]
-    fn test_prim(
-        &self,
-        k: usize,
-        ray: &Ray,
-        wr: &WatertightRay,
-        range: Interval,
-        best: &mut Best,
-    ) -> f32 {
-        let shape = &self.prims[k].shape;
-        let found = match shape {
-            Shape::Instance(_) | Shape::Csg(_) => self.hit_nested(k, ray, range).map(|h| {
-                best.nested = Some(h);
-                h.t
-            }),
-            s => s.intersect_leaf(ray, wr, range).map(|h| {
-                best.nested = None;
-                best.leaf = h;
-                h.t
-            }),
-        };
-        match found {
-            Some(t) => {
-                best.k = k;
-                t
-            }
-            None => f32::INFINITY,
-        }
-    }
-
     /// Nearest hit with t strictly inside `range`.
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<Hit> {
         dispatch::nearest(self, ray, range)
     }
 
-    /// [`Accel::intersect`], inlined into each instruction-set variant (`dispatch`); `AVX` only
-    /// in the AVX2 one.
-    #[inline(always)]
-    fn intersect_impl<const AVX: bool>(&self, ray: &Ray, range: Interval) -> Option<Hit> {
-        let wr = self.watertight(ray);
-        let mut best = Best::new(range.max);
-        let t_max = self.nearest_unbounded(ray, &wr, range, &mut best);
-        if let Some(bvh) = &self.bvh {
-            let mut v = query::Nearest {
-                accel: self,
-                bvh,
-                ray,
-                wr: &wr,
-                range,
-                best: &mut best,
-            };
-            visit_leaves::<AVX>(bvh, ray, range.min, t_max, &mut v);
-        }
-        best.hit()
-    }
-
-    /// The unbounded primitives (kept out of the BVH), tested before it: record the nearest
-    /// hit in `best` and return the `tmax` the traversal starts with.
-    #[inline(always)]
-    fn nearest_unbounded(
-        &self,
-        ray: &Ray,
-        wr: &WatertightRay,
-        range: Interval,
-        best: &mut Best,
-    ) -> f32 {
-        let mut t_max = range.max;
-        for k in self.bounded..self.prims.len() {
-            let t = self.test_prim(k, ray, wr, Interval::new(range.min, t_max), best);
-            t_max = t_max.min(t);
-        }
-        t_max
-    }
-
-    /// Whether an unbounded primitive blocks the ray within `range`.
-    #[inline(always)]
-    fn unbounded_blocks(&self, ray: &Ray, wr: &WatertightRay, range: Interval) -> bool {
-        (self.bounded..self.prims.len()).any(|k| self.any_t(k, ray, wr, range).is_finite())
-    }
-
-    /// The watertight triangle test's per-ray constants, set up only if there are triangles:
-    /// without any, no test reads them and [`WatertightRay::unused`] stands in.
-    #[inline(always)]
-    fn watertight(&self, ray: &Ray) -> WatertightRay {
-        if self.triangles {
-            WatertightRay::new(ray)
-        } else {
-            WatertightRay::unused(ray)
-        }
-    }
-
-    /// t of any hit of primitive `k` inside `range` (∞ if none), for any-hit queries.
-    #[inline(always)]
-    fn any_t(&self, k: usize, ray: &Ray, wr: &WatertightRay, range: Interval) -> f32 {
-        match &self.prims[k].shape {
-            Shape::Instance(_) | Shape::Csg(_) => self.hit_nested(k, ray, range).map(|h| h.t),
-            s => s.intersect_leaf(ray, wr, range).map(|h| h.t),
-        }
-        .unwrap_or(f32::INFINITY)
-    }
-
     /// Whether anything blocks the ray within `range` (any-hit: stops at the first).
     pub fn occluded(&self, ray: &Ray, range: Interval) -> bool {
         dispatch::any(self, ray, range)
-    }
-
-    /// [`Accel::occluded`], inlined into each instruction-set variant (`dispatch`); `AVX` only
-    /// in the AVX2 one.
-    #[inline(always)]
-    fn occluded_impl<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
-        let wr = self.watertight(ray);
-        if self.unbounded_blocks(ray, &wr, range) {
-            return true;
-        }
-        match &self.bvh {
-            None => false,
-            Some(bvh) => {
-                let mut v = query::Any {
-                    accel: self,
-                    bvh,
-                    ray,
-                    wr: &wr,
-                    range,
-                    hit: false,
-                };
-                visit_leaves::<AVX>(bvh, ray, range.min, range.max, &mut v);
-                v.hit
-            }
-        }
     }
 
     /// The surface point and material of a hit found by [`Accel::intersect`] for this ray.
@@ -349,6 +225,54 @@ fn pad(b: Aabb) -> Aabb {
     Aabb::new(b.min - e, b.max + e)
 }
 
+/// Scenes shared by the accelerator's tests.
+#[cfg(test)]
+pub(crate) mod fixtures {
+    use crate::geometry::Triangle;
+    use crate::math::Ray;
+    use crate::primitive::{Prim, Shape};
+    use crate::sampling::SampleRng;
+    use glam::Vec3A;
+
+    /// A primitive of material 0, object 0.
+    pub(crate) fn prim(shape: Shape, index: u32) -> Prim {
+        Prim {
+            shape,
+            material: 0,
+            object: 0,
+            index,
+        }
+    }
+
+    /// A soup of 2 000 triangles over 300 shared vertices in `[-1, 1]³` (many shared edges and
+    /// vertices, so rays aimed at the vertices meet exact ties and the watertight test's f64
+    /// fallback), and the vertices.
+    pub(crate) fn soup(seed: u64) -> (Vec<Prim>, Vec<Vec3A>) {
+        let mut rng = SampleRng::new(seed, 0, 0);
+        let mut r = || rng.next_f32() * 2.0 - 1.0;
+        let verts: Vec<Vec3A> = (0..300).map(|_| Vec3A::new(r(), r(), r())).collect();
+        let prims = (0..2000)
+            .map(|i| {
+                let v = |k: usize| verts[(i * 7 + k * 13 + i / 3) % verts.len()];
+                prim(Shape::Triangle(Triangle::new(v(0), v(1), v(2))), i as u32)
+            })
+            .collect();
+        (prims, verts)
+    }
+
+    /// Ray `i` of a test over [`soup`]: from a random point of `[-3, 3]³`, aimed at a vertex
+    /// (even `i`) or a random point of `[-1, 1]³`; `r` draws uniformly from `[-1, 1)`.
+    pub(crate) fn soup_ray(r: &mut impl FnMut() -> f32, verts: &[Vec3A], i: usize) -> Ray {
+        let o = Vec3A::new(r(), r(), r()) * 3.0;
+        let target = if i.is_multiple_of(2) {
+            verts[i % verts.len()]
+        } else {
+            Vec3A::new(r(), r(), r())
+        };
+        Ray::new(o, target - o)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -357,12 +281,7 @@ mod tests {
     use glam::{DVec3, Vec3A};
 
     fn prim(shape: Shape) -> Prim {
-        Prim {
-            shape,
-            material: 0,
-            object: 0,
-            index: 0,
-        }
+        fixtures::prim(shape, 0)
     }
 
     /// Small scenes whose tree is one leaf (a plane beside one bounded primitive, as the race

@@ -8,7 +8,7 @@
 //! instead of adding up (memory-level parallelism). Eight rays beat four and match sixteen on
 //! random rays (benchmarks/RESULTS.md §3, where a shared-traversal packet is measured too).
 
-use super::query::{any_leaf, nearest_leaf};
+use super::query::{any_leaf, mesh_nearest_leaf, mesh_packet, nearest_leaf};
 use super::slab::{TraversalRay, slab8};
 use super::traverse::{Stack, descend, prefetch};
 use super::wide::{Child, WIDTH, WideBvh};
@@ -139,18 +139,23 @@ impl<'a> Lanes<'a> {
     }
 }
 
-/// Nearest hit for each ray of a packet.
-struct NearestPacket<'a, 'b> {
+/// Nearest hit for each ray of a packet; `MESH` when the accelerator is a plain mesh (every
+/// leaf a triangle packet, nothing unbounded), whose leaves take the triangles-only body.
+struct NearestPacket<'a, 'b, const MESH: bool> {
     accel: &'a Accel,
     bvh: &'a WideBvh,
     lanes: &'b Lanes<'a>,
     best: &'b mut [Best; PACKET_RAYS],
 }
 
-impl PacketVisit for NearestPacket<'_, '_> {
+impl<const MESH: bool> PacketVisit for NearestPacket<'_, '_, MESH> {
     #[inline(always)]
-    fn leaf(&mut self, leaf: Child, r: usize, _t_max: f32) -> f32 {
+    fn leaf(&mut self, leaf: Child, r: usize, t_max: f32) -> f32 {
         let l = self.lanes;
+        if MESH {
+            let (t_min, best) = (l.ranges[r].min, &mut self.best[r]);
+            return mesh_nearest_leaf(mesh_packet(self.bvh, leaf), &l.wr[r], t_min, t_max, best);
+        }
         nearest_leaf(
             self.accel,
             self.bvh,
@@ -163,26 +168,32 @@ impl PacketVisit for NearestPacket<'_, '_> {
     }
 }
 
-/// Any hit for each ray of a packet: a ray retires (−∞) at its first.
-struct AnyPacket<'a, 'b> {
+/// Any hit for each ray of a packet: a ray retires (−∞) at its first. `MESH` as in
+/// [`NearestPacket`].
+struct AnyPacket<'a, 'b, const MESH: bool> {
     accel: &'a Accel,
     bvh: &'a WideBvh,
     lanes: &'b Lanes<'a>,
     hit: u32,
 }
 
-impl PacketVisit for AnyPacket<'_, '_> {
+impl<const MESH: bool> PacketVisit for AnyPacket<'_, '_, MESH> {
     #[inline(always)]
     fn leaf(&mut self, leaf: Child, r: usize, t_max: f32) -> f32 {
         let l = self.lanes;
-        if any_leaf(
-            self.accel,
-            self.bvh,
-            &l.rays[r],
-            &l.wr[r],
-            l.ranges[r],
-            leaf,
-        ) {
+        let hit = if MESH {
+            mesh_packet(self.bvh, leaf).any(&l.wr[r], l.ranges[r].min, t_max)
+        } else {
+            any_leaf(
+                self.accel,
+                self.bvh,
+                &l.rays[r],
+                &l.wr[r],
+                l.ranges[r],
+                leaf,
+            )
+        };
+        if hit {
             self.hit |= 1 << r;
             f32::NEG_INFINITY
         } else {
@@ -233,13 +244,23 @@ impl Accel {
         }
         if let Some(bvh) = &self.bvh {
             let (tmin, mut tmax, active) = (lanes.tmin, lanes.tmax, lanes.active);
-            let mut v = NearestPacket {
-                accel: self,
-                bvh,
-                lanes: &lanes,
-                best: &mut best,
-            };
-            traverse_stream::<AVX>(bvh, &lanes.tr, &tmin, &mut tmax, active, &mut v);
+            let tr = &lanes.tr;
+            macro_rules! run {
+                ($mesh:literal) => {{
+                    let mut v = NearestPacket::<$mesh> {
+                        accel: self,
+                        bvh,
+                        lanes: &lanes,
+                        best: &mut best,
+                    };
+                    traverse_stream::<AVX>(bvh, tr, &tmin, &mut tmax, active, &mut v);
+                }};
+            }
+            if self.mesh().is_some() {
+                run!(true)
+            } else {
+                run!(false)
+            }
         }
         for (o, b) in out.iter_mut().zip(&best) {
             *o = b.hit();
@@ -265,22 +286,25 @@ impl Accel {
             hit |= u32::from(blocked) << r;
         }
         if let Some(bvh) = &self.bvh {
-            let (tmin, mut tmax) = (lanes.tmin, lanes.tmax);
-            let mut v = AnyPacket {
-                accel: self,
-                bvh,
-                lanes: &lanes,
-                hit,
+            let (tmin, mut tmax, active) = (lanes.tmin, lanes.tmax, lanes.active & !hit);
+            let tr = &lanes.tr;
+            macro_rules! run {
+                ($mesh:literal) => {{
+                    let mut v = AnyPacket::<$mesh> {
+                        accel: self,
+                        bvh,
+                        lanes: &lanes,
+                        hit,
+                    };
+                    traverse_stream::<AVX>(bvh, tr, &tmin, &mut tmax, active, &mut v);
+                    v.hit
+                }};
+            }
+            hit = if self.mesh().is_some() {
+                run!(true)
+            } else {
+                run!(false)
             };
-            traverse_stream::<AVX>(
-                bvh,
-                &lanes.tr,
-                &tmin,
-                &mut tmax,
-                lanes.active & !hit,
-                &mut v,
-            );
-            hit = v.hit;
         }
         for (i, o) in out.iter_mut().enumerate() {
             *o = hit & (1 << i) != 0;

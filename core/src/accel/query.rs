@@ -2,13 +2,218 @@
 //! visitor structs (not closures) with always-inlined methods, so that the whole query, leaf
 //! tests included, is compiled into each instruction-set variant of `dispatch`. The leaf
 //! bodies are functions of one ray, shared by the single-ray visitors here and the packet
-//! visitors of `packet`, so a ray meets a leaf the same way in both.
+//! visitors of `packet`, so a ray meets a leaf the same way in both. A plain mesh (every leaf
+//! a triangle packet, nothing unbounded) has visitors of its own, [`MeshNearest`] and
+//! [`MeshAny`]: the packet arm alone, so no other shape's code (and none of the per-ray values
+//! it would hoist) is in the loop, and the watertight ray set up only at the first leaf.
 
-use super::traverse::Visit;
+use super::traverse::{Visit, visit_leaves};
 use super::wide::{Child, WideBvh};
 use super::{Accel, Best, leaf_range};
-use crate::geometry::WatertightRay;
+use crate::geometry::{TrianglePacket, WatertightRay};
 use crate::math::{Interval, Ray};
+use crate::primitive::{Hit, Shape};
+
+impl Accel {
+    /// [`Accel::intersect`], inlined into each instruction-set variant (`dispatch`); `AVX` only
+    /// in the AVX2 one. A plain mesh takes its own query, which gives the general one's bits.
+    #[inline(always)]
+    pub(super) fn intersect_impl<const AVX: bool>(
+        &self,
+        ray: &Ray,
+        range: Interval,
+    ) -> Option<Hit> {
+        match self.mesh() {
+            Some(bvh) => mesh_nearest::<AVX>(bvh, ray, range),
+            None => self.nearest_general::<AVX>(ray, range),
+        }
+    }
+
+    /// The nearest-hit query over any primitives: the unbounded ones, then the tree.
+    #[inline(always)]
+    pub(super) fn nearest_general<const AVX: bool>(
+        &self,
+        ray: &Ray,
+        range: Interval,
+    ) -> Option<Hit> {
+        let wr = self.watertight(ray);
+        let mut best = Best::new(range.max);
+        let t_max = self.nearest_unbounded(ray, &wr, range, &mut best);
+        if let Some(bvh) = &self.bvh {
+            let mut v = Nearest {
+                accel: self,
+                bvh,
+                ray,
+                wr: &wr,
+                range,
+                best: &mut best,
+            };
+            visit_leaves::<AVX>(bvh, ray, range.min, t_max, &mut v);
+        }
+        best.hit()
+    }
+
+    /// [`Accel::occluded`], inlined into each instruction-set variant (`dispatch`); `AVX` only
+    /// in the AVX2 one. A plain mesh takes its own query, as in [`Accel::intersect_impl`].
+    #[inline(always)]
+    pub(super) fn occluded_impl<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
+        match self.mesh() {
+            Some(bvh) => mesh_any::<AVX>(bvh, ray, range),
+            None => self.occluded_general::<AVX>(ray, range),
+        }
+    }
+
+    /// The any-hit query over any primitives: the unbounded ones, then the tree.
+    #[inline(always)]
+    pub(super) fn occluded_general<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
+        let wr = self.watertight(ray);
+        if self.unbounded_blocks(ray, &wr, range) {
+            return true;
+        }
+        match &self.bvh {
+            None => false,
+            Some(bvh) => {
+                let mut v = Any {
+                    accel: self,
+                    bvh,
+                    ray,
+                    wr: &wr,
+                    range,
+                    hit: false,
+                };
+                visit_leaves::<AVX>(bvh, ray, range.min, range.max, &mut v);
+                v.hit
+            }
+        }
+    }
+
+    /// Test primitive `k`; on a hit record it in `best` and return its t (else ∞). Leaf hits
+    /// stay small (`TriangleHit`); only nested ones carry a path.
+    #[inline(always)]
+    fn test_prim(
+        &self,
+        k: usize,
+        ray: &Ray,
+        wr: &WatertightRay,
+        range: Interval,
+        best: &mut Best,
+    ) -> f32 {
+        let shape = &self.prims[k].shape;
+        let found = match shape {
+            Shape::Instance(_) | Shape::Csg(_) => self.hit_nested(k, ray, range).map(|h| {
+                best.nested = Some(h);
+                h.t
+            }),
+            s => s.intersect_leaf(ray, wr, range).map(|h| {
+                best.nested = None;
+                best.leaf = h;
+                h.t
+            }),
+        };
+        match found {
+            Some(t) => {
+                best.k = k;
+                t
+            }
+            None => f32::INFINITY,
+        }
+    }
+
+    /// The unbounded primitives (kept out of the BVH), tested before it: record the nearest
+    /// hit in `best` and return the `tmax` the traversal starts with.
+    #[inline(always)]
+    pub(super) fn nearest_unbounded(
+        &self,
+        ray: &Ray,
+        wr: &WatertightRay,
+        range: Interval,
+        best: &mut Best,
+    ) -> f32 {
+        let mut t_max = range.max;
+        for k in self.bounded..self.prims.len() {
+            let t = self.test_prim(k, ray, wr, Interval::new(range.min, t_max), best);
+            t_max = t_max.min(t);
+        }
+        t_max
+    }
+
+    /// Whether an unbounded primitive blocks the ray within `range`.
+    #[inline(always)]
+    pub(super) fn unbounded_blocks(&self, ray: &Ray, wr: &WatertightRay, range: Interval) -> bool {
+        (self.bounded..self.prims.len()).any(|k| self.any_t(k, ray, wr, range).is_finite())
+    }
+
+    /// The tree, when this is a plain mesh: every leaf a triangle packet, nothing unbounded.
+    /// Its queries take the triangles-only visitors ([`MeshNearest`], [`MeshAny`]).
+    #[inline(always)]
+    pub(super) fn mesh(&self) -> Option<&WideBvh> {
+        self.bvh
+            .as_ref()
+            .filter(|b| b.packets_only && self.bounded == self.prims.len())
+    }
+
+    /// The watertight triangle test's per-ray constants, set up only if there are triangles:
+    /// without any, no test reads them and [`WatertightRay::unused`] stands in.
+    #[inline(always)]
+    pub(super) fn watertight(&self, ray: &Ray) -> WatertightRay {
+        if self.triangles {
+            WatertightRay::new(ray)
+        } else {
+            WatertightRay::unused(ray)
+        }
+    }
+
+    /// t of any hit of primitive `k` inside `range` (∞ if none), for any-hit queries.
+    #[inline(always)]
+    fn any_t(&self, k: usize, ray: &Ray, wr: &WatertightRay, range: Interval) -> f32 {
+        match &self.prims[k].shape {
+            Shape::Instance(_) | Shape::Csg(_) => self.hit_nested(k, ray, range).map(|h| h.t),
+            s => s.intersect_leaf(ray, wr, range).map(|h| h.t),
+        }
+        .unwrap_or(f32::INFINITY)
+    }
+}
+
+/// The nearest-hit query in a plain mesh ([`Accel::mesh`]): [`MeshNearest`] over the tree.
+#[inline(always)]
+pub(super) fn mesh_nearest<const AVX: bool>(
+    bvh: &WideBvh,
+    ray: &Ray,
+    range: Interval,
+) -> Option<Hit> {
+    let mut v = MeshNearest {
+        bvh,
+        ray,
+        wr: None,
+        t_min: range.min,
+        best: Best::new(range.max),
+    };
+    visit_leaves::<AVX>(bvh, ray, range.min, range.max, &mut v);
+    v.best.hit()
+}
+
+/// The any-hit query in a plain mesh: [`MeshAny`] over the tree.
+#[inline(always)]
+pub(super) fn mesh_any<const AVX: bool>(bvh: &WideBvh, ray: &Ray, range: Interval) -> bool {
+    let mut v = MeshAny {
+        bvh,
+        ray,
+        wr: None,
+        t_min: range.min,
+        hit: false,
+    };
+    visit_leaves::<AVX>(bvh, ray, range.min, range.max, &mut v);
+    v.hit
+}
+
+/// The packet a plain mesh's leaf holds (every leaf of a `packets_only` tree is one).
+#[inline(always)]
+pub(crate) fn mesh_packet(bvh: &WideBvh, leaf: Child) -> &TrianglePacket {
+    match leaf {
+        Child::Packet(p) => &bvh.packets[p as usize],
+        _ => unreachable!("a packets-only tree has only packet leaves"),
+    }
+}
 
 /// Nearest hit: shrink `tmax` to each hit found.
 pub(crate) struct Nearest<'a> {
@@ -92,5 +297,128 @@ pub(crate) fn any_leaf(
     match leaf {
         Child::Packet(p) => bvh.packets[p as usize].any(wr, range.min, range.max),
         _ => leaf_range(bvh, leaf).any(|k| accel.any_t(k, ray, wr, range).is_finite()),
+    }
+}
+
+/// [`nearest_leaf`] in a plain mesh (the packet arm alone): test the leaf's packet below
+/// `t_max`, the nearest so far, record a nearer hit in `best`, and return the nearest t known.
+#[inline(always)]
+pub(crate) fn mesh_nearest_leaf(
+    p: &TrianglePacket,
+    wr: &WatertightRay,
+    t_min: f32,
+    t_max: f32,
+    best: &mut Best,
+) -> f32 {
+    match p.nearest(wr, t_min, t_max) {
+        Some((lane, h)) => {
+            best.k = (p.first + lane) as usize;
+            best.leaf = h;
+            h.t
+        }
+        None => t_max,
+    }
+}
+
+/// Nearest hit in a plain mesh: [`mesh_nearest_leaf`], the watertight ray set up at the first
+/// leaf reached (a ray that misses every box never needs it).
+pub(crate) struct MeshNearest<'a> {
+    pub(crate) bvh: &'a WideBvh,
+    pub(crate) ray: &'a Ray,
+    pub(crate) wr: Option<WatertightRay>,
+    pub(crate) t_min: f32,
+    pub(crate) best: Best,
+}
+
+impl Visit for MeshNearest<'_> {
+    #[inline(always)]
+    fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
+        let p = mesh_packet(self.bvh, leaf);
+        let wr = self.wr.get_or_insert_with(|| WatertightRay::new(self.ray));
+        mesh_nearest_leaf(p, wr, self.t_min, t_max, &mut self.best)
+    }
+}
+
+/// Any hit in a plain mesh: the leaf's packet's any-hit test, with the watertight ray set up lazily as in
+/// [`MeshNearest`].
+pub(crate) struct MeshAny<'a> {
+    pub(crate) bvh: &'a WideBvh,
+    pub(crate) ray: &'a Ray,
+    pub(crate) wr: Option<WatertightRay>,
+    pub(crate) t_min: f32,
+    pub(crate) hit: bool,
+}
+
+impl Visit for MeshAny<'_> {
+    #[inline(always)]
+    fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
+        let p = mesh_packet(self.bvh, leaf);
+        let wr = self.wr.get_or_insert_with(|| WatertightRay::new(self.ray));
+        self.hit = p.any(wr, self.t_min, t_max);
+        if self.hit { f32::NEG_INFINITY } else { t_max }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::accel::fixtures::{self, prim, soup};
+    use crate::geometry::{Plane, Sphere};
+    use crate::sampling::SampleRng;
+    use glam::DVec3;
+
+    /// A plain mesh's own queries (lazy watertight setup, packet leaves only) give the general
+    /// queries' bits: t, barycentrics, primitive and occlusion, on rays at random and through
+    /// vertices, with open and bounded intervals.
+    #[test]
+    fn mesh_queries_give_the_general_queries_bits() {
+        let (prims, verts) = soup(21);
+        let mut rng = SampleRng::new(21, 0, 0);
+        let accel = Accel::build(prims);
+        let bvh = accel.mesh().expect("a triangle soup is a plain mesh");
+        let mut r = || rng.next_f32() * 2.0 - 1.0;
+        let bits =
+            |h: Option<Hit>| h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()));
+        let (mut hits, mut blocked) = (0, 0);
+        for i in 0..20_000 {
+            let ray = fixtures::soup_ray(&mut r, &verts, i);
+            let range = if i % 3 == 0 {
+                Interval::new(0.5, 2.5)
+            } else {
+                Interval::forward()
+            };
+            let general = accel.nearest_general::<false>(&ray, range);
+            assert_eq!(
+                bits(mesh_nearest::<false>(bvh, &ray, range)),
+                bits(general),
+                "ray {i}"
+            );
+            assert_eq!(bits(accel.intersect(&ray, range)), bits(general), "ray {i}");
+            let occ = accel.occluded_general::<false>(&ray, range);
+            assert_eq!(mesh_any::<false>(bvh, &ray, range), occ, "ray {i}");
+            assert_eq!(accel.occluded(&ray, range), occ, "ray {i}");
+            hits += general.is_some() as u32;
+            blocked += occ as u32;
+        }
+        assert!(
+            hits > 5_000 && blocked > 5_000,
+            "{hits} hits, {blocked} blocked"
+        );
+    }
+
+    /// Only a tree of triangle packets with nothing beside it is a plain mesh: an unbounded
+    /// plane, or a sphere in a leaf, sends the queries down the general path.
+    #[test]
+    fn only_packet_trees_with_nothing_unbounded_are_plain_meshes() {
+        let (prims, _) = soup(22);
+        assert!(Accel::build(prims.clone()).mesh().is_some());
+        let mut with_plane = prims.clone();
+        with_plane.push(prim(Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y)), 2000));
+        assert!(Accel::build(with_plane).mesh().is_none());
+        let mut with_sphere = prims;
+        with_sphere.push(prim(Shape::Sphere(Sphere::new(DVec3::ZERO, 0.01)), 2000));
+        let a = Accel::build(with_sphere);
+        assert!(a.bvh.as_ref().is_some_and(|b| !b.packets_only));
+        assert!(a.mesh().is_none());
     }
 }

@@ -74,6 +74,9 @@ pub(crate) struct WideBvh {
     /// one bounded primitive, e.g. beside a plane): a traversal would test the root's one box
     /// and then this leaf, so queries visit it directly (`traverse::visit_leaves`).
     pub(crate) lone_leaf: Option<Child>,
+    /// Whether every leaf is a [`TrianglePacket`] (a plain mesh): queries then take the
+    /// triangles-only visitors of `query`, with no other shape's code in their loop.
+    pub(crate) packets_only: bool,
 }
 
 impl WideBvh {
@@ -89,6 +92,7 @@ impl WideBvh {
         );
         let mut nodes = vec![EMPTY_NODE];
         let mut packets = Vec::new();
+        let mut packets_only = true;
         let plan = Collapse::new(bvh2);
         let mut work = vec![(0usize, 0usize)];
         let mut kids = Vec::with_capacity(WIDTH);
@@ -113,6 +117,7 @@ impl WideBvh {
                         }
                         _ => {
                             assert!(count <= MAX_LEAF, "leaf of {count} primitives");
+                            packets_only = false;
                             LEAF | (first << 3) | count
                         }
                     }
@@ -139,6 +144,7 @@ impl WideBvh {
             nodes,
             packets,
             lone_leaf,
+            packets_only,
         }
     }
 }

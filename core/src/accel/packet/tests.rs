@@ -1,30 +1,13 @@
 use super::*;
+use crate::accel::fixtures::prim;
 use crate::accel::{Prim, Shape};
-use crate::geometry::{Plane, Sphere, Triangle};
+use crate::geometry::{Plane, Sphere};
 use crate::sampling::SampleRng;
 use glam::{DVec3, Vec3A};
 
-fn prim(shape: Shape, index: u32) -> Prim {
-    Prim {
-        shape,
-        material: 0,
-        object: 0,
-        index,
-    }
-}
-
-/// A soup of 2 000 triangles over 300 shared vertices (many shared edges and vertices, so
-/// many exact ties), and rays half aimed at a vertex, half at random points.
+/// The shared test soup (`accel::fixtures::soup`, many exact ties) and its vertices.
 fn soup() -> (Accel, Vec<Vec3A>) {
-    let mut rng = SampleRng::new(3, 0, 0);
-    let mut r = || rng.next_f32() * 2.0 - 1.0;
-    let verts: Vec<Vec3A> = (0..300).map(|_| Vec3A::new(r(), r(), r())).collect();
-    let prims = (0..2000)
-        .map(|i| {
-            let v = |k: usize| verts[(i * 7 + k * 13 + i / 3) % verts.len()];
-            prim(Shape::Triangle(Triangle::new(v(0), v(1), v(2))), i as u32)
-        })
-        .collect();
+    let (prims, verts) = crate::accel::fixtures::soup(3);
     (Accel::build(prims), verts)
 }
 
