@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use snell_core::accel::Accel;
 use snell_core::accel::PACKET_RAYS;
 use snell_core::batch::{
-    Order, Query, occluded_packet, packet_rays, run_packets_ordered, run_queries_ordered,
+    Order, Query, nearest_packet, occluded_packet, run_packets_ordered, run_queries_ordered,
 };
 use snell_core::math::{Interval, Ray};
 use snell_core::output::refuse_overwrite;
@@ -268,10 +268,8 @@ fn trace(accel: &Accel, queries: &[Query], nearest: bool, order: Order, packet: 
     } else {
         let f = |qs: &[Query], o: &mut [u8]| {
             if nearest {
-                let (rays, ranges) = packet_rays(qs);
                 let mut hits = [None; PACKET_RAYS];
-                let n = qs.len();
-                accel.intersect_packet(&rays[..n], &ranges[..n], &mut hits[..n]);
+                nearest_packet(accel, qs, &mut hits[..qs.len()]);
                 for (o, h) in o.iter_mut().zip(hits) {
                     *o = h.is_some() as u8;
                 }

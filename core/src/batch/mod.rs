@@ -58,7 +58,7 @@ use rayon::prelude::*;
 mod order;
 mod packets;
 pub use order::coherent_order;
-pub use packets::{nearest_rows_packet, occluded_packet, packet_rays, run_packets_ordered};
+pub use packets::{nearest_packet, nearest_rows_packet, occluded_packet, run_packets_ordered};
 
 /// Columns of a ray row and of a hit row.
 pub const RAY_COLS: usize = 8;

@@ -10,6 +10,7 @@ use super::{
 };
 use crate::accel::{Accel, PACKET_RAYS};
 use crate::math::{Interval, Ray, prefetch};
+use crate::primitive::Hit;
 
 /// Queries a thread takes at a time: a whole number of packets.
 const CHUNK: usize = 128 * PACKET_RAYS;
@@ -18,13 +19,19 @@ const CHUNK: usize = 128 * PACKET_RAYS;
 /// ([`HIT_COLS`] values a query).
 pub fn nearest_rows_packet(accel: &Accel, table: &RowTable, qs: &[Query], out: &mut [f32]) {
     assert_eq!(out.len(), qs.len() * HIT_COLS, "a row a query");
-    let (rays, ranges) = packet_rays(qs);
     let mut hits = [None; PACKET_RAYS];
-    let n = qs.len();
-    accel.intersect_packet(&rays[..n], &ranges[..n], &mut hits[..n]);
-    for (&h, o) in hits[..n].iter().zip(out.chunks_exact_mut(HIT_COLS)) {
+    nearest_packet(accel, qs, &mut hits[..qs.len()]);
+    for (&h, o) in hits.iter().zip(out.chunks_exact_mut(HIT_COLS)) {
         o.copy_from_slice(&hit_row(table, h));
     }
+}
+
+/// The nearest hit of each of up to [`PACKET_RAYS`] queries, traced as one packet, into `out`.
+pub fn nearest_packet(accel: &Accel, qs: &[Query], out: &mut [Option<Hit>]) {
+    assert_eq!(out.len(), qs.len(), "an answer a query");
+    let (rays, ranges) = packet_rays(qs);
+    let n = qs.len();
+    accel.intersect_packet(&rays[..n], &ranges[..n], out);
 }
 
 /// Whether each of up to [`PACKET_RAYS`] queries is blocked, traced as one packet, into `out`.
@@ -42,7 +49,7 @@ pub fn occluded_packet(accel: &Accel, qs: &[Query], out: &mut [u8]) {
 /// The rays and ranges of 1 to [`PACKET_RAYS`] queries, as the packet queries of [`Accel`] take
 /// them (the first `qs.len()` of each array; the rest repeat the first).
 #[inline(always)]
-pub fn packet_rays(qs: &[Query]) -> ([Ray; PACKET_RAYS], [Interval; PACKET_RAYS]) {
+fn packet_rays(qs: &[Query]) -> ([Ray; PACKET_RAYS], [Interval; PACKET_RAYS]) {
     assert!(
         (1..=PACKET_RAYS).contains(&qs.len()),
         "a packet is 1 to {PACKET_RAYS} queries"
