@@ -83,7 +83,7 @@ mod tests {
         with_plane.push(fixtures::prim(Shape::Plane(plane), 2000));
         let (mesh, general) = (Accel::build(prims), Accel::build(with_plane));
         assert!(mesh.mesh().is_some() && general.mesh().is_none());
-        let mut rng = SampleRng::new(3, 0, 0);
+        let mut rng = SampleRng::new(3, 1, 0);
         let mut r = || rng.next_f32() * 2.0 - 1.0;
         for accel in [&mesh, &general] {
             for i in 0..20_000 {
@@ -93,9 +93,7 @@ mod tests {
                     accel.intersect_impl::<false>(&ray, range),
                     nearest(accel, &ray, range),
                 );
-                let bits = |h: Option<Hit>| {
-                    h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()))
-                };
+                let bits = fixtures::hit_bits;
                 assert_eq!(bits(a), bits(b), "ray {i}");
                 assert_eq!(
                     accel.occluded_impl::<false>(&ray, range),

@@ -230,7 +230,7 @@ fn pad(b: Aabb) -> Aabb {
 pub(crate) mod fixtures {
     use crate::geometry::Triangle;
     use crate::math::Ray;
-    use crate::primitive::{Prim, Shape};
+    use crate::primitive::{Hit, Prim, Shape};
     use crate::sampling::SampleRng;
     use glam::Vec3A;
 
@@ -258,6 +258,11 @@ pub(crate) mod fixtures {
             })
             .collect();
         (prims, verts)
+    }
+
+    /// A hit's bits (t, barycentrics, primitive), for comparing answers exactly.
+    pub(crate) fn hit_bits(h: Option<Hit>) -> Option<(u32, u32, u32, u32)> {
+        h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()))
     }
 
     /// Ray `i` of a test over [`soup`]: from a random point of `[-3, 3]³`, aimed at a vertex
@@ -319,9 +324,7 @@ mod tests {
                 let target = Vec3A::new(r() * 0.5, 0.6 + r() * 0.7, r() * 0.5);
                 let ray = Ray::new(o, target - o);
                 for range in [Interval::forward(), Interval::new(1e-3, 1.0)] {
-                    let bits = |h: Option<Hit>| {
-                        h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()))
-                    };
+                    let bits = fixtures::hit_bits;
                     let got = short.intersect(&ray, range);
                     assert_eq!(bits(got), bits(full.intersect(&ray, range)));
                     let occ = short.occluded(&ray, range);
@@ -337,9 +340,10 @@ mod tests {
         }
     }
 
-    /// A mesh is more than one leaf: no shortcut, and the watertight setup is kept.
+    /// A mesh is more than one leaf: no shortcut; it is a plain mesh (its own queries, with the
+    /// watertight setup at the first leaf), and the general path would set the setup up too.
     #[test]
-    fn meshes_keep_the_traversal_and_the_watertight_setup() {
+    fn meshes_keep_the_traversal_and_take_the_plain_mesh_queries() {
         let mut rng = SampleRng::new(5, 0, 0);
         let mut r = || Vec3A::new(rng.next_f32(), rng.next_f32(), rng.next_f32());
         let prims = (0..64)
@@ -353,7 +357,7 @@ mod tests {
             })
             .collect();
         let a = Accel::build(prims);
-        assert!(a.triangles);
+        assert!(a.triangles && a.mesh().is_some());
         assert!(a.bvh.as_ref().is_some_and(|b| b.lone_leaf.is_none()));
     }
 }

@@ -31,11 +31,7 @@ impl Accel {
 
     /// The nearest-hit query over any primitives: the unbounded ones, then the tree.
     #[inline(always)]
-    pub(super) fn nearest_general<const AVX: bool>(
-        &self,
-        ray: &Ray,
-        range: Interval,
-    ) -> Option<Hit> {
+    fn nearest_general<const AVX: bool>(&self, ray: &Ray, range: Interval) -> Option<Hit> {
         let wr = self.watertight(ray);
         let mut best = Best::new(range.max);
         let t_max = self.nearest_unbounded(ray, &wr, range, &mut best);
@@ -65,7 +61,7 @@ impl Accel {
 
     /// The any-hit query over any primitives: the unbounded ones, then the tree.
     #[inline(always)]
-    pub(super) fn occluded_general<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
+    fn occluded_general<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
         let wr = self.watertight(ray);
         if self.unbounded_blocks(ray, &wr, range) {
             return true;
@@ -176,11 +172,7 @@ impl Accel {
 
 /// The nearest-hit query in a plain mesh ([`Accel::mesh`]): [`MeshNearest`] over the tree.
 #[inline(always)]
-pub(super) fn mesh_nearest<const AVX: bool>(
-    bvh: &WideBvh,
-    ray: &Ray,
-    range: Interval,
-) -> Option<Hit> {
+fn mesh_nearest<const AVX: bool>(bvh: &WideBvh, ray: &Ray, range: Interval) -> Option<Hit> {
     let mut v = MeshNearest {
         bvh,
         ray,
@@ -194,7 +186,7 @@ pub(super) fn mesh_nearest<const AVX: bool>(
 
 /// The any-hit query in a plain mesh: [`MeshAny`] over the tree.
 #[inline(always)]
-pub(super) fn mesh_any<const AVX: bool>(bvh: &WideBvh, ray: &Ray, range: Interval) -> bool {
+fn mesh_any<const AVX: bool>(bvh: &WideBvh, ray: &Ray, range: Interval) -> bool {
     let mut v = MeshAny {
         bvh,
         ray,
@@ -208,7 +200,7 @@ pub(super) fn mesh_any<const AVX: bool>(bvh: &WideBvh, ray: &Ray, range: Interva
 
 /// The packet a plain mesh's leaf holds (every leaf of a `packets_only` tree is one).
 #[inline(always)]
-pub(crate) fn mesh_packet(bvh: &WideBvh, leaf: Child) -> &TrianglePacket {
+pub(super) fn mesh_packet(bvh: &WideBvh, leaf: Child) -> &TrianglePacket {
     match leaf {
         Child::Packet(p) => &bvh.packets[p as usize],
         _ => unreachable!("a packets-only tree has only packet leaves"),
@@ -216,13 +208,13 @@ pub(crate) fn mesh_packet(bvh: &WideBvh, leaf: Child) -> &TrianglePacket {
 }
 
 /// Nearest hit: shrink `tmax` to each hit found.
-pub(crate) struct Nearest<'a> {
-    pub(crate) accel: &'a Accel,
-    pub(crate) bvh: &'a WideBvh,
-    pub(crate) ray: &'a Ray,
-    pub(crate) wr: &'a WatertightRay,
-    pub(crate) range: Interval,
-    pub(crate) best: &'a mut Best,
+struct Nearest<'a> {
+    accel: &'a Accel,
+    bvh: &'a WideBvh,
+    ray: &'a Ray,
+    wr: &'a WatertightRay,
+    range: Interval,
+    best: &'a mut Best,
 }
 
 impl Visit for Nearest<'_> {
@@ -237,7 +229,7 @@ impl Visit for Nearest<'_> {
 /// The nearest-hit query at a leaf: test its primitives against the nearest hit so far in
 /// `best`, record a nearer one, and return the nearest t now known.
 #[inline(always)]
-pub(crate) fn nearest_leaf(
+pub(super) fn nearest_leaf(
     accel: &Accel,
     bvh: &WideBvh,
     ray: &Ray,
@@ -267,13 +259,13 @@ pub(crate) fn nearest_leaf(
 }
 
 /// Any hit: stop (return −∞) at the first.
-pub(crate) struct Any<'a> {
-    pub(crate) accel: &'a Accel,
-    pub(crate) bvh: &'a WideBvh,
-    pub(crate) ray: &'a Ray,
-    pub(crate) wr: &'a WatertightRay,
-    pub(crate) range: Interval,
-    pub(crate) hit: bool,
+struct Any<'a> {
+    accel: &'a Accel,
+    bvh: &'a WideBvh,
+    ray: &'a Ray,
+    wr: &'a WatertightRay,
+    range: Interval,
+    hit: bool,
 }
 
 impl Visit for Any<'_> {
@@ -286,7 +278,7 @@ impl Visit for Any<'_> {
 
 /// The any-hit query at a leaf: whether one of its primitives is hit within `range`.
 #[inline(always)]
-pub(crate) fn any_leaf(
+pub(super) fn any_leaf(
     accel: &Accel,
     bvh: &WideBvh,
     ray: &Ray,
@@ -303,7 +295,7 @@ pub(crate) fn any_leaf(
 /// [`nearest_leaf`] in a plain mesh (the packet arm alone): test the leaf's packet below
 /// `t_max`, the nearest so far, record a nearer hit in `best`, and return the nearest t known.
 #[inline(always)]
-pub(crate) fn mesh_nearest_leaf(
+pub(super) fn mesh_nearest_leaf(
     p: &TrianglePacket,
     wr: &WatertightRay,
     t_min: f32,
@@ -320,14 +312,26 @@ pub(crate) fn mesh_nearest_leaf(
     }
 }
 
+/// [`any_leaf`] in a plain mesh: whether one of the leaf's packet's triangles is hit in
+/// `(t_min, t_max)`.
+#[inline(always)]
+pub(super) fn mesh_any_leaf(
+    p: &TrianglePacket,
+    wr: &WatertightRay,
+    t_min: f32,
+    t_max: f32,
+) -> bool {
+    p.any(wr, t_min, t_max)
+}
+
 /// Nearest hit in a plain mesh: [`mesh_nearest_leaf`], the watertight ray set up at the first
 /// leaf reached (a ray that misses every box never needs it).
-pub(crate) struct MeshNearest<'a> {
-    pub(crate) bvh: &'a WideBvh,
-    pub(crate) ray: &'a Ray,
-    pub(crate) wr: Option<WatertightRay>,
-    pub(crate) t_min: f32,
-    pub(crate) best: Best,
+struct MeshNearest<'a> {
+    bvh: &'a WideBvh,
+    ray: &'a Ray,
+    wr: Option<WatertightRay>,
+    t_min: f32,
+    best: Best,
 }
 
 impl Visit for MeshNearest<'_> {
@@ -339,14 +343,14 @@ impl Visit for MeshNearest<'_> {
     }
 }
 
-/// Any hit in a plain mesh: the leaf's packet's any-hit test, with the watertight ray set up lazily as in
+/// Any hit in a plain mesh: [`mesh_any_leaf`], with the watertight ray set up lazily as in
 /// [`MeshNearest`].
-pub(crate) struct MeshAny<'a> {
-    pub(crate) bvh: &'a WideBvh,
-    pub(crate) ray: &'a Ray,
-    pub(crate) wr: Option<WatertightRay>,
-    pub(crate) t_min: f32,
-    pub(crate) hit: bool,
+struct MeshAny<'a> {
+    bvh: &'a WideBvh,
+    ray: &'a Ray,
+    wr: Option<WatertightRay>,
+    t_min: f32,
+    hit: bool,
 }
 
 impl Visit for MeshAny<'_> {
@@ -354,71 +358,10 @@ impl Visit for MeshAny<'_> {
     fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
         let p = mesh_packet(self.bvh, leaf);
         let wr = self.wr.get_or_insert_with(|| WatertightRay::new(self.ray));
-        self.hit = p.any(wr, self.t_min, t_max);
+        self.hit = mesh_any_leaf(p, wr, self.t_min, t_max);
         if self.hit { f32::NEG_INFINITY } else { t_max }
     }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::accel::fixtures::{self, prim, soup};
-    use crate::geometry::{Plane, Sphere};
-    use crate::sampling::SampleRng;
-    use glam::DVec3;
-
-    /// A plain mesh's own queries (lazy watertight setup, packet leaves only) give the general
-    /// queries' bits: t, barycentrics, primitive and occlusion, on rays at random and through
-    /// vertices, with open and bounded intervals.
-    #[test]
-    fn mesh_queries_give_the_general_queries_bits() {
-        let (prims, verts) = soup(21);
-        let mut rng = SampleRng::new(21, 0, 0);
-        let accel = Accel::build(prims);
-        let bvh = accel.mesh().expect("a triangle soup is a plain mesh");
-        let mut r = || rng.next_f32() * 2.0 - 1.0;
-        let bits =
-            |h: Option<Hit>| h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()));
-        let (mut hits, mut blocked) = (0, 0);
-        for i in 0..20_000 {
-            let ray = fixtures::soup_ray(&mut r, &verts, i);
-            let range = if i % 3 == 0 {
-                Interval::new(0.5, 2.5)
-            } else {
-                Interval::forward()
-            };
-            let general = accel.nearest_general::<false>(&ray, range);
-            assert_eq!(
-                bits(mesh_nearest::<false>(bvh, &ray, range)),
-                bits(general),
-                "ray {i}"
-            );
-            assert_eq!(bits(accel.intersect(&ray, range)), bits(general), "ray {i}");
-            let occ = accel.occluded_general::<false>(&ray, range);
-            assert_eq!(mesh_any::<false>(bvh, &ray, range), occ, "ray {i}");
-            assert_eq!(accel.occluded(&ray, range), occ, "ray {i}");
-            hits += general.is_some() as u32;
-            blocked += occ as u32;
-        }
-        assert!(
-            hits > 5_000 && blocked > 5_000,
-            "{hits} hits, {blocked} blocked"
-        );
-    }
-
-    /// Only a tree of triangle packets with nothing beside it is a plain mesh: an unbounded
-    /// plane, or a sphere in a leaf, sends the queries down the general path.
-    #[test]
-    fn only_packet_trees_with_nothing_unbounded_are_plain_meshes() {
-        let (prims, _) = soup(22);
-        assert!(Accel::build(prims.clone()).mesh().is_some());
-        let mut with_plane = prims.clone();
-        with_plane.push(prim(Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y)), 2000));
-        assert!(Accel::build(with_plane).mesh().is_none());
-        let mut with_sphere = prims;
-        with_sphere.push(prim(Shape::Sphere(Sphere::new(DVec3::ZERO, 0.01)), 2000));
-        let a = Accel::build(with_sphere);
-        assert!(a.bvh.as_ref().is_some_and(|b| !b.packets_only));
-        assert!(a.mesh().is_none());
-    }
-}
+mod tests;

@@ -5,10 +5,18 @@ use crate::geometry::{Plane, Sphere};
 use crate::sampling::SampleRng;
 use glam::{DVec3, Vec3A};
 
-/// The shared test soup (`accel::fixtures::soup`, many exact ties) and its vertices.
-fn soup() -> (Accel, Vec<Vec3A>) {
-    let (prims, verts) = crate::accel::fixtures::soup(3);
-    (Accel::build(prims), verts)
+/// The shared test soup (`accel::fixtures::soup`, many exact ties) and its vertices: alone (a
+/// plain mesh, whose packets take the triangles-only visitors) or beside a plane (the general
+/// visitors over the same triangle packets).
+fn soup(plane: bool) -> (Accel, Vec<Vec3A>) {
+    let (mut prims, verts) = crate::accel::fixtures::soup(3);
+    if plane {
+        let p = Plane::new(DVec3::new(0.0, -0.5, 0.0), DVec3::new(0.1, 1.0, 0.2));
+        prims.push(prim(Shape::Plane(p), 2000));
+    }
+    let accel = Accel::build(prims);
+    assert_eq!(accel.mesh().is_some(), !plane);
+    (accel, verts)
 }
 
 /// Rays from a shell around the soup: `coherent` ones from one point over a small cone (as a
@@ -46,9 +54,10 @@ fn rays(n: usize, coherent: bool, verts: &[Vec3A], seed: u64) -> Vec<(Ray, Inter
 /// (exact ties between neighbours, which only the same visiting order breaks the same way) and
 /// with empty and bounded intervals. `packet` runs the packets in one instruction-set copy.
 fn packets_agree_with_single_rays(
+    plane: bool,
     packet: impl Fn(&Accel, &[Ray], &[Interval], &mut [Option<Hit>], &mut [bool]),
 ) {
-    let (accel, verts) = soup();
+    let (accel, verts) = soup(plane);
     let (mut hits, mut blocked) = (0, 0);
     for coherent in [true, false] {
         let all = rays(6_000, coherent, &verts, 7 + coherent as u64);
@@ -61,9 +70,7 @@ fn packets_agree_with_single_rays(
             let mut occ = vec![false; rs.len()];
             packet(&accel, &rs, &gs, &mut near, &mut occ);
             for i in 0..rs.len() {
-                let bits = |h: Option<Hit>| {
-                    h.map(|h| (h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits(), h.prim()))
-                };
+                let bits = crate::accel::fixtures::hit_bits;
                 let one = accel.intersect(&rs[i], gs[i]);
                 assert_eq!(bits(near[i]), bits(one), "ray {} nearest", start + i);
                 let occluded = accel.occluded(&rs[i], gs[i]);
@@ -83,18 +90,22 @@ fn packets_agree_with_single_rays(
 
 #[test]
 fn packets_give_single_ray_answers_in_the_dispatched_copy() {
-    packets_agree_with_single_rays(|a, rs, gs, near, occ| {
-        a.intersect_packet(rs, gs, near);
-        a.occluded_packet(rs, gs, occ);
-    });
+    for plane in [false, true] {
+        packets_agree_with_single_rays(plane, |a, rs, gs, near, occ| {
+            a.intersect_packet(rs, gs, near);
+            a.occluded_packet(rs, gs, occ);
+        });
+    }
 }
 
 #[test]
 fn packets_give_single_ray_answers_in_the_baseline_copy() {
-    packets_agree_with_single_rays(|a, rs, gs, near, occ| {
-        a.intersect_packet_impl::<false>(rs, gs, near);
-        a.occluded_packet_impl::<false>(rs, gs, occ);
-    });
+    for plane in [false, true] {
+        packets_agree_with_single_rays(plane, |a, rs, gs, near, occ| {
+            a.intersect_packet_impl::<false>(rs, gs, near);
+            a.occluded_packet_impl::<false>(rs, gs, occ);
+        });
+    }
 }
 
 /// Scenes with unbounded primitives and non-triangle leaves (a plane under spheres), and the
@@ -162,7 +173,7 @@ fn packets_handle_planes_spheres_and_a_lone_leaf() {
 /// Empty packets are answered with nothing (and touch nothing).
 #[test]
 fn an_empty_packet_answers_nothing() {
-    let (accel, _) = soup();
+    let (accel, _) = soup(false);
     accel.intersect_packet(&[], &[], &mut []);
     accel.occluded_packet(&[], &[], &mut []);
 }
@@ -174,7 +185,7 @@ fn an_empty_packet_answers_nothing() {
 #[test]
 fn each_ray_meets_the_leaves_of_its_own_traversal_in_order() {
     use crate::accel::traverse::traverse;
-    let (accel, verts) = soup();
+    let (accel, verts) = soup(false);
     let bvh = accel.bvh.as_ref().unwrap();
     // What a leaf does to `tmax`: a function of the leaf and the ray alone.
     let at_leaf = |leaf: Child, r: usize, t: f32| {
