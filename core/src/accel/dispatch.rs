@@ -13,26 +13,46 @@
 //! What the AVX2 copy saves is the `fmaf` library calls of the triangle test and some register
 //! pressure.
 
-use super::{Accel, Hit};
+use super::wide::WideBvh;
+use super::{Accel, Hit, query};
 use crate::math::{Interval, Ray};
 use multiversion::multiversion;
 use multiversion::target::match_target;
 
-/// [`Accel::intersect`] in the copy for this CPU.
+/// [`Accel::intersect`] over any primitives, in the copy for this CPU.
 #[multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn nearest(accel: &Accel, ray: &Ray, range: Interval) -> Option<Hit> {
     match_target! {
-        "x86_64+avx2" => accel.intersect_impl::<true>(ray, range),
-        _ => accel.intersect_impl::<false>(ray, range),
+        "x86_64+avx2" => accel.nearest_general::<true>(ray, range),
+        _ => accel.nearest_general::<false>(ray, range),
     }
 }
 
-/// [`Accel::occluded`] in the copy for this CPU.
+/// [`Accel::intersect`] in a plain mesh ([`Accel::mesh`]'s tree), in the copy for this CPU: a
+/// function of its own, so that neither query's loop holds the other's code.
+#[multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn nearest_mesh(bvh: &WideBvh, ray: &Ray, range: Interval) -> Option<Hit> {
+    match_target! {
+        "x86_64+avx2" => query::mesh_nearest::<true>(bvh, ray, range),
+        _ => query::mesh_nearest::<false>(bvh, ray, range),
+    }
+}
+
+/// [`Accel::occluded`] over any primitives, in the copy for this CPU.
 #[multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn any(accel: &Accel, ray: &Ray, range: Interval) -> bool {
     match_target! {
-        "x86_64+avx2" => accel.occluded_impl::<true>(ray, range),
-        _ => accel.occluded_impl::<false>(ray, range),
+        "x86_64+avx2" => accel.occluded_general::<true>(ray, range),
+        _ => accel.occluded_general::<false>(ray, range),
+    }
+}
+
+/// [`Accel::occluded`] in a plain mesh, in the copy for this CPU.
+#[multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn any_mesh(bvh: &WideBvh, ray: &Ray, range: Interval) -> bool {
+    match_target! {
+        "x86_64+avx2" => query::mesh_any::<true>(bvh, ray, range),
+        _ => query::mesh_any::<false>(bvh, ray, range),
     }
 }
 
@@ -89,16 +109,29 @@ mod tests {
             for i in 0..20_000 {
                 let ray = fixtures::soup_ray(&mut r, &verts, i);
                 let range = Interval::new(0.0, f32::INFINITY);
-                let (a, b) = (
-                    accel.intersect_impl::<false>(&ray, range),
-                    nearest(accel, &ray, range),
-                );
+                let (a, b) = match accel.mesh() {
+                    Some(bvh) => (
+                        query::mesh_nearest::<false>(bvh, &ray, range),
+                        nearest_mesh(bvh, &ray, range),
+                    ),
+                    None => (
+                        accel.nearest_general::<false>(&ray, range),
+                        nearest(accel, &ray, range),
+                    ),
+                };
                 let bits = fixtures::hit_bits;
                 assert_eq!(bits(a), bits(b), "ray {i}");
-                assert_eq!(
-                    accel.occluded_impl::<false>(&ray, range),
-                    any(accel, &ray, range)
-                );
+                let (a, b) = match accel.mesh() {
+                    Some(bvh) => (
+                        query::mesh_any::<false>(bvh, &ray, range),
+                        any_mesh(bvh, &ray, range),
+                    ),
+                    None => (
+                        accel.occluded_general::<false>(&ray, range),
+                        any(accel, &ray, range),
+                    ),
+                };
+                assert_eq!(a, b, "ray {i}");
             }
         }
     }

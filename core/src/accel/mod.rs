@@ -68,6 +68,9 @@ pub struct Accel {
     bounded: usize,
     /// Whether any primitive is a triangle (else queries skip the watertight ray setup).
     triangles: bool,
+    /// Whether this is a plain mesh (see `Accel::mesh`), decided once here rather than on each
+    /// query.
+    plain_mesh: bool,
     bounds: Aabb,
     instances: Vec<Instance>,
     csgs: Vec<Csg>,
@@ -118,15 +121,18 @@ impl Accel {
             }))
         };
         let n_bounded = bounded.len();
+        let unbounded_none = unbounded.is_empty();
         bounded.extend(unbounded);
         let triangles = bounded
             .iter()
             .any(|p| matches!(p.shape, Shape::Triangle(_)));
+        let plain_mesh = bvh.as_ref().is_some_and(|b| b.packets_only) && unbounded_none;
         Accel {
             bvh,
             prims: bounded,
             bounded: n_bounded,
             triangles,
+            plain_mesh,
             bounds,
             instances,
             csgs,
@@ -163,12 +169,18 @@ impl Accel {
 
     /// Nearest hit with t strictly inside `range`.
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<Hit> {
-        dispatch::nearest(self, ray, range)
+        match self.mesh() {
+            Some(bvh) => dispatch::nearest_mesh(bvh, ray, range),
+            None => dispatch::nearest(self, ray, range),
+        }
     }
 
     /// Whether anything blocks the ray within `range` (any-hit: stops at the first).
     pub fn occluded(&self, ray: &Ray, range: Interval) -> bool {
-        dispatch::any(self, ray, range)
+        match self.mesh() {
+            Some(bvh) => dispatch::any_mesh(bvh, ray, range),
+            None => dispatch::any(self, ray, range),
+        }
     }
 
     /// The surface point and material of a hit found by [`Accel::intersect`] for this ray.

@@ -248,23 +248,10 @@ impl Accel {
             lanes.tmax[r] = self.nearest_unbounded(&rays[r], &lanes.wr[r], ranges[r], &mut best[r]);
         }
         if let Some(bvh) = &self.bvh {
-            let (tmin, mut tmax, active) = (lanes.tmin, lanes.tmax, lanes.active);
-            let tr = &lanes.tr;
-            macro_rules! run {
-                ($mesh:literal) => {{
-                    let mut v = NearestPacket::<$mesh> {
-                        accel: self,
-                        bvh,
-                        lanes: &lanes,
-                        best: &mut best,
-                    };
-                    traverse_stream::<AVX>(bvh, tr, &tmin, &mut tmax, active, &mut v);
-                }};
-            }
             if self.mesh().is_some() {
-                run!(true)
+                self.nearest_stream::<AVX, true>(bvh, &lanes, &mut best);
             } else {
-                run!(false)
+                self.nearest_stream::<AVX, false>(bvh, &lanes, &mut best);
             }
         }
         for (o, b) in out.iter_mut().zip(&best) {
@@ -291,29 +278,55 @@ impl Accel {
             hit |= u32::from(blocked) << r;
         }
         if let Some(bvh) = &self.bvh {
-            let (tmin, mut tmax, active) = (lanes.tmin, lanes.tmax, lanes.active & !hit);
-            let tr = &lanes.tr;
-            macro_rules! run {
-                ($mesh:literal) => {{
-                    let mut v = AnyPacket::<$mesh> {
-                        accel: self,
-                        bvh,
-                        lanes: &lanes,
-                        hit,
-                    };
-                    traverse_stream::<AVX>(bvh, tr, &tmin, &mut tmax, active, &mut v);
-                    v.hit
-                }};
-            }
             hit = if self.mesh().is_some() {
-                run!(true)
+                self.any_stream::<AVX, true>(bvh, &lanes, hit)
             } else {
-                run!(false)
+                self.any_stream::<AVX, false>(bvh, &lanes, hit)
             };
         }
         for (i, o) in out.iter_mut().enumerate() {
             *o = hit & (1 << i) != 0;
         }
+    }
+
+    /// The packet's nearest-hit traversal of `bvh`, into `best`, with the [`NearestPacket`]
+    /// visitor for a plain mesh (`MESH`) or for any primitives.
+    #[inline(always)]
+    fn nearest_stream<const AVX: bool, const MESH: bool>(
+        &self,
+        bvh: &WideBvh,
+        lanes: &Lanes,
+        best: &mut [Best; PACKET_RAYS],
+    ) {
+        let (tmin, mut tmax) = (lanes.tmin, lanes.tmax);
+        let mut v = NearestPacket::<MESH> {
+            accel: self,
+            bvh,
+            lanes,
+            best,
+        };
+        traverse_stream::<AVX>(bvh, &lanes.tr, &tmin, &mut tmax, lanes.active, &mut v);
+    }
+
+    /// The packet's any-hit traversal of `bvh` for the rays not already in `hit` (blocked by
+    /// an unbounded primitive), with the [`AnyPacket`] visitor as in [`Self::nearest_stream`];
+    /// the rays blocked.
+    #[inline(always)]
+    fn any_stream<const AVX: bool, const MESH: bool>(
+        &self,
+        bvh: &WideBvh,
+        lanes: &Lanes,
+        hit: u32,
+    ) -> u32 {
+        let (tmin, mut tmax, active) = (lanes.tmin, lanes.tmax, lanes.active & !hit);
+        let mut v = AnyPacket::<MESH> {
+            accel: self,
+            bvh,
+            lanes,
+            hit,
+        };
+        traverse_stream::<AVX>(bvh, &lanes.tr, &tmin, &mut tmax, active, &mut v);
+        v.hit
     }
 }
 

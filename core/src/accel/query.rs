@@ -15,23 +15,14 @@ use crate::math::{Interval, Ray};
 use crate::primitive::{Hit, Shape};
 
 impl Accel {
-    /// [`Accel::intersect`], inlined into each instruction-set variant (`dispatch`); `AVX` only
-    /// in the AVX2 one. A plain mesh takes its own query, which gives the general one's bits.
+    /// [`Accel::intersect`] over any primitives (the unbounded ones, then the tree), inlined
+    /// into each instruction-set variant (`dispatch`); `AVX` only in the AVX2 one.
     #[inline(always)]
-    pub(super) fn intersect_impl<const AVX: bool>(
+    pub(super) fn nearest_general<const AVX: bool>(
         &self,
         ray: &Ray,
         range: Interval,
     ) -> Option<Hit> {
-        match self.mesh() {
-            Some(bvh) => mesh_nearest::<AVX>(bvh, ray, range),
-            None => self.nearest_general::<AVX>(ray, range),
-        }
-    }
-
-    /// The nearest-hit query over any primitives: the unbounded ones, then the tree.
-    #[inline(always)]
-    fn nearest_general<const AVX: bool>(&self, ray: &Ray, range: Interval) -> Option<Hit> {
         let wr = self.watertight(ray);
         let mut best = Best::new(range.max);
         let t_max = self.nearest_unbounded(ray, &wr, range, &mut best);
@@ -49,19 +40,10 @@ impl Accel {
         best.hit()
     }
 
-    /// [`Accel::occluded`], inlined into each instruction-set variant (`dispatch`); `AVX` only
-    /// in the AVX2 one. A plain mesh takes its own query, as in [`Accel::intersect_impl`].
+    /// [`Accel::occluded`] over any primitives (the unbounded ones, then the tree), inlined as
+    /// [`Accel::nearest_general`] is.
     #[inline(always)]
-    pub(super) fn occluded_impl<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
-        match self.mesh() {
-            Some(bvh) => mesh_any::<AVX>(bvh, ray, range),
-            None => self.occluded_general::<AVX>(ray, range),
-        }
-    }
-
-    /// The any-hit query over any primitives: the unbounded ones, then the tree.
-    #[inline(always)]
-    fn occluded_general<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
+    pub(super) fn occluded_general<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
         let wr = self.watertight(ray);
         if self.unbounded_blocks(ray, &wr, range) {
             return true;
@@ -143,9 +125,11 @@ impl Accel {
     /// Its queries take the triangles-only visitors ([`MeshNearest`], [`MeshAny`]).
     #[inline(always)]
     pub(super) fn mesh(&self) -> Option<&WideBvh> {
-        self.bvh
-            .as_ref()
-            .filter(|b| b.packets_only && self.bounded == self.prims.len())
+        if self.plain_mesh {
+            self.bvh.as_ref()
+        } else {
+            None
+        }
     }
 
     /// The watertight triangle test's per-ray constants, set up only if there are triangles:
@@ -170,9 +154,15 @@ impl Accel {
     }
 }
 
-/// The nearest-hit query in a plain mesh ([`Accel::mesh`]): [`MeshNearest`] over the tree.
+/// [`Accel::intersect`] in a plain mesh ([`Accel::mesh`]): [`MeshNearest`] over the tree. It
+/// gives [`Accel::nearest_general`]'s bits; compiled as its own function in `dispatch`, so the
+/// general query's code is as before.
 #[inline(always)]
-fn mesh_nearest<const AVX: bool>(bvh: &WideBvh, ray: &Ray, range: Interval) -> Option<Hit> {
+pub(super) fn mesh_nearest<const AVX: bool>(
+    bvh: &WideBvh,
+    ray: &Ray,
+    range: Interval,
+) -> Option<Hit> {
     let mut v = MeshNearest {
         bvh,
         ray,
@@ -184,9 +174,9 @@ fn mesh_nearest<const AVX: bool>(bvh: &WideBvh, ray: &Ray, range: Interval) -> O
     v.best.hit()
 }
 
-/// The any-hit query in a plain mesh: [`MeshAny`] over the tree.
+/// [`Accel::occluded`] in a plain mesh: [`MeshAny`] over the tree.
 #[inline(always)]
-fn mesh_any<const AVX: bool>(bvh: &WideBvh, ray: &Ray, range: Interval) -> bool {
+pub(super) fn mesh_any<const AVX: bool>(bvh: &WideBvh, ray: &Ray, range: Interval) -> bool {
     let mut v = MeshAny {
         bvh,
         ray,
@@ -240,15 +230,13 @@ pub(super) fn nearest_leaf(
 ) -> f32 {
     let mut so_far = best.nested.map_or(best.leaf.t, |h| h.t);
     if let Child::Packet(p) = leaf {
-        // Triangles only: the packet's own copy, no `Prim` touched.
-        let p = &bvh.packets[p as usize];
-        if let Some((lane, h)) = p.nearest(wr, range.min, so_far) {
-            best.k = (p.first + lane) as usize;
-            best.leaf = h;
+        // Triangles only: the packet's own copy, no `Prim` touched; a nearer hit (t below
+        // `so_far`, the only kind recorded) replaces any nested one.
+        let t = mesh_nearest_leaf(&bvh.packets[p as usize], wr, range.min, so_far, best);
+        if t < so_far {
             best.nested = None;
-            so_far = h.t;
         }
-        return so_far;
+        return t;
     }
     for k in leaf_range(bvh, leaf) {
         let range = Interval::new(range.min, so_far);
