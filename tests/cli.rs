@@ -43,6 +43,35 @@ fn render_writes_an_exr_with_rgb_and_variance_channels() {
     assert!(r.iter().all(|v| v.is_finite()) && r.iter().any(|&v| v > 0.0));
 }
 
+/// The summary line gives the whole time and, apart, the rendering's: its rate is the
+/// samples over the rendering time alone (what `tools/mitsuba_race.py` reads), which cannot
+/// exceed the whole.
+#[test]
+fn render_reports_the_rendering_time_apart_from_the_whole() {
+    let out = tmp("spheres-summary.exr");
+    let o = snell()
+        .args(["render", "fixtures/scenes/spheres.json", "--spp", "4"])
+        .args(["--threads", "1", "--quiet", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let line = String::from_utf8(o.stdout).unwrap();
+    let num = |after: &str, before: &str| -> f64 {
+        let rest = &line[line.find(after).unwrap_or_else(|| panic!("{line}")) + after.len()..];
+        rest[..rest.find(before).unwrap()].trim().parse().unwrap()
+    };
+    let whole = num("seed 0, ", " s;");
+    let rendering = num("rendering ", " s,");
+    let rate = num(" s, ", " M samples/s");
+    assert!(rendering > 0.0 && rendering <= whole + 0.005, "{line}");
+    let samples = 160.0 * 120.0 * 4.0;
+    // The printed seconds have 4 decimals and the rate 2: they agree to their rounding.
+    let (fast, slow) = (rate + 0.005, (rate - 0.005).max(1e-9));
+    let (lo, hi) = (samples / fast / 1e6, samples / slow / 1e6);
+    assert!(rendering + 5e-5 >= lo && rendering - 5e-5 <= hi, "{line}");
+}
+
 #[test]
 fn render_writes_a_png_preview() {
     let out = tmp("mirror.png");

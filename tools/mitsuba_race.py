@@ -38,10 +38,13 @@ samples and estimates no variance. Every scene is raced both ways: snell's defau
 `"batch" = spp` ("one batch": one stratified set per pixel, Mitsuba's design).
 
 Threads: `--threads 1` / `drjit.set_thread_count(1)`, and all cores on both sides. Time, two
-clocks: wall time — snell's own render time (`snell render` prints samples/s; seconds =
-samples / rate, which leaves out process start and EXR writing) and Mitsuba's `mi.render` call
-(scene loading left out likewise) — and CPU time (user + system, summed over threads) of the
-same work: snell's child-process CPU time less its fixed overhead (`snell_overhead`),
+clocks: wall time — snell's own rendering time (`snell render` prints the rendering's
+samples/s apart from the whole; seconds = samples / rate, which leaves out process start,
+scene loading, and encoding and writing the EXR: until 2026-12-18 the printed rate included
+the EXR's ZIP compression and sync, about 2.5 ms a 96 × 96 render) and Mitsuba's `mi.render`
+call (scene loading left out likewise) — and CPU time (user + system, summed over threads) of
+the same work: snell's child-process CPU time less its fixed overhead (`snell_overhead`, which
+does not take off the EXR encoding of the full-size image),
 Mitsuba's `time.process_time()` around `mi.render`. `llvm_ad_rgb` compiles its kernels on first
 use: each point is rendered once untimed first (both engines, to warm caches alike), and the
 JIT's compile time of every timed run (Dr.Jit's kernel history: code generation + LLVM backend)
@@ -328,10 +331,14 @@ def snell_render(exe: str, desc: dict, tmp: Path, sampler: str, spp: int, seed: 
                         sampler, "--seed", str(seed), "--threads", str(threads), "--quiet"],
                        capture_output=True, text=True, check=True)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    m = re.search(r"([\d.]+) s, ([\d.]+) M samples/s", p.stdout)
+    # `… T s; rendering U s, R M samples/s`: U and R time the rendering alone, without
+    # encoding and writing the EXR (T has them), as `mi.render` is timed on Mitsuba's side.
+    m = re.search(r"rendering ([\d.]+) s, ([\d.]+) M samples/s", p.stdout)
+    if m is None:
+        raise SystemExit(f"mitsuba_race: unexpected `snell render` summary: {p.stdout!r}")
     r = d["render"]
     rate = float(m.group(2)) * 1e6
-    # The rate has 3 significant digits where the printed seconds have 2 decimals; a tiny
+    # The rate has 3 significant digits where the printed seconds have 4 decimals; a tiny
     # render prints a rate of 0.00, and then the seconds are all there is.
     seconds = r["width"] * r["height"] * spp / rate if rate > 0 else float(m.group(1))
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)

@@ -101,7 +101,7 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
         .map_err(|e| CliError::Input(format!("cannot start threads: {e}")))?;
     let pb = progress_bar(s.height as u64, a.quiet, "render");
     let start = Instant::now();
-    let non_finite = pool
+    let done = pool
         .install(|| {
             render_to_file(&scene, &a.output, format, a.variance, a.exposure, &|| {
                 pb.inc(1)
@@ -110,8 +110,12 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
         .map_err(CliError::Input)?;
     pb.finish_and_clear();
     let secs = start.elapsed().as_secs_f64();
+    // The rate is of the rendering alone (without encoding and writing the file), as a
+    // renderer's own render call is timed; guarded against a zero time on a coarse clock.
+    let rendering = done.rendering.as_secs_f64();
+    let samples = s.width as f64 * s.height as f64 * s.spp as f64;
     println!(
-        "wrote {} ({}x{}, {} spp {}, seed {}, {:.2} s, {:.2} M samples/s)",
+        "wrote {} ({}x{}, {} spp {}, seed {}, {:.2} s; rendering {:.4} s, {:.2} M samples/s)",
         a.output.display(),
         s.width,
         s.height,
@@ -119,8 +123,10 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
         s.sampler.name(),
         s.seed,
         secs,
-        (s.width as f64 * s.height as f64 * s.spp as f64) / secs / 1e6
+        rendering,
+        samples / rendering.max(1e-9) / 1e6
     );
+    let non_finite = done.non_finite;
     if non_finite > 0 {
         return Err(CliError::Failed(format!(
             "{non_finite} samples were NaN or infinite (dropped); this is a bug"

@@ -10,6 +10,17 @@ use super::{Format, Staged, write_atomically};
 use crate::render::{BAND_ROWS, PixelStats, render_banded};
 use crate::scene::Scene;
 use std::path::Path;
+use std::time::Duration;
+
+/// What [`render_to_file`] reports of a render it wrote.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rendered {
+    /// Samples that came out NaN or infinite and were dropped (0 unless snell has a bug).
+    pub non_finite: u64,
+    /// Time spent rendering: the whole call less the time spent reducing, encoding and
+    /// writing the bands and the file (what a renderer's own render call would time).
+    pub rendering: Duration,
+}
 
 /// A zeroed vector of `n` values, or an error saying how much the `what` needed.
 fn zeroed<T: Clone + Default>(n: usize, what: &str) -> Result<Vec<T>, String> {
@@ -25,7 +36,8 @@ fn zeroed<T: Clone + Default>(n: usize, what: &str) -> Result<Vec<T>, String> {
 }
 
 /// Render `scene` and write it to `path` (.exr or .png). Returns the count of dropped
-/// non-finite samples. A failed allocation or write is an error; nothing is left at `path`.
+/// non-finite samples and the time spent rendering. A failed allocation or write is an
+/// error; nothing is left at `path`.
 pub fn render_to_file(
     scene: &Scene,
     path: &Path,
@@ -33,7 +45,7 @@ pub fn render_to_file(
     variance: bool,
     exposure: f32,
     on_row: &(dyn Fn() + Sync),
-) -> Result<u64, String> {
+) -> Result<Rendered, String> {
     match format {
         Format::Exr => exr_banded(scene, path, variance, on_row),
         Format::Png => png_banded(scene, path, exposure, on_row),
@@ -47,7 +59,7 @@ fn exr_banded(
     path: &Path,
     variance: bool,
     on_row: &(dyn Fn() + Sync),
-) -> Result<u64, String> {
+) -> Result<Rendered, String> {
     // Bands must hold whole ZIP blocks of 16 scan lines.
     const _: () = assert!(BAND_ROWS.is_multiple_of(16));
     let s = scene.settings;
@@ -64,8 +76,9 @@ fn exr_banded(
     let mut non_finite = 0u64;
     let mut staged = Staged::new();
     let dof = variance.then(|| s.variance_dof());
+    let mut rendering = Duration::ZERO;
     stage_exr_streamed(&mut staged, path, width, height, names, dof, |sink| {
-        render_banded(scene, on_row, |first_row, band: &[PixelStats]| {
+        rendering = render_banded(scene, on_row, |first_row, band: &[PixelStats]| {
             planes.iter_mut().for_each(Vec::clear);
             for p in band {
                 non_finite += p.non_finite as u64;
@@ -86,7 +99,10 @@ fn exr_banded(
         });
     })
     .and_then(|()| staged.commit())
-    .map(|()| non_finite)
+    .map(|()| Rendered {
+        non_finite,
+        rendering,
+    })
     .map_err(|e| e.to_string())
 }
 
@@ -97,13 +113,13 @@ fn png_banded(
     path: &Path,
     exposure: f32,
     on_row: &(dyn Fn() + Sync),
-) -> Result<u64, String> {
+) -> Result<Rendered, String> {
     let s = scene.settings;
     let n = s.width as usize * s.height as usize;
     let mut rgb = zeroed::<u8>(3 * n, "PNG image")?;
     let scale = 2f64.powf(exposure as f64);
     let mut non_finite = 0u64;
-    render_banded(scene, on_row, |first_row, band: &[PixelStats]| {
+    let rendering = render_banded(scene, on_row, |first_row, band: &[PixelStats]| {
         let at = first_row as usize * s.width as usize;
         for (k, p) in band.iter().enumerate() {
             non_finite += p.non_finite as u64;
@@ -113,7 +129,10 @@ fn png_banded(
         }
     });
     write_atomically(path, |w| write_rgb8_png(w, s.width, s.height, &rgb))
-        .map(|()| non_finite)
+        .map(|()| Rendered {
+            non_finite,
+            rendering,
+        })
         .map_err(|e| e.to_string())
 }
 
@@ -138,8 +157,8 @@ mod tests {
         ] {
             let (whole, banded) = (dir.join(format!("w-{name}")), dir.join(name));
             write_film(&whole, &film, variance, exposure).unwrap();
-            let nf = render_to_file(&scene, &banded, format, variance, exposure, &|| {}).unwrap();
-            assert_eq!(nf, film.non_finite);
+            let r = render_to_file(&scene, &banded, format, variance, exposure, &|| {}).unwrap();
+            assert_eq!(r.non_finite, film.non_finite);
             assert!(
                 std::fs::read(&whole).unwrap() == std::fs::read(&banded).unwrap(),
                 "{name} differs"

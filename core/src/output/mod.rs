@@ -13,7 +13,7 @@ pub mod npy;
 mod png;
 
 pub use atomic::{Staged, WriteError, write_atomically};
-pub use banded::render_to_file;
+pub use banded::{Rendered, render_to_file};
 pub use clobber::refuse_overwrite;
 pub use exr_io::{
     ExrImage, MAX_EXR_SAMPLES, MAX_IMAGE_PIXELS, VARIANCE_DOF_ATTRIBUTE, encode_exr, read_exr,

@@ -16,6 +16,7 @@ use crate::sampling::{PixelSampler, dim};
 use crate::scene::Scene;
 use glam::{DVec3, Vec2};
 use rayon::prelude::*;
+use std::time::{Duration, Instant};
 
 /// Rows per band of [`render_banded`]: enough rows to keep every core busy, few enough that a
 /// band of an 8192-wide image is 32 MiB of statistics.
@@ -45,12 +46,16 @@ pub(crate) fn try_render(scene: &Scene, on_row: &(dyn Fn() + Sync)) -> Result<Fi
 }
 
 /// Render `scene` band by band: `consume(first_row, pixels)` receives each band of up to
-/// [`BAND_ROWS`] rows (row-major), in order from the top, on the calling thread.
+/// [`BAND_ROWS`] rows (row-major), in order from the top, on the calling thread. Returns the
+/// time spent rendering, which leaves out the time in `consume` (e.g. compressing and writing
+/// the band).
 pub(crate) fn render_banded(
     scene: &Scene,
     on_row: &(dyn Fn() + Sync),
     mut consume: impl FnMut(u32, &[PixelStats]),
-) {
+) -> Duration {
+    let start = Instant::now();
+    let mut consuming = Duration::ZERO;
     let s = scene.settings;
     let integrator = Integrator::new(scene);
     let plan = Plan::of(scene);
@@ -74,8 +79,11 @@ pub(crate) fn render_banded(
                 }
                 on_row();
             });
+        let t = Instant::now();
         consume(first, &band);
+        consuming += t.elapsed();
     }
+    start.elapsed().saturating_sub(consuming)
 }
 
 /// Mean, variance of the mean and the count of non-finite samples of one pixel.
