@@ -15,23 +15,47 @@ use glam::Vec2;
 /// Sets are generated on first use and kept for the pixel's other samples.
 pub struct SampleCtx<'a> {
     sampler: &'a PixelSampler,
-    sets: Vec<Option<Vec<Vec2>>>,
+    /// One buffer per dimension, with whether it holds this pixel's set yet (buffers recycled
+    /// from an earlier pixel by [`SampleCtx::reusing`] start stale).
+    sets: Vec<(bool, Vec<Vec2>)>,
     /// Index of the current sample within the pixel.
     pub k: usize,
     stride: u32,
     drew: bool,
 }
 
+/// Buffers of the dimension sets, passed from one pixel's [`SampleCtx`] to the next so that a
+/// render allocates them once per thread, not once per pixel and dimension.
+#[derive(Debug, Default)]
+pub(crate) struct SetBuffers(Vec<(bool, Vec<Vec2>)>);
+
 impl<'a> SampleCtx<'a> {
     /// `area_lights` is the number of lights that need their own dimension per bounce.
     pub fn new(sampler: &'a PixelSampler, area_lights: u32) -> Self {
+        Self::reusing(sampler, area_lights, SetBuffers::default())
+    }
+
+    /// [`SampleCtx::new`] drawing its sets into `buffers` (every one regenerated before use,
+    /// so nothing of the pixel they came from is read).
+    pub(crate) fn reusing(
+        sampler: &'a PixelSampler,
+        area_lights: u32,
+        buffers: SetBuffers,
+    ) -> Self {
+        let mut sets = buffers.0;
+        sets.iter_mut().for_each(|s| s.0 = false);
         SampleCtx {
             sampler,
-            sets: Vec::new(),
+            sets,
             k: 0,
             stride: area_lights + 2,
             drew: false,
         }
+    }
+
+    /// The buffers, for the next pixel's [`SampleCtx::reusing`].
+    pub(crate) fn into_buffers(self) -> SetBuffers {
+        SetBuffers(self.sets)
     }
 
     /// Whether any sample so far drew a random number from a dimension set (a regular-sampler
@@ -44,11 +68,15 @@ impl<'a> SampleCtx<'a> {
     pub(crate) fn get(&mut self, d: u32) -> Vec2 {
         let i = d as usize;
         if self.sets.len() <= i {
-            self.sets.resize(i + 1, None);
+            self.sets.resize_with(i + 1, Default::default);
         }
-        let sampler = self.sampler;
         self.drew = true;
-        self.sets[i].get_or_insert_with(|| sampler.dimension_set(d))[self.k]
+        let (fresh, set) = &mut self.sets[i];
+        if !*fresh {
+            self.sampler.dimension_set_into(d, set);
+            *fresh = true;
+        }
+        set[self.k]
     }
 
     /// Dimension of area light `l` at bounce `depth`.

@@ -10,7 +10,7 @@ mod plan;
 pub use film::Film;
 pub use plan::Plan;
 
-use crate::integrator::{Integrator, SampleCtx};
+use crate::integrator::{Integrator, SampleCtx, SetBuffers};
 use crate::light::Light;
 use crate::sampling::{PixelSampler, dim};
 use crate::scene::Scene;
@@ -70,15 +70,24 @@ pub(crate) fn render_banded(
         let rows = BAND_ROWS.min(s.height - first);
         band.clear();
         band.resize(rows as usize * width, PixelStats::default());
-        band.par_chunks_mut(width.max(1))
-            .enumerate()
-            .for_each(|(r, row)| {
+        band.par_chunks_mut(width.max(1)).enumerate().for_each_init(
+            PixelScratch::default,
+            |scratch, (r, row)| {
                 let j = first + r as u32;
                 for (i, px) in row.iter_mut().enumerate() {
-                    *px = render_pixel(scene, &integrator, &plan, area_lights, i as u32, j);
+                    *px = render_pixel_with(
+                        scratch,
+                        scene,
+                        &integrator,
+                        &plan,
+                        area_lights,
+                        i as u32,
+                        j,
+                    );
                 }
                 on_row();
-            });
+            },
+        );
         let t = Instant::now();
         consume(first, &band);
         consuming += t.elapsed();
@@ -111,6 +120,30 @@ pub fn render_pixel(
     i: u32,
     j: u32,
 ) -> PixelStats {
+    let mut scratch = PixelScratch::default();
+    render_pixel_with(&mut scratch, scene, integrator, plan, area_lights, i, j)
+}
+
+/// The buffers a pixel's sample sets are drawn into, kept from pixel to pixel by each thread
+/// of a render: the values are regenerated for every pixel, only the allocations are reused.
+#[derive(Debug, Default)]
+pub(crate) struct PixelScratch {
+    pixel: Vec<Vec2>,
+    lens: Vec<Vec2>,
+    time: Vec<Vec2>,
+    sets: SetBuffers,
+}
+
+/// [`render_pixel`], drawing the pixel's sets into `scratch`.
+fn render_pixel_with(
+    scratch: &mut PixelScratch,
+    scene: &Scene,
+    integrator: &Integrator,
+    plan: &Plan,
+    area_lights: u32,
+    i: u32,
+    j: u32,
+) -> PixelStats {
     let s = scene.settings;
     let sampler = PixelSampler {
         kind: s.sampler,
@@ -119,10 +152,23 @@ pub fn render_pixel(
         seed: s.seed,
         pixel: j as u64 * s.width as u64 + i as u64,
     };
-    let pixel_set = sampler.pixel_set();
-    let lens_set = plan.lens.then(|| sampler.dimension_set(dim::LENS));
-    let time_set = plan.time.then(|| sampler.dimension_set(dim::TIME));
-    let mut ctx = SampleCtx::new(&sampler, area_lights);
+    let PixelScratch {
+        pixel,
+        lens,
+        time,
+        sets,
+    } = scratch;
+    sampler.pixel_set_into(pixel);
+    let pixel_set = &*pixel;
+    let lens_set = plan.lens.then(|| {
+        sampler.dimension_set_into(dim::LENS, lens);
+        &*lens
+    });
+    let time_set = plan.time.then(|| {
+        sampler.dimension_set_into(dim::TIME, time);
+        &*time
+    });
+    let mut ctx = SampleCtx::reusing(&sampler, area_lights, std::mem::take(sets));
     let m = sampler.batch as usize;
     let mut sum = DVec3::ZERO;
     let mut sum2 = DVec3::ZERO;
@@ -156,12 +202,14 @@ pub fn render_pixel(
         }
     }
     let n = pixel_set.len() as f64;
+    let drew = ctx.drew();
+    *sets = ctx.into_buffers();
     let mean = sum / n;
     let batches = sampler.batches() as f64;
     let deterministic = s.sampler == crate::scene::format::SamplerKind::Regular
         && lens_set.is_none()
         && time_set.is_none()
-        && !ctx.drew();
+        && !drew;
     let var_of_mean = if deterministic {
         DVec3::ZERO
     } else if batches > 1.0 {
@@ -176,5 +224,44 @@ pub fn render_pixel(
         mean,
         var_of_mean,
         non_finite,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    /// A render reuses each thread's set buffers from pixel to pixel, and still gives every
+    /// pixel the bits of `render_pixel` drawing fresh sets: nothing of an earlier pixel's sets
+    /// is read. The scenes draw different dimensions in different pixels (glossy bounces on
+    /// some surfaces only, lens and shutter sets, two area lights), batches of 4 samples.
+    #[test]
+    fn reused_sample_buffers_give_every_pixel_the_bits_of_fresh_ones() {
+        for name in ["glossy", "dof", "motion", "soft_shadow_grid"] {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join(format!("../fixtures/scenes/{name}.json"));
+            let scene = crate::scene::load_with_overrides(&path, Some(16), None, Some(5)).unwrap();
+            let s = scene.settings;
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(1)
+                .build()
+                .unwrap();
+            let film = pool.install(|| render(&scene, &|| {}));
+            let (integrator, plan) = (Integrator::new(&scene), Plan::of(&scene));
+            let lights = scene
+                .lights
+                .iter()
+                .filter(|l| matches!(l, Light::Area(_)))
+                .count() as u32;
+            for j in (0..s.height).step_by(3) {
+                for i in 0..s.width {
+                    let p = render_pixel(&scene, &integrator, &plan, lights, i, j);
+                    let at = (j * s.width + i) as usize;
+                    assert_eq!(film.mean[at], p.mean, "{name} pixel ({i}, {j})");
+                    assert_eq!(film.var_of_mean[at], p.var_of_mean, "{name} ({i}, {j})");
+                }
+            }
+        }
     }
 }

@@ -60,23 +60,29 @@ impl PixelSampler {
     ///   every `√spp/√batch`-th cell from offset `b` (the positions, and so the pixel's
     ///   quadrature, are the full grid's whatever the batch).
     pub fn pixel_set(&self) -> Vec<Vec2> {
+        let mut out = Vec::with_capacity(self.spp as usize);
+        self.pixel_set_into(&mut out);
+        out
+    }
+
+    /// [`PixelSampler::pixel_set`] into `out` (cleared first), reusing its allocation.
+    pub fn pixel_set_into(&self, out: &mut Vec<Vec2>) {
+        out.clear();
         let mut rng = SampleRng::new(self.seed, self.pixel, dim::PIXEL);
         let one_batch = self.batch >= self.spp;
         match self.kind {
-            SamplerKind::Random => pattern(self.kind, self.spp, &mut rng),
-            _ if one_batch => pattern(self.kind, self.spp, &mut rng),
+            SamplerKind::Random => pattern_into(self.kind, self.spp, &mut rng, out),
+            _ if one_batch => pattern_into(self.kind, self.spp, &mut rng, out),
             SamplerKind::Jittered => {
-                let mut out = Vec::with_capacity(self.spp as usize);
                 for _ in 0..self.batches() {
-                    pattern_into(self.kind, self.batch, &mut rng, &mut out);
+                    pattern_into(self.kind, self.batch, &mut rng, out);
                 }
-                out
             }
-            SamplerKind::Regular => interleaved(
+            SamplerKind::Regular => out.extend(interleaved(
                 &pattern(self.kind, self.spp, &mut rng),
                 self.spp,
                 self.batch,
-            ),
+            )),
         }
     }
 
@@ -84,6 +90,14 @@ impl PixelSampler {
     /// pattern, shuffled with Fisher–Yates so its k-th point is uncorrelated with the pixel
     /// set's k-th.
     pub fn dimension_set(&self, d: u32) -> Vec<Vec2> {
+        let mut out = Vec::with_capacity(self.spp as usize);
+        self.dimension_set_into(d, &mut out);
+        out
+    }
+
+    /// [`PixelSampler::dimension_set`] into `out` (cleared first), reusing its allocation.
+    pub fn dimension_set_into(&self, d: u32, out: &mut Vec<Vec2>) {
+        out.clear();
         let mut rng = SampleRng::new(self.seed, self.pixel, d);
         let m = self.batch.clamp(1, self.spp.max(1));
         let kind = if is_square(m) {
@@ -91,21 +105,20 @@ impl PixelSampler {
         } else {
             SamplerKind::Random
         };
-        let mut out = Vec::with_capacity(self.spp as usize);
         // The SharedShuffle mutant: one permutation per (pixel, batch) for every dimension;
         // each set is still shuffled against the pixel set, but sample k of two dimensions
         // comes from one cell.
-        let mut shared = SampleRng::new(self.seed, self.pixel, u32::MAX);
+        let mut shared = crate::mutant::active(crate::mutant::Mutant::SharedShuffle)
+            .then(|| SampleRng::new(self.seed, self.pixel, u32::MAX));
         for b in 0..(self.spp / m) as usize {
-            pattern_into(kind, m, &mut rng, &mut out);
+            pattern_into(kind, m, &mut rng, out);
             let set = &mut out[b * m as usize..];
-            if crate::mutant::active(crate::mutant::Mutant::SharedShuffle) {
-                shuffle(set, &mut shared);
+            if let Some(shared) = &mut shared {
+                shuffle(set, shared);
             } else if !crate::mutant::active(crate::mutant::Mutant::Unshuffled) {
                 shuffle(set, &mut rng);
             }
         }
-        out
     }
 }
 
