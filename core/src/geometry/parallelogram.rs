@@ -11,6 +11,8 @@ pub struct Parallelogram {
     pub(crate) edge_b: DVec3,
     /// `a × b` (not normalised): its length is the area.
     cross: DVec3,
+    /// `1 / |a × b|²`, rounded once here as every test used to round it.
+    inv_cross2: f64,
     normal: DVec3,
 }
 
@@ -23,6 +25,7 @@ impl Parallelogram {
             edge_a,
             edge_b,
             cross,
+            inv_cross2: 1.0 / cross.length_squared(),
             normal: cross.normalize(),
         }
     }
@@ -64,7 +67,7 @@ impl Parallelogram {
     /// Coordinates (α, β) of the point `q` of the plane, relative to the corner.
     #[inline(always)]
     fn coords(&self, q: DVec3) -> (impl Fn() -> f64, impl Fn() -> f64) {
-        let inv = 1.0 / self.cross.length_squared();
+        let inv = self.inv_cross2;
         (
             move || q.cross(self.edge_b).dot(self.cross) * inv,
             move || self.edge_a.cross(q).dot(self.cross) * inv,
@@ -82,7 +85,7 @@ impl Parallelogram {
     /// operations as [`Parallelogram::solve`] (so the same bits), each test made as soon as its
     /// operand is known: t against the range first (most rays that miss are going away or
     /// blocked before), then α, then β.
-    #[inline]
+    #[inline(always)]
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<f32> {
         let (t, o, d) = self.plane_t(ray)?;
         let t32 = t as f32;
