@@ -118,7 +118,13 @@ impl Accel {
     /// Whether an unbounded primitive blocks the ray within `range`.
     #[inline(always)]
     pub(super) fn unbounded_blocks(&self, ray: &Ray, wr: &WatertightRay, range: Interval) -> bool {
-        (self.bounded..self.prims.len()).any(|k| self.any_t(k, ray, wr, range).is_finite())
+        // A plain loop, not `Iterator::any`, whose `try_fold` LLVM left as a call of its own.
+        for k in self.bounded..self.prims.len() {
+            if self.any_t(k, ray, wr, range).is_finite() {
+                return true;
+            }
+        }
+        false
     }
 
     /// The tree, when this is a plain mesh: every leaf a triangle packet, nothing unbounded.
@@ -276,7 +282,15 @@ pub(super) fn any_leaf(
 ) -> bool {
     match leaf {
         Child::Packet(p) => bvh.packets[p as usize].any(wr, range.min, range.max),
-        _ => leaf_range(bvh, leaf).any(|k| accel.any_t(k, ray, wr, range).is_finite()),
+        _ => {
+            // A plain loop, as in `Accel::unbounded_blocks`.
+            for k in leaf_range(bvh, leaf) {
+                if accel.any_t(k, ray, wr, range).is_finite() {
+                    return true;
+                }
+            }
+            false
+        }
     }
 }
 
