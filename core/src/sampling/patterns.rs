@@ -33,20 +33,22 @@ pub(crate) fn pattern_into(kind: SamplerKind, n: u32, rng: &mut SampleRng, out: 
             let side = (n as f64).sqrt().round() as u32;
             let inv = 1.0 / side as f32;
             out.reserve(n as usize);
+            // The mutant hooks read once, not once a point (each is an atomic load).
+            let centre = if crate::mutant::active(crate::mutant::Mutant::RegularCorner) {
+                0.0
+            } else {
+                0.5
+            };
+            let unstratified = kind == SamplerKind::Jittered
+                && crate::mutant::active(crate::mutant::Mutant::JitteredUnstratified);
             for q in 0..side {
                 for p in 0..side {
                     let (jx, jy) = if kind == SamplerKind::Regular {
-                        if crate::mutant::active(crate::mutant::Mutant::RegularCorner) {
-                            (0.0, 0.0)
-                        } else {
-                            (0.5, 0.5)
-                        }
+                        (centre, centre)
                     } else {
                         (rng.next_f32(), rng.next_f32())
                     };
-                    if kind == SamplerKind::Jittered
-                        && crate::mutant::active(crate::mutant::Mutant::JitteredUnstratified)
-                    {
+                    if unstratified {
                         out.push(Vec2::new(jx, jy));
                         continue;
                     }
