@@ -115,7 +115,7 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
     let rendering = done.rendering.as_secs_f64();
     let samples = s.width as f64 * s.height as f64 * s.spp as f64;
     println!(
-        "wrote {} ({}x{}, {} spp {}, seed {}, {:.2} s; rendering {:.4} s, {:.2} M samples/s)",
+        "wrote {} ({}x{}, {} spp {}, seed {}, {:.4} s; rendering {:.4} s, {:.2} M samples/s)",
         a.output.display(),
         s.width,
         s.height,

@@ -25,7 +25,8 @@ pub struct SampleCtx<'a> {
 }
 
 /// Buffers of the dimension sets, passed from one pixel's [`SampleCtx`] to the next so that a
-/// render allocates them once per thread, not once per pixel and dimension.
+/// render allocates them once per rayon job (a few per band and thread), not once per pixel
+/// and dimension.
 #[derive(Debug, Default)]
 pub(crate) struct SetBuffers(Vec<(bool, Vec<Vec2>)>);
 

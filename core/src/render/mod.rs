@@ -124,10 +124,11 @@ pub fn render_pixel(
     render_pixel_with(&mut scratch, scene, integrator, plan, area_lights, i, j)
 }
 
-/// The buffers a pixel's sample sets are drawn into, kept from pixel to pixel by each thread
-/// of a render: the values are regenerated for every pixel, only the allocations are reused.
+/// The buffers a pixel's sample sets are drawn into, kept from pixel to pixel within each of
+/// a render's rayon jobs (so at least once per band and thread): the values are regenerated
+/// for every pixel, only the allocations are reused.
 #[derive(Debug, Default)]
-pub(crate) struct PixelScratch {
+struct PixelScratch {
     pixel: Vec<Vec2>,
     lens: Vec<Vec2>,
     time: Vec<Vec2>,
@@ -232,16 +233,26 @@ mod tests {
     use super::*;
     use std::path::Path;
 
-    /// A render reuses each thread's set buffers from pixel to pixel, and still gives every
-    /// pixel the bits of `render_pixel` drawing fresh sets: nothing of an earlier pixel's sets
-    /// is read. The scenes draw different dimensions in different pixels (glossy bounces on
-    /// some surfaces only, lens and shutter sets, two area lights), batches of 4 samples.
+    /// A render reuses its set buffers from pixel to pixel, and still gives every pixel the
+    /// bits of `render_pixel` drawing fresh sets: nothing of an earlier pixel's sets (or its
+    /// `drew` flag) is read. The scenes draw different dimensions in different pixels (glossy
+    /// bounces on some surfaces only, an area light's dimension, lens and shutter sets), in
+    /// batches of 4 samples; the regular sampler's pixels that draw nothing must keep a zero
+    /// variance beside those that draw glossy dimensions.
     #[test]
     fn reused_sample_buffers_give_every_pixel_the_bits_of_fresh_ones() {
-        for name in ["glossy", "dof", "motion", "soft_shadow_grid"] {
+        use crate::scene::format::SamplerKind;
+        for (name, sampler) in [
+            ("glossy", None),
+            ("glossy", Some(SamplerKind::Regular)),
+            ("soft_shadow", None),
+            ("dof", None),
+            ("motion", None),
+        ] {
             let path = Path::new(env!("CARGO_MANIFEST_DIR"))
                 .join(format!("../fixtures/scenes/{name}.json"));
-            let scene = crate::scene::load_with_overrides(&path, Some(16), None, Some(5)).unwrap();
+            let scene =
+                crate::scene::load_with_overrides(&path, Some(16), sampler, Some(5)).unwrap();
             let s = scene.settings;
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(1)
@@ -258,8 +269,11 @@ mod tests {
                 for i in 0..s.width {
                     let p = render_pixel(&scene, &integrator, &plan, lights, i, j);
                     let at = (j * s.width + i) as usize;
-                    assert_eq!(film.mean[at], p.mean, "{name} pixel ({i}, {j})");
-                    assert_eq!(film.var_of_mean[at], p.var_of_mean, "{name} ({i}, {j})");
+                    assert_eq!(film.mean[at], p.mean, "{name} {sampler:?} ({i}, {j})");
+                    assert_eq!(
+                        film.var_of_mean[at], p.var_of_mean,
+                        "{name} {sampler:?} ({i}, {j})"
+                    );
                 }
             }
         }

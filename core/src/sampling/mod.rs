@@ -66,7 +66,7 @@ impl PixelSampler {
     }
 
     /// [`PixelSampler::pixel_set`] into `out` (cleared first), reusing its allocation.
-    pub fn pixel_set_into(&self, out: &mut Vec<Vec2>) {
+    pub(crate) fn pixel_set_into(&self, out: &mut Vec<Vec2>) {
         out.clear();
         let mut rng = SampleRng::new(self.seed, self.pixel, dim::PIXEL);
         let one_batch = self.batch >= self.spp;
@@ -96,7 +96,7 @@ impl PixelSampler {
     }
 
     /// [`PixelSampler::dimension_set`] into `out` (cleared first), reusing its allocation.
-    pub fn dimension_set_into(&self, d: u32, out: &mut Vec<Vec2>) {
+    pub(crate) fn dimension_set_into(&self, d: u32, out: &mut Vec<Vec2>) {
         out.clear();
         let mut rng = SampleRng::new(self.seed, self.pixel, d);
         let m = self.batch.clamp(1, self.spp.max(1));
