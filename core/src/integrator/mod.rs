@@ -5,7 +5,7 @@
 mod optics;
 mod whitted;
 
-pub(crate) use optics::{fresnel_exact, reflect, refract, schlick};
+pub(crate) use optics::{beer, fresnel_exact, reflect, refract, schlick};
 pub use whitted::{Integrator, glossy_direction};
 
 use crate::sampling::{PixelSampler, dim};

@@ -1,7 +1,7 @@
 //! Reflection, refraction and Fresnel reflectance in f32 (FCG 4.8, 13.1).
 
 use crate::mutant::{self, Mutant};
-use glam::Vec3A;
+use glam::{Vec3, Vec3A};
 
 /// Mirror reflection `r = d − 2(d·n)n` about unit normal `n`; keeps `|d|`.
 #[inline]
@@ -48,10 +48,56 @@ pub fn fresnel_exact(cos_i: f32, cos_t: f32, n_i: f32, n_t: f32) -> f32 {
     (0.5 * (rs * rs + rp * rp)).clamp(0.0, 1.0)
 }
 
+/// Beer's law transmittance `aˢ` per channel, for a segment of length `s` in a medium whose
+/// transmittance per unit length is `a` (FCG 13.1). Clear glass (`a = (1, 1, 1)`, the
+/// default) gives 1 without calling `powf`: `pow(1, y) = 1` for every `y`, NaN included (C99
+/// F.9.4.4), so these are `Vec3::powf`'s bits. (One test of the whole vector: with a test per
+/// channel LLVM called `powf` on two channels anyway and selected.)
+#[inline]
+pub(crate) fn beer(a: Vec3, s: f32) -> Vec3 {
+    if a == Vec3::ONE { Vec3::ONE } else { a.powf(s) }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use glam::vec3a;
+
+    /// `beer` gives `Vec3::powf`'s bits for clear and tinted channels and every kind of
+    /// length: zero, tiny, huge, infinite, negative and NaN.
+    #[test]
+    fn beer_has_the_bits_of_powf_for_clear_and_tinted_channels() {
+        let lengths = [
+            0.0,
+            -0.0,
+            1e-30,
+            0.37,
+            1.0,
+            2.5,
+            1e30,
+            f32::INFINITY,
+            -1.5,
+            f32::NEG_INFINITY,
+            f32::NAN,
+        ];
+        for a in [
+            Vec3::ONE,
+            Vec3::new(1.0, 0.5, 0.999),
+            Vec3::new(0.0, 1.0, 0.25),
+            Vec3::new(0.8, 0.9, 1.0),
+        ] {
+            for s in lengths {
+                let (got, want) = (beer(a, s), a.powf(s));
+                for c in 0..3 {
+                    assert_eq!(
+                        got[c].to_bits(),
+                        want[c].to_bits(),
+                        "a {a} s {s} channel {c}"
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn normal_incidence_reflectance_is_r0_for_both_models() {

@@ -1,6 +1,6 @@
 //! The recursive radiance estimate.
 
-use super::{SampleCtx, fresnel_exact, reflect, refract, schlick};
+use super::{SampleCtx, beer, fresnel_exact, reflect, refract, schlick};
 use crate::geometry::SurfacePoint;
 use crate::light::{AreaLight, Light};
 use crate::material::Material;
@@ -139,7 +139,7 @@ impl<'a> Integrator<'a> {
                     Vec3::ONE
                 } else {
                     let s = hit.t * ray.dir.length();
-                    attenuation.powf(s)
+                    beer(attenuation, s)
                 };
                 let d = ray.dir.normalize();
                 let (eta, n_i, n_t) = if entering {
