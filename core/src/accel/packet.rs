@@ -8,7 +8,7 @@
 //! instead of adding up (memory-level parallelism). Eight rays beat four and match sixteen on
 //! random rays (benchmarks/RESULTS.md §3, where a shared-traversal packet is measured too).
 
-use super::query::{any_leaf, mesh_any_leaf, mesh_nearest_leaf, mesh_packet, nearest_leaf};
+use super::query::{any_leaf, mesh_nearest_leaf, mesh_packet, nearest_leaf};
 use super::slab::{TraversalRay, slab8};
 use super::traverse::{Stack, descend, prefetch};
 use super::wide::{Child, WIDTH, WideBvh};
@@ -182,12 +182,7 @@ impl<const MESH: bool> PacketVisit for AnyPacket<'_, '_, MESH> {
     fn leaf(&mut self, leaf: Child, r: usize, t_max: f32) -> f32 {
         let l = self.lanes;
         let hit = if MESH {
-            mesh_any_leaf(
-                mesh_packet(self.bvh, leaf),
-                &l.wr[r],
-                l.ranges[r].min,
-                t_max,
-            )
+            mesh_packet(self.bvh, leaf).any(&l.wr[r], l.ranges[r].min, t_max)
         } else {
             any_leaf(
                 self.accel,

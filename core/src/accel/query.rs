@@ -118,8 +118,20 @@ impl Accel {
     /// Whether an unbounded primitive blocks the ray within `range`.
     #[inline(always)]
     pub(super) fn unbounded_blocks(&self, ray: &Ray, wr: &WatertightRay, range: Interval) -> bool {
-        // A plain loop, not `Iterator::any`, whose `try_fold` LLVM left as a call of its own.
-        for k in self.bounded..self.prims.len() {
+        self.any_blocks(self.bounded..self.prims.len(), ray, wr, range)
+    }
+
+    /// Whether one of primitives `ks` blocks the ray within `range`. A plain loop, not
+    /// `Iterator::any`, whose `try_fold` LLVM left as a call of its own.
+    #[inline(always)]
+    fn any_blocks(
+        &self,
+        ks: std::ops::Range<usize>,
+        ray: &Ray,
+        wr: &WatertightRay,
+        range: Interval,
+    ) -> bool {
+        for k in ks {
             if self.any_t(k, ray, wr, range).is_finite() {
                 return true;
             }
@@ -282,15 +294,7 @@ pub(super) fn any_leaf(
 ) -> bool {
     match leaf {
         Child::Packet(p) => bvh.packets[p as usize].any(wr, range.min, range.max),
-        _ => {
-            // A plain loop, as in `Accel::unbounded_blocks`.
-            for k in leaf_range(bvh, leaf) {
-                if accel.any_t(k, ray, wr, range).is_finite() {
-                    return true;
-                }
-            }
-            false
-        }
+        _ => accel.any_blocks(leaf_range(bvh, leaf), ray, wr, range),
     }
 }
 
@@ -314,18 +318,6 @@ pub(super) fn mesh_nearest_leaf(
     }
 }
 
-/// [`any_leaf`] in a plain mesh: whether one of the leaf's packet's triangles is hit in
-/// `(t_min, t_max)`.
-#[inline(always)]
-pub(super) fn mesh_any_leaf(
-    p: &TrianglePacket,
-    wr: &WatertightRay,
-    t_min: f32,
-    t_max: f32,
-) -> bool {
-    p.any(wr, t_min, t_max)
-}
-
 /// Nearest hit in a plain mesh: [`mesh_nearest_leaf`], the watertight ray set up at the first
 /// leaf reached (a ray that misses every box never needs it).
 struct MeshNearest<'a> {
@@ -345,8 +337,8 @@ impl Visit for MeshNearest<'_> {
     }
 }
 
-/// Any hit in a plain mesh: [`mesh_any_leaf`], with the watertight ray set up lazily as in
-/// [`MeshNearest`].
+/// Any hit in a plain mesh: the leaf's packet test alone, with the watertight ray set up
+/// lazily as in [`MeshNearest`].
 struct MeshAny<'a> {
     bvh: &'a WideBvh,
     ray: &'a Ray,
@@ -360,7 +352,7 @@ impl Visit for MeshAny<'_> {
     fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
         let p = mesh_packet(self.bvh, leaf);
         let wr = self.wr.get_or_insert_with(|| WatertightRay::new(self.ray));
-        self.hit = mesh_any_leaf(p, wr, self.t_min, t_max);
+        self.hit = p.any(wr, self.t_min, t_max);
         if self.hit { f32::NEG_INFINITY } else { t_max }
     }
 }
