@@ -15,9 +15,9 @@ use glam::Vec2;
 /// Sets are generated on first use and kept for the pixel's other samples.
 pub struct SampleCtx<'a> {
     sampler: &'a PixelSampler,
-    /// One buffer per dimension, with whether it holds this pixel's set yet (buffers recycled
-    /// from an earlier pixel by [`SampleCtx::reusing`] start stale).
-    sets: Vec<(bool, Vec<Vec2>)>,
+    /// One buffer per dimension; an empty one does not hold this pixel's set yet (a set has
+    /// `spp ≥ 1` points, and [`SampleCtx::reusing`] empties buffers from an earlier pixel).
+    sets: Vec<Vec<Vec2>>,
     /// Index of the current sample within the pixel.
     pub k: usize,
     stride: u32,
@@ -28,7 +28,7 @@ pub struct SampleCtx<'a> {
 /// render allocates them once per rayon job (a few per band and thread), not once per pixel
 /// and dimension.
 #[derive(Debug, Default)]
-pub(crate) struct SetBuffers(Vec<(bool, Vec<Vec2>)>);
+pub(crate) struct SetBuffers(Vec<Vec<Vec2>>);
 
 impl<'a> SampleCtx<'a> {
     /// `area_lights` is the number of lights that need their own dimension per bounce.
@@ -36,15 +36,15 @@ impl<'a> SampleCtx<'a> {
         Self::reusing(sampler, area_lights, SetBuffers::default())
     }
 
-    /// [`SampleCtx::new`] drawing its sets into `buffers` (every one regenerated before use,
-    /// so nothing of the pixel they came from is read).
+    /// [`SampleCtx::new`] drawing its sets into `buffers`, emptied first (their allocations
+    /// kept), so nothing of the pixel they came from is read.
     pub(crate) fn reusing(
         sampler: &'a PixelSampler,
         area_lights: u32,
         buffers: SetBuffers,
     ) -> Self {
         let mut sets = buffers.0;
-        sets.iter_mut().for_each(|s| s.0 = false);
+        sets.iter_mut().for_each(Vec::clear);
         SampleCtx {
             sampler,
             sets,
@@ -69,13 +69,12 @@ impl<'a> SampleCtx<'a> {
     pub(crate) fn get(&mut self, d: u32) -> Vec2 {
         let i = d as usize;
         if self.sets.len() <= i {
-            self.sets.resize_with(i + 1, Default::default);
+            self.sets.resize_with(i + 1, Vec::new);
         }
         self.drew = true;
-        let (fresh, set) = &mut self.sets[i];
-        if !*fresh {
+        let set = &mut self.sets[i];
+        if set.is_empty() {
             self.sampler.dimension_set_into(d, set);
-            *fresh = true;
         }
         set[self.k]
     }

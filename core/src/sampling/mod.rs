@@ -78,11 +78,12 @@ impl PixelSampler {
                     pattern_into(self.kind, self.batch, &mut rng, out);
                 }
             }
-            SamplerKind::Regular => out.extend(interleaved(
+            SamplerKind::Regular => interleaved_into(
                 &pattern(self.kind, self.spp, &mut rng),
                 self.spp,
                 self.batch,
-            )),
+                out,
+            ),
         }
     }
 
@@ -124,8 +125,8 @@ impl PixelSampler {
 
 /// The `n`-point grid `grid` (row-major, side `s = √n`) reordered into `n / m` batches of
 /// `m = t²` points: batch `b = (bx, by)` holds the cells `(bx + a·g, by + c·g)`, `g = s / t`,
-/// `a, c < t` (a coarse `t × t` grid, offset by `b` fine cells).
-fn interleaved(grid: &[Vec2], n: u32, m: u32) -> Vec<Vec2> {
+/// `a, c < t` (a coarse `t × t` grid, offset by `b` fine cells), appended to `out`.
+fn interleaved_into(grid: &[Vec2], n: u32, m: u32, out: &mut Vec<Vec2>) {
     let s = (n as f64).sqrt().round() as usize;
     let t = (m as f64).sqrt().round() as usize;
     assert!(
@@ -133,7 +134,7 @@ fn interleaved(grid: &[Vec2], n: u32, m: u32) -> Vec<Vec2> {
         "a regular batch is a sub-grid of the pixel's grid"
     );
     let g = s / t;
-    let mut out = Vec::with_capacity(grid.len());
+    out.reserve(grid.len());
     for by in 0..g {
         for bx in 0..g {
             for c in 0..t {
@@ -143,7 +144,6 @@ fn interleaved(grid: &[Vec2], n: u32, m: u32) -> Vec<Vec2> {
             }
         }
     }
-    out
 }
 
 /// Whether `n` is a perfect square.
