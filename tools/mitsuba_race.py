@@ -145,6 +145,26 @@ def load_scene(file: str) -> dict:
     return desc
 
 
+def cpu_description() -> dict:
+    """The CPU the race ran on: its model and the widest vector instruction set it has. Dr.Jit's
+    LLVM backend compiles for the host, so `llvm_ad_rgb` works 16 lanes at a time on an AVX-512
+    CPU and 8 on an AVX2 one, while snell's code is the same on both: ratios measured on
+    machines of different widths are not comparable."""
+    model, flags = "unknown", set()
+    try:
+        for line in open("/proc/cpuinfo"):
+            key, _, value = line.partition(":")
+            if key.strip() == "model name" and model == "unknown":
+                model = value.strip()
+            elif key.strip() == "flags" and not flags:
+                flags = set(value.split())
+    except OSError:
+        pass
+    isa = next((name for flag, name in (("avx512f", "AVX-512"), ("avx2", "AVX2"), ("sse2", "SSE2"))
+                if flag in flags), "unknown")
+    return {"model": model, "vector_isa": isa}
+
+
 def find_libllvm() -> tuple[str | None, int]:
     """(path, major version) of the libLLVM Dr.Jit will load: DRJIT_LIBLLVM_PATH, else the
     newest shared libLLVM under /usr/lib or target/llvm (tools/fetch_libllvm.sh); (None, 0) if
@@ -510,10 +530,12 @@ def main() -> int:
               "CPU without AVX-512).")
         variants.remove("llvm_ad_rgb")
     mts = Mitsuba()
+    cpu = cpu_description()
+    print(f"CPU: {cpu['model']}, widest vectors {cpu['vector_isa']}")
     print(f"Mitsuba {mts.version}, variants {', '.join(variants)}; threads {thread_counts}; "
           f"spp {spps}; {repeats} timed runs a point")
     rows = []
-    summary = {"mitsuba_version": mts.version, "libllvm": llvm_path, "libllvm_version": llvm_major,
+    summary = {"cpu": cpu, "mitsuba_version": mts.version, "libllvm": llvm_path, "libllvm_version": llvm_major,
                "variants": variants, "threads": thread_counts, "spps": spps, "ref_spp": ref_spp,
                "repeats": repeats, "reference_checks": {}, "ratios": []}
     points = {}

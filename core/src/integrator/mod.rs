@@ -66,16 +66,25 @@ impl<'a> SampleCtx<'a> {
     }
 
     /// Sample `k` of dimension `d`.
+    #[inline]
     pub(crate) fn get(&mut self, d: u32) -> Vec2 {
+        self.drew = true;
+        match self.sets.get(d as usize) {
+            Some(set) if !set.is_empty() => set[self.k],
+            _ => self.draw(d),
+        }
+    }
+
+    /// [`SampleCtx::get`] on the first use of dimension `d` in this pixel: draw its set first.
+    #[cold]
+    #[inline(never)]
+    fn draw(&mut self, d: u32) -> Vec2 {
         let i = d as usize;
         if self.sets.len() <= i {
             self.sets.resize_with(i + 1, Vec::new);
         }
-        self.drew = true;
         let set = &mut self.sets[i];
-        if set.is_empty() {
-            self.sampler.dimension_set_into(d, set);
-        }
+        self.sampler.dimension_set_into(d, set);
         set[self.k]
     }
 

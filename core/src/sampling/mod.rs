@@ -8,7 +8,7 @@
 mod patterns;
 mod rng;
 
-use patterns::pattern_into;
+use patterns::{Pattern, pattern_into};
 pub use patterns::{pattern, shuffle};
 pub use rng::{SampleRng, SplitMix64, splitmix64, uniform_f32};
 
@@ -74,8 +74,9 @@ impl PixelSampler {
             SamplerKind::Random => pattern_into(self.kind, self.spp, &mut rng, out),
             _ if one_batch => pattern_into(self.kind, self.spp, &mut rng, out),
             SamplerKind::Jittered => {
+                let pattern = Pattern::new(self.kind, self.batch);
                 for _ in 0..self.batches() {
-                    pattern_into(self.kind, self.batch, &mut rng, out);
+                    pattern.draw_into(&mut rng, out);
                 }
             }
             SamplerKind::Regular => interleaved_into(
@@ -111,12 +112,15 @@ impl PixelSampler {
         // comes from one cell.
         let mut shared = crate::mutant::active(crate::mutant::Mutant::SharedShuffle)
             .then(|| SampleRng::new(self.seed, self.pixel, u32::MAX));
+        let unshuffled = crate::mutant::active(crate::mutant::Mutant::Unshuffled);
+        let pattern = Pattern::new(kind, m);
+        out.reserve(self.spp as usize);
         for b in 0..(self.spp / m) as usize {
-            pattern_into(kind, m, &mut rng, out);
+            pattern.draw_into(&mut rng, out);
             let set = &mut out[b * m as usize..];
             if let Some(shared) = &mut shared {
                 shuffle(set, shared);
-            } else if !crate::mutant::active(crate::mutant::Mutant::Unshuffled) {
+            } else if !unshuffled {
                 shuffle(set, &mut rng);
             }
         }
@@ -127,8 +131,8 @@ impl PixelSampler {
 /// `m = t²` points: batch `b = (bx, by)` holds the cells `(bx + a·g, by + c·g)`, `g = s / t`,
 /// `a, c < t` (a coarse `t × t` grid, offset by `b` fine cells), appended to `out`.
 fn interleaved_into(grid: &[Vec2], n: u32, m: u32, out: &mut Vec<Vec2>) {
-    let s = (n as f64).sqrt().round() as usize;
-    let t = (m as f64).sqrt().round() as usize;
+    let s = n.isqrt() as usize;
+    let t = m.isqrt() as usize;
     assert!(
         t > 0 && s.is_multiple_of(t),
         "a regular batch is a sub-grid of the pixel's grid"
@@ -148,7 +152,7 @@ fn interleaved_into(grid: &[Vec2], n: u32, m: u32, out: &mut Vec<Vec2>) {
 
 /// Whether `n` is a perfect square.
 pub fn is_square(n: u32) -> bool {
-    let r = (n as f64).sqrt().round() as u32;
+    let r = n.isqrt();
     r * r == n
 }
 
@@ -200,6 +204,20 @@ mod tests {
         let s = sampler(SamplerKind::Jittered, 16, 4);
         let set = s.dimension_set(dim::FIRST_FREE);
         assert_ne!(set[0..4], set[4..8], "batches draw fresh numbers");
+    }
+
+    /// Squares and their neighbours, up to `u32::MAX` (whose rounded f64 root, 65 536, squares
+    /// past `u32::MAX`).
+    #[test]
+    fn is_square_is_exact_over_the_whole_u32_range() {
+        for r in [0u32, 1, 2, 3, 4, 15, 16, 1000, 46_341, 65_535] {
+            let n = r * r;
+            assert!(is_square(n), "{n}");
+            if r > 1 {
+                assert!(!is_square(n - 1) && !is_square(n + 1), "{n} ± 1");
+            }
+        }
+        assert!(!is_square(u32::MAX) && !is_square(2) && !is_square(3));
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! Sample patterns on `[0, 1)²` (FCG 13.4.1) and the shuffle of FCG 13.4.2.
 
-use super::{SampleRng, is_square};
+use super::SampleRng;
 use crate::scene::format::SamplerKind;
 use glam::Vec2;
 
@@ -20,42 +20,81 @@ pub fn pattern(kind: SamplerKind, n: u32, rng: &mut SampleRng) -> Vec<Vec2> {
 /// [`pattern`], appended to `out` (the same points from the same draws, without allocating a
 /// set per batch).
 pub(crate) fn pattern_into(kind: SamplerKind, n: u32, rng: &mut SampleRng, out: &mut Vec<Vec2>) {
-    match kind {
-        SamplerKind::Random => out.extend((0..n).map(|_| {
-            if crate::mutant::active(crate::mutant::Mutant::RandomDiagonal) {
-                Vec2::splat(rng.next_f32())
-            } else {
-                Vec2::new(rng.next_f32(), rng.next_f32())
-            }
-        })),
-        SamplerKind::Regular | SamplerKind::Jittered => {
-            assert!(is_square(n), "stratified sampler needs a square count");
-            let side = (n as f64).sqrt().round() as u32;
-            let inv = 1.0 / side as f32;
-            out.reserve(n as usize);
-            // The mutant hooks read once, not once a point (each is an atomic load).
-            let centre = if crate::mutant::active(crate::mutant::Mutant::RegularCorner) {
+    Pattern::new(kind, n).draw_into(rng, out);
+}
+
+/// What [`pattern`] works out before drawing: the grid's side and the mutant hooks, read once
+/// for all the batches of a set (each hook is an atomic load, and a set of 64 samples in
+/// batches of 4 is 16 patterns).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Pattern {
+    kind: SamplerKind,
+    n: u32,
+    /// `√n` for the stratified kinds.
+    side: u32,
+    /// `1 / side`.
+    inv: f32,
+    /// Where a regular sample sits in its cell (½, or 0 for the `RegularCorner` mutant).
+    centre: f32,
+    /// The `JitteredUnstratified` mutant: jittered points not put in their cells.
+    unstratified: bool,
+    /// The `RandomDiagonal` mutant: random points with `x = y`.
+    diagonal: bool,
+}
+
+impl Pattern {
+    /// The pattern of `n` points of `kind`. Stratified kinds need a square `n` (checked when
+    /// the scene is loaded); this asserts it.
+    pub(crate) fn new(kind: SamplerKind, n: u32) -> Self {
+        use crate::mutant::{Mutant, active};
+        let side = n.isqrt();
+        if kind != SamplerKind::Random {
+            assert!(side * side == n, "stratified sampler needs a square count");
+        }
+        Pattern {
+            kind,
+            n,
+            side,
+            inv: 1.0 / side as f32,
+            centre: if active(Mutant::RegularCorner) {
                 0.0
             } else {
                 0.5
-            };
-            let unstratified = kind == SamplerKind::Jittered
-                && crate::mutant::active(crate::mutant::Mutant::JitteredUnstratified);
-            for q in 0..side {
-                for p in 0..side {
-                    let (jx, jy) = if kind == SamplerKind::Regular {
-                        (centre, centre)
-                    } else {
-                        (rng.next_f32(), rng.next_f32())
-                    };
-                    if unstratified {
-                        out.push(Vec2::new(jx, jy));
-                        continue;
+            },
+            unstratified: kind == SamplerKind::Jittered && active(Mutant::JitteredUnstratified),
+            diagonal: kind == SamplerKind::Random && active(Mutant::RandomDiagonal),
+        }
+    }
+
+    /// Draw the pattern's points from `rng`, appended to `out`.
+    pub(crate) fn draw_into(&self, rng: &mut SampleRng, out: &mut Vec<Vec2>) {
+        out.reserve(self.n as usize);
+        match self.kind {
+            SamplerKind::Random => out.extend((0..self.n).map(|_| {
+                if self.diagonal {
+                    Vec2::splat(rng.next_f32())
+                } else {
+                    Vec2::new(rng.next_f32(), rng.next_f32())
+                }
+            })),
+            SamplerKind::Regular | SamplerKind::Jittered => {
+                let (side, inv) = (self.side, self.inv);
+                for q in 0..side {
+                    for p in 0..side {
+                        let (jx, jy) = if self.kind == SamplerKind::Regular {
+                            (self.centre, self.centre)
+                        } else {
+                            (rng.next_f32(), rng.next_f32())
+                        };
+                        if self.unstratified {
+                            out.push(Vec2::new(jx, jy));
+                            continue;
+                        }
+                        // Clamp below 1: (side − 1 + ξ)/side can round up to 1.0 in f32.
+                        let x = ((p as f32 + jx) * inv).min(ONE_MINUS_ULP);
+                        let y = ((q as f32 + jy) * inv).min(ONE_MINUS_ULP);
+                        out.push(Vec2::new(x, y));
                     }
-                    // Clamp below 1: (side − 1 + ξ)/side can round up to 1.0 in f32.
-                    let x = ((p as f32 + jx) * inv).min(ONE_MINUS_ULP);
-                    let y = ((q as f32 + jy) * inv).min(ONE_MINUS_ULP);
-                    out.push(Vec2::new(x, y));
                 }
             }
         }
