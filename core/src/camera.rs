@@ -101,6 +101,7 @@ impl Camera {
     /// Thin lens: the ray starts at a point of the aperture (square of side `size`, or disk of
     /// diameter `size`, centred at the pinhole origin in the right/up plane) and passes through
     /// the point where the pinhole ray meets the plane at `focus_distance` along `forward`.
+    #[inline]
     pub(crate) fn ray(&self, x: f32, y: f32, lens: Vec2, time: f32) -> Ray {
         let mut ray = self.pinhole_ray(x, y);
         if let Some(l) = &self.lens {

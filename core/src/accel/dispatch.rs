@@ -28,6 +28,18 @@ pub(super) fn nearest(accel: &Accel, ray: &Ray, range: Interval) -> Option<Hit> 
     }
 }
 
+/// [`Accel::intersect`] over a list (the `list` flag of `Accel`), in the copy for this CPU.
+#[multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn nearest_list(accel: &Accel, ray: &Ray, range: Interval) -> Option<Hit> {
+    accel.nearest_list(ray, range)
+}
+
+/// [`Accel::occluded`] over a list, in the copy for this CPU.
+#[multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn any_list(accel: &Accel, ray: &Ray, range: Interval) -> bool {
+    accel.occluded_list(ray, range)
+}
+
 /// [`Accel::intersect`] in a plain mesh ([`Accel::mesh`]'s tree), in the copy for this CPU: a
 /// function of its own, so that neither query's loop holds the other's code.
 #[multiversion(targets("x86_64+avx2+fma"))]
@@ -83,7 +95,7 @@ pub(super) fn any_packet(accel: &Accel, rays: &[Ray], ranges: &[Interval], out: 
 mod tests {
     use super::*;
     use crate::accel::{Shape, fixtures};
-    use crate::geometry::Plane;
+    use crate::geometry::{Plane, Sphere};
     use crate::sampling::SampleRng;
     use glam::DVec3;
 
@@ -134,5 +146,49 @@ mod tests {
                 assert_eq!(a, b, "ray {i}");
             }
         }
+    }
+
+    /// The list queries' two copies agree too: two planes and a sphere (a tree of one leaf, no
+    /// triangles), rays from all around.
+    #[test]
+    fn list_variants_agree_bit_for_bit() {
+        #[cfg(target_arch = "x86_64")]
+        if !(is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")) {
+            return;
+        }
+        let tilted = Plane::new(DVec3::new(0.0, 0.2, 0.0), DVec3::new(0.3, 1.0, -0.2));
+        let accel = Accel::build(vec![
+            fixtures::prim(Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y)), 0),
+            fixtures::prim(
+                Shape::Sphere(Sphere::new(DVec3::new(0.2, 0.5, 0.1), 0.4)),
+                1,
+            ),
+            fixtures::prim(Shape::Plane(tilted), 2),
+        ]);
+        assert!(accel.list);
+        let mut rng = SampleRng::new(4, 1, 0);
+        let mut r = || rng.next_f32() * 2.0 - 1.0;
+        let mut hits = 0;
+        for i in 0..20_000 {
+            let o = glam::Vec3A::new(3.0 * r(), 3.0 * r(), 3.0 * r());
+            let ray = Ray::new(
+                o,
+                glam::Vec3A::new(0.3 * r(), 0.5 + 0.3 * r(), 0.3 * r()) - o,
+            );
+            let range = Interval::new(0.0, f32::INFINITY);
+            let a = accel.nearest_list(&ray, range);
+            assert_eq!(
+                fixtures::hit_bits(a),
+                fixtures::hit_bits(nearest_list(&accel, &ray, range)),
+                "ray {i}"
+            );
+            assert_eq!(
+                accel.occluded_list(&ray, range),
+                any_list(&accel, &ray, range),
+                "ray {i}"
+            );
+            hits += a.is_some() as u32;
+        }
+        assert!(hits > 5_000, "{hits} hits");
     }
 }

@@ -71,6 +71,8 @@ pub struct Accel {
     /// Whether this is a plain mesh (see `Accel::mesh`), decided once here rather than on each
     /// query.
     plain_mesh: bool,
+    /// Whether the queries take the list (no triangles, and no tree or a tree of one leaf: nothing a traversal would skip), decided here as `plain_mesh` is.
+    list: bool,
     bounds: Aabb,
     instances: Vec<Instance>,
     csgs: Vec<Csg>,
@@ -127,12 +129,14 @@ impl Accel {
             .iter()
             .any(|p| matches!(p.shape, Shape::Triangle(_)));
         let plain_mesh = bvh.as_ref().is_some_and(|b| b.packets_only) && unbounded_none;
+        let list = !triangles && bvh.as_ref().is_none_or(|b| b.lone_leaf.is_some());
         Accel {
             bvh,
             prims: bounded,
             bounded: n_bounded,
             triangles,
             plain_mesh,
+            list,
             bounds,
             instances,
             csgs,
@@ -169,6 +173,9 @@ impl Accel {
 
     /// Nearest hit with t strictly inside `range`.
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<Hit> {
+        if self.list {
+            return dispatch::nearest_list(self, ray, range);
+        }
         match self.mesh() {
             Some(bvh) => dispatch::nearest_mesh(bvh, ray, range),
             None => dispatch::nearest(self, ray, range),
@@ -177,6 +184,9 @@ impl Accel {
 
     /// Whether anything blocks the ray within `range` (any-hit: stops at the first).
     pub fn occluded(&self, ray: &Ray, range: Interval) -> bool {
+        if self.list {
+            return dispatch::any_list(self, ray, range);
+        }
         match self.mesh() {
             Some(bvh) => dispatch::any_mesh(bvh, ray, range),
             None => dispatch::any(self, ray, range),
@@ -302,35 +312,41 @@ mod tests {
     }
 
     /// Small scenes whose tree is one leaf (a plane beside one bounded primitive, as the race
-    /// soft shadow and `tests/scenes/soft_shadow_64.json`) answer every query as the full
-    /// traversal does: same t, barycentrics and primitive, same occlusion.
+    /// soft shadow and `tests/scenes/soft_shadow_64.json`; two planes, one of them the
+    /// parallelogram's, beside it, for ties) take the list queries, and answer
+    /// every query as the full traversal does: same t, barycentrics and primitive, same
+    /// occlusion.
     #[test]
-    fn lone_leaf_shortcut_gives_the_traversals_answers() {
-        let bounded = [
-            Shape::Sphere(Sphere::new(DVec3::new(0.0, 0.6, 0.0), 0.5)),
-            Shape::Parallelogram(Parallelogram::new(
-                DVec3::new(-0.45, 1.2, -0.55),
-                DVec3::new(0.9, 0.0, 0.25),
-                DVec3::new(-0.2, 0.0, 0.95),
-            )),
+    fn list_queries_give_the_traversals_answers() {
+        let sphere = Shape::Sphere(Sphere::new(DVec3::new(0.0, 0.6, 0.0), 0.5));
+        let quad = Shape::Parallelogram(Parallelogram::new(
+            DVec3::new(-0.45, 1.2, -0.55),
+            DVec3::new(0.9, 0.0, 0.0),
+            DVec3::new(-0.2, 0.0, 0.95),
+        ));
+        let floor = Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y));
+        let on_quad = Shape::Plane(Plane::new(DVec3::new(0.0, 1.2, 0.0), DVec3::Y));
+        // The third scene's quad is never seen: the traversal tests the unbounded planes first,
+        // and a later primitive must be strictly nearer. A list that put the quad first would
+        // take the ties.
+        let scenes: [(&[Shape], bool); 3] = [
+            (&[floor, sphere], true),
+            (&[floor, quad], true),
+            (&[on_quad, quad, floor], false),
         ];
-        for shape in bounded {
-            let scene = || {
-                Accel::build(vec![
-                    prim(Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y))),
-                    prim(shape),
-                ])
-            };
+        for (shapes, bounded_seen) in scenes {
+            let scene = || Accel::build(shapes.iter().map(|&s| prim(s)).collect());
             let short = scene();
             assert!(short.bvh.as_ref().is_some_and(|b| b.lone_leaf.is_some()));
-            assert!(!short.triangles);
+            assert!(!short.triangles && short.list);
             let mut full = scene();
+            full.list = false;
             if let Some(b) = full.bvh.as_mut() {
                 b.lone_leaf = None;
             }
             let mut rng = SampleRng::new(11, 0, 0);
             let mut r = || rng.next_f32() * 2.0 - 1.0;
-            let (mut hits, mut blocked) = (0, 0);
+            let (mut hits, mut bounded, mut blocked) = (0, 0, 0);
             for _ in 0..20_000 {
                 let o = Vec3A::new(r(), r().abs() * 2.0, r());
                 let target = Vec3A::new(r() * 0.5, 0.6 + r() * 0.7, r() * 0.5);
@@ -341,13 +357,14 @@ mod tests {
                     assert_eq!(bits(got), bits(full.intersect(&ray, range)));
                     let occ = short.occluded(&ray, range);
                     assert_eq!(occ, full.occluded(&ray, range));
-                    hits += got.is_some_and(|h| h.prim() < short.bounded as u32) as u32;
+                    hits += got.is_some() as u32;
+                    bounded += got.is_some_and(|h| h.prim() < short.bounded as u32) as u32;
                     blocked += occ as u32;
                 }
             }
             assert!(
-                hits > 2_000 && blocked > 2_000,
-                "{hits} bounded hits, {blocked} blocked"
+                hits > 2_000 && blocked > 2_000 && (bounded > 2_000) == bounded_seen,
+                "{hits} hits, {bounded} of the bounded primitive, {blocked} blocked"
             );
         }
     }
@@ -369,7 +386,7 @@ mod tests {
             })
             .collect();
         let a = Accel::build(prims);
-        assert!(a.triangles && a.mesh().is_some());
+        assert!(a.triangles && a.mesh().is_some() && !a.list);
         assert!(a.bvh.as_ref().is_some_and(|b| b.lone_leaf.is_none()));
     }
 }

@@ -65,6 +65,29 @@ impl Accel {
         }
     }
 
+    /// [`Accel::intersect`] over a scene with no tree to walk and no triangles
+    /// (the `list` flag of `Accel`): the unbounded primitives, then the bounded ones in their (one
+    /// leaf's) order, as the traversal would meet them, without its set-up.
+    #[inline(always)]
+    pub(super) fn nearest_list(&self, ray: &Ray, range: Interval) -> Option<Hit> {
+        let wr = WatertightRay::unused(ray);
+        let mut best = Best::new(range.max);
+        let mut so_far = self.nearest_unbounded(ray, &wr, range, &mut best);
+        for k in 0..self.bounded {
+            let t = self.test_prim(k, ray, &wr, Interval::new(range.min, so_far), &mut best);
+            so_far = so_far.min(t);
+        }
+        best.hit()
+    }
+
+    /// [`Accel::occluded`] over a scene with no tree to walk and no triangles, as
+    /// [`Accel::nearest_list`].
+    #[inline(always)]
+    pub(super) fn occluded_list(&self, ray: &Ray, range: Interval) -> bool {
+        let wr = WatertightRay::unused(ray);
+        self.any_blocks(0..self.prims.len(), ray, &wr, range)
+    }
+
     /// Test primitive `k`; on a hit record it in `best` and return its t (else ∞). Leaf hits
     /// stay small (`TriangleHit`); only nested ones carry a path.
     #[inline(always)]

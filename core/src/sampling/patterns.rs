@@ -11,6 +11,7 @@ use glam::Vec2;
 ///
 /// Points are in row-major cell order (`q` outer). Stratified kinds need a square `n`
 /// (checked when the scene is loaded); this function asserts it.
+#[inline]
 pub fn pattern(kind: SamplerKind, n: u32, rng: &mut SampleRng) -> Vec<Vec2> {
     let mut out = Vec::with_capacity(n as usize);
     pattern_into(kind, n, rng, &mut out);
