@@ -19,9 +19,29 @@ pub struct AreaLight {
     /// `None`: one random point per sample (unbiased). `Some(n)`: `n × n` point lights at the
     /// cell centres (the biased approximation, for comparison).
     pub(crate) grid: Option<u32>,
+    /// `shape.normal()` in f32, converted once here rather than at every use.
+    pub(crate) normal: Vec3A,
+    /// `shape.area()` in f32, likewise.
+    pub(crate) area: f32,
 }
 
 impl AreaLight {
+    pub(crate) fn new(
+        shape: Parallelogram,
+        radiance: Vec3,
+        two_sided: bool,
+        grid: Option<u32>,
+    ) -> Self {
+        AreaLight {
+            shape,
+            radiance,
+            two_sided,
+            grid,
+            normal: shape.normal().as_vec3a(),
+            area: shape.area() as f32,
+        }
+    }
+
     /// Whether the light emits toward direction `w` leaving its surface.
     #[inline]
     pub(crate) fn emits_toward(&self, w: Vec3A) -> bool {
@@ -29,7 +49,6 @@ impl AreaLight {
         if active(Mutant::LightAlwaysTwoSided) {
             return true;
         }
-        let n = self.shape.normal().as_vec3a();
-        (self.two_sided && !active(Mutant::LightNeverTwoSided)) || w.dot(n) > 0.0
+        (self.two_sided && !active(Mutant::LightNeverTwoSided)) || w.dot(self.normal) > 0.0
     }
 }

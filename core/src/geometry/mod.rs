@@ -36,14 +36,24 @@ impl SurfacePoint {
     /// that of rounding to f32, bounded by `γ(2)·|p|` per axis (one rounding plus margin for the
     /// f64 noise), with a floor of the smallest normal f32 so no component is ever zero.
     pub(crate) fn from_f64(p: DVec3, n: DVec3) -> Self {
+        Self::from_f64_shading(p, shading_normal(n))
+    }
+
+    /// [`SurfacePoint::from_f64`] with the normal already in its f32 form,
+    /// [`shading_normal`]`(n)` (a flat shape's, worked out once when it is made).
+    #[inline]
+    pub(crate) fn from_f64_shading(p: DVec3, n: Vec3A) -> Self {
         let p32 = p.as_vec3a();
         let err = gamma(2) * p32.abs() + Vec3A::splat(f32::MIN_POSITIVE);
-        SurfacePoint {
-            p: p32,
-            n: n.as_vec3a().normalize(),
-            err,
-        }
+        SurfacePoint { p: p32, n, err }
     }
+}
+
+/// The f32 unit normal of a surface point whose f64 normal is `n`: rounded to f32, then
+/// normalised in f32.
+#[inline]
+pub(crate) fn shading_normal(n: DVec3) -> Vec3A {
+    n.as_vec3a().normalize()
 }
 
 /// An f64 box rounded outward to f32, so the f32 bound contains the f64 shape.

@@ -1,8 +1,8 @@
 //! Parallelograms `c + α a + β b`, `α, β ∈ [0, 1]` (FCG 13.4.2's area light shape).
 
-use super::{Aabb, AabbExt, SurfacePoint};
+use super::{Aabb, AabbExt, SurfacePoint, shading_normal};
 use crate::math::{Interval, Ray};
-use glam::DVec3;
+use glam::{DVec3, Vec3A};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Parallelogram {
@@ -13,7 +13,8 @@ pub struct Parallelogram {
     cross: DVec3,
     /// `1 / |a × b|²`, rounded once here as every test used to round it.
     inv_cross2: f64,
-    normal: DVec3,
+    /// The hit points' normal, `shading_normal(normalize(a × b))`.
+    shading: Vec3A,
 }
 
 impl Parallelogram {
@@ -26,13 +27,13 @@ impl Parallelogram {
             edge_b,
             cross,
             inv_cross2: 1.0 / cross.length_squared(),
-            normal: cross.normalize(),
+            shading: shading_normal(cross.normalize()),
         }
     }
 
     /// Unit normal `normalize(a × b)`.
     pub(crate) fn normal(&self) -> DVec3 {
-        self.normal
+        self.cross.normalize()
     }
 
     pub(crate) fn area(&self) -> f64 {
@@ -101,7 +102,7 @@ impl Parallelogram {
     pub(crate) fn surface_point(&self, ray: &Ray, _t: f32) -> SurfacePoint {
         let (_, a, b) = self.solve(ray).unwrap_or((0.0, 0.5, 0.5));
         let p = self.corner + a.clamp(0.0, 1.0) * self.edge_a + b.clamp(0.0, 1.0) * self.edge_b;
-        SurfacePoint::from_f64(p, self.normal)
+        SurfacePoint::from_f64_shading(p, self.shading)
     }
 
     /// The point at coordinates `(ξ1, ξ2)` of the unit square.
@@ -136,6 +137,8 @@ mod tests {
                 .intersect(&ray, Interval::forward())
                 .expect("aimed inside");
             let sp = q.surface_point(&ray, t);
+            // The stored normal: the f64 normal rounded to f32 and normalised there.
+            assert_eq!(sp.n, q.normal().as_vec3a().normalize());
             assert!(
                 (sp.p - target).length() < 1e-5,
                 "({a}, {b}): {:?} vs {target:?}",

@@ -1,8 +1,8 @@
 //! Infinite planes (FCG 4.4.2): unbounded, so kept outside the BVH.
 
-use super::SurfacePoint;
+use super::{SurfacePoint, shading_normal};
 use crate::math::{Interval, Ray};
-use glam::DVec3;
+use glam::{DVec3, Vec3A};
 
 /// The plane through `point` with unit normal `normal`. As a CSG solid it is the half-space
 /// behind the normal, `(p − point)·normal ≤ 0`.
@@ -10,13 +10,17 @@ use glam::DVec3;
 pub struct Plane {
     pub(crate) point: DVec3,
     pub(crate) normal: DVec3,
+    /// The hit points' normal, `shading_normal(normal)`.
+    shading: Vec3A,
 }
 
 impl Plane {
     pub fn new(point: DVec3, normal: DVec3) -> Self {
+        let normal = normal.normalize();
         Plane {
             point,
-            normal: normal.normalize(),
+            normal,
+            shading: shading_normal(normal),
         }
     }
 
@@ -39,7 +43,7 @@ impl Plane {
     pub(crate) fn surface_point(&self, ray: &Ray, t: f32) -> SurfacePoint {
         let p = ray.origin.as_dvec3() + t as f64 * ray.dir.as_dvec3();
         let on = p - (p - self.point).dot(self.normal) * self.normal;
-        SurfacePoint::from_f64(on, self.normal)
+        SurfacePoint::from_f64_shading(on, self.shading)
     }
 }
 
@@ -56,6 +60,22 @@ mod tests {
         assert_eq!(pl.intersect(&r, Interval::forward()), Some(0.5));
         let par = Ray::new(vec3a(0.0, 2.0, 0.0), vec3a(1.0, 0.0, 0.0));
         assert_eq!(pl.intersect(&par, Interval::forward()), None);
+    }
+
+    /// The normal stored at construction is the one a hit point used to work out each time:
+    /// the f64 normal rounded to f32 and normalised there.
+    #[test]
+    fn stored_shading_normal_is_the_rounded_renormalised_normal() {
+        for n in [
+            DVec3::Y,
+            DVec3::new(0.3, 1.0, -0.7),
+            DVec3::new(-1e-3, 2.0, 1e4),
+        ] {
+            let pl = Plane::new(DVec3::new(1.0, 2.0, 3.0), n);
+            let r = Ray::new(vec3a(0.5, 40.0, -2.0), vec3a(0.01, -1.0, 0.02));
+            let want = pl.normal.as_vec3a().normalize();
+            assert_eq!(pl.surface_point(&r, 1.0).n, want);
+        }
     }
 
     #[test]

@@ -249,7 +249,7 @@ impl<'a> Integrator<'a> {
                             } else if mutant::active(Mutant::LightAreaRectangle) {
                                 (a.shape.edge_a.length() * a.shape.edge_b.length()) as f32
                             } else {
-                                a.shape.area() as f32
+                                a.area
                             };
                             let radiance = if mutant::active(Mutant::LightRadianceOverPi) {
                                 a.radiance * FRAC_1_PI
@@ -259,7 +259,7 @@ impl<'a> Integrator<'a> {
                             sum += radiance * self.area_term(ray, sp, n, a, q) * area;
                         }
                         Some(g) => {
-                            let w = a.shape.area() as f32 / (g * g) as f32;
+                            let w = a.area / (g * g) as f32;
                             for jy in 0..g {
                                 for jx in 0..g {
                                     let (u, v) = (
@@ -314,7 +314,7 @@ impl<'a> Integrator<'a> {
         let cos_l = if mutant::active(Mutant::NoLightCosine) {
             1.0
         } else {
-            a.shape.normal().as_vec3a().dot(wi).abs() / r
+            a.normal.dot(wi).abs() / r
         };
         if self.blocked(ray, sp, q) {
             return 0.0;

@@ -92,8 +92,8 @@ impl Pattern {
                             continue;
                         }
                         // Clamp below 1: (side − 1 + ξ)/side can round up to 1.0 in f32.
-                        let x = ((p as f32 + jx) * inv).min(ONE_MINUS_ULP);
-                        let y = ((q as f32 + jy) * inv).min(ONE_MINUS_ULP);
+                        let x = below_one((p as f32 + jx) * inv);
+                        let y = below_one((q as f32 + jy) * inv);
                         out.push(Vec2::new(x, y));
                     }
                 }
@@ -103,6 +103,13 @@ impl Pattern {
 }
 
 const ONE_MINUS_ULP: f32 = 1.0 - f32::EPSILON / 2.0;
+
+/// `x.min(ONE_MINUS_ULP)` for a number `x` (never NaN here): one compare, without `f32::min`'s
+/// handling of a NaN operand.
+#[inline(always)]
+fn below_one(x: f32) -> f32 {
+    if x < ONE_MINUS_ULP { x } else { ONE_MINUS_ULP }
+}
 
 /// Fisher–Yates shuffle (FCG 13.4.2; Knuth vol. 2 Algorithm P): every permutation is equally
 /// likely.
@@ -159,6 +166,34 @@ mod tests {
     #[test]
     fn the_clamp_is_the_largest_float_below_one() {
         assert_eq!(ONE_MINUS_ULP, 1.0f32.next_down());
+    }
+
+    /// `below_one` is `f32::min` with the clamp for every number (the points are never NaN).
+    #[test]
+    fn below_one_is_min_with_the_clamp() {
+        let mut x = 0.0f32;
+        for _ in 0..2000 {
+            assert_eq!(
+                below_one(x).to_bits(),
+                x.min(ONE_MINUS_ULP).to_bits(),
+                "{x}"
+            );
+            x = (x + 0.001).next_up();
+        }
+        for x in [
+            -0.0,
+            1.0,
+            ONE_MINUS_ULP,
+            1.0f32.next_up(),
+            f32::INFINITY,
+            7.5,
+        ] {
+            assert_eq!(
+                below_one(x).to_bits(),
+                x.min(ONE_MINUS_ULP).to_bits(),
+                "{x}"
+            );
+        }
     }
 
     #[test]

@@ -52,12 +52,12 @@ pub(super) fn light(path: &str, l: &LightDesc) -> Result<Light, SceneError> {
                 }
                 (ShadowKind::Distribution, None) => None,
             };
-            Light::Area(AreaLight {
-                shape: Parallelogram::new(corner.into(), edge_a.into(), edge_b.into()),
-                radiance: v3(radiance),
+            Light::Area(AreaLight::new(
+                Parallelogram::new(corner.into(), edge_a.into(), edge_b.into()),
+                v3(radiance),
                 two_sided,
                 grid,
-            })
+            ))
         }
     })
 }
