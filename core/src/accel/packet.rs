@@ -154,7 +154,8 @@ impl<const MESH: bool> PacketVisit for NearestPacket<'_, '_, MESH> {
         let l = self.lanes;
         if MESH {
             let (t_min, best) = (l.ranges[r].min, &mut self.best[r]);
-            return mesh_nearest_leaf(mesh_packet(self.bvh, leaf), &l.wr[r], t_min, t_max, best);
+            let p = mesh_packet(self.bvh, leaf);
+            return mesh_nearest_leaf(p, &l.wr[r], t_min, t_max, &mut best.k, &mut best.leaf);
         }
         nearest_leaf(
             self.accel,

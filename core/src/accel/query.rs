@@ -10,7 +10,7 @@
 use super::traverse::{Visit, visit_leaves};
 use super::wide::{Child, WideBvh};
 use super::{Accel, Best, leaf_range};
-use crate::geometry::{TrianglePacket, WatertightRay};
+use crate::geometry::{TriangleHit, TrianglePacket, WatertightRay};
 use crate::math::{Interval, Ray};
 use crate::primitive::{Hit, Shape};
 
@@ -209,10 +209,15 @@ pub(super) fn mesh_nearest<const AVX: bool>(
         ray,
         wr: None,
         t_min: range.min,
-        best: Best::new(range.max),
+        k: usize::MAX,
+        leaf: TriangleHit {
+            t: range.max,
+            b1: 0.0,
+            b2: 0.0,
+        },
     };
     visit_leaves::<AVX>(bvh, ray, range.min, range.max, &mut v);
-    v.best.hit()
+    (v.k != usize::MAX).then(|| Hit::top(v.leaf.t, v.leaf.b1, v.leaf.b2, v.k as u32))
 }
 
 /// [`Accel::occluded`] in a plain mesh: [`MeshAny`] over the tree.
@@ -273,7 +278,8 @@ pub(super) fn nearest_leaf(
     if let Child::Packet(p) = leaf {
         // Triangles only: the packet's own copy, no `Prim` touched; a nearer hit (t below
         // `so_far`, the only kind recorded) replaces any nested one.
-        let t = mesh_nearest_leaf(&bvh.packets[p as usize], wr, range.min, so_far, best);
+        let p = &bvh.packets[p as usize];
+        let t = mesh_nearest_leaf(p, wr, range.min, so_far, &mut best.k, &mut best.leaf);
         if t < so_far {
             best.nested = None;
         }
@@ -322,19 +328,21 @@ pub(super) fn any_leaf(
 }
 
 /// [`nearest_leaf`] in a plain mesh (the packet arm alone): test the leaf's packet below
-/// `t_max`, the nearest so far, record a nearer hit in `best`, and return the nearest t known.
+/// `t_max`, the nearest so far, record a nearer hit in `k` (its primitive) and `leaf`, and
+/// return the nearest t known.
 #[inline(always)]
 pub(super) fn mesh_nearest_leaf(
     p: &TrianglePacket,
     wr: &WatertightRay,
     t_min: f32,
     t_max: f32,
-    best: &mut Best,
+    k: &mut usize,
+    leaf: &mut TriangleHit,
 ) -> f32 {
     match p.nearest(wr, t_min, t_max) {
         Some((lane, h)) => {
-            best.k = (p.first + lane) as usize;
-            best.leaf = h;
+            *k = (p.first + lane) as usize;
+            *leaf = h;
             h.t
         }
         None => t_max,
@@ -348,7 +356,11 @@ struct MeshNearest<'a> {
     ray: &'a Ray,
     wr: Option<WatertightRay>,
     t_min: f32,
-    best: Best,
+    /// The nearest hit's primitive (`usize::MAX`: none yet) and hit: a [`Best`] without the
+    /// nested hit a plain mesh never has (its `Option<Hit>`, carried through every query, was
+    /// copied in and out of the frame for nothing).
+    k: usize,
+    leaf: TriangleHit,
 }
 
 impl Visit for MeshNearest<'_> {
@@ -356,7 +368,7 @@ impl Visit for MeshNearest<'_> {
     fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
         let p = mesh_packet(self.bvh, leaf);
         let wr = self.wr.get_or_insert_with(|| WatertightRay::new(self.ray));
-        mesh_nearest_leaf(p, wr, self.t_min, t_max, &mut self.best)
+        mesh_nearest_leaf(p, wr, self.t_min, t_max, &mut self.k, &mut self.leaf)
     }
 }
 
