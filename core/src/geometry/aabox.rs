@@ -75,10 +75,42 @@ impl AaBox {
         (enter.t <= exit.t).then_some((enter, exit))
     }
 
+    /// The t of [`AaBox::crossings`] alone (the same operations in the same order, without
+    /// the faces), for the hit test.
+    #[inline(always)]
+    fn crossing_ts(&self, ray: &Ray) -> Option<(f64, f64)> {
+        let o = ray.origin.as_dvec3();
+        let d = ray.dir.as_dvec3();
+        let (mut enter, mut exit) = (f64::NEG_INFINITY, f64::INFINITY);
+        for axis in 0..3 {
+            if d[axis] == 0.0 {
+                if o[axis] < self.min[axis] || o[axis] > self.max[axis] {
+                    return None;
+                }
+                continue;
+            }
+            let inv = 1.0 / d[axis];
+            let t_lo = (self.min[axis] - o[axis]) * inv;
+            let t_hi = (self.max[axis] - o[axis]) * inv;
+            let (near, far) = if t_lo <= t_hi {
+                (t_lo, t_hi)
+            } else {
+                (t_hi, t_lo)
+            };
+            if near > enter {
+                enter = near;
+            }
+            if far < exit {
+                exit = far;
+            }
+        }
+        (enter <= exit).then_some((enter, exit))
+    }
+
     #[inline]
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<f32> {
-        let (a, b) = self.crossings(ray)?;
-        [a.t, b.t]
+        let (a, b) = self.crossing_ts(ray)?;
+        [a, b]
             .into_iter()
             .map(|t| t as f32)
             .find(|&t| range.surrounds(t))
@@ -132,6 +164,30 @@ mod tests {
         }
         let outside = Ray::new(vec3a(-5.0, 1.0f32.next_up(), 0.0), vec3a(1.0, 0.0, 0.0));
         assert!(cube().crossings(&outside).is_none());
+    }
+
+    /// The hit test's t are the crossings' t, bit for bit: rays from all around a sheared box,
+    /// and rays with a zero direction component, inside and outside that slab.
+    #[test]
+    fn crossing_ts_are_the_crossings_t() {
+        let b = AaBox::new(DVec3::new(-0.7, 0.1, -2.0), DVec3::new(1.3, 0.4, 0.5));
+        let mut rng = crate::sampling::SampleRng::new(2, 3, 4);
+        let mut r = || rng.next_f32() * 4.0 - 2.0;
+        let mut crossed = 0;
+        for i in 0..20_000 {
+            let mut d = vec3a(r(), r(), r());
+            if i % 7 == 0 {
+                d[i % 3] = 0.0;
+            }
+            let ray = Ray::new(vec3a(r(), r(), r()), d);
+            let want = b
+                .crossings(&ray)
+                .map(|(a, e)| (a.t.to_bits(), e.t.to_bits()));
+            let got = b.crossing_ts(&ray).map(|(a, e)| (a.to_bits(), e.to_bits()));
+            assert_eq!(got, want, "ray {i}: {ray:?}");
+            crossed += got.is_some() as u32;
+        }
+        assert!(crossed > 2_000, "{crossed} rays cross the box");
     }
 
     #[test]
