@@ -28,10 +28,31 @@ impl AaBox {
         Aabb::from_f64(self.min, self.max)
     }
 
+    /// The slab of `axis`: `Err(())` when the ray is parallel to it and outside, `Ok(None)`
+    /// when parallel and inside (no constraint), else the near and far t and whether the near
+    /// one is on the max side.
+    #[inline(always)]
+    fn slab(&self, o: DVec3, d: DVec3, axis: usize) -> Result<Option<(f64, f64, bool)>, ()> {
+        if d[axis] == 0.0 {
+            return if o[axis] < self.min[axis] || o[axis] > self.max[axis] {
+                Err(())
+            } else {
+                Ok(None)
+            };
+        }
+        let inv = 1.0 / d[axis];
+        let t_lo = (self.min[axis] - o[axis]) * inv;
+        let t_hi = (self.max[axis] - o[axis]) * inv;
+        Ok(Some(if t_lo <= t_hi {
+            (t_lo, t_hi, false)
+        } else {
+            (t_hi, t_lo, true)
+        }))
+    }
+
     /// Entry and exit crossings of the line through the ray, or `None` if it misses.
     pub(crate) fn crossings(&self, ray: &Ray) -> Option<(BoxCrossing, BoxCrossing)> {
-        let o = ray.origin.as_dvec3();
-        let d = ray.dir.as_dvec3();
+        let (o, d) = (ray.origin.as_dvec3(), ray.dir.as_dvec3());
         let mut enter = BoxCrossing {
             t: f64::NEG_INFINITY,
             axis: 0,
@@ -43,19 +64,8 @@ impl AaBox {
             max_side: true,
         };
         for axis in 0..3 {
-            if d[axis] == 0.0 {
-                if o[axis] < self.min[axis] || o[axis] > self.max[axis] {
-                    return None;
-                }
+            let Some((near, far, near_max)) = self.slab(o, d, axis).ok()? else {
                 continue;
-            }
-            let inv = 1.0 / d[axis];
-            let t_lo = (self.min[axis] - o[axis]) * inv;
-            let t_hi = (self.max[axis] - o[axis]) * inv;
-            let (near, far, near_max) = if t_lo <= t_hi {
-                (t_lo, t_hi, false)
-            } else {
-                (t_hi, t_lo, true)
             };
             if near > enter.t {
                 enter = BoxCrossing {
@@ -75,27 +85,15 @@ impl AaBox {
         (enter.t <= exit.t).then_some((enter, exit))
     }
 
-    /// The t of [`AaBox::crossings`] alone (the same operations in the same order, without
+    /// The t of [`AaBox::crossings`] alone (the same slabs, compared in the same order, without
     /// the faces), for the hit test.
     #[inline(always)]
     fn crossing_ts(&self, ray: &Ray) -> Option<(f64, f64)> {
-        let o = ray.origin.as_dvec3();
-        let d = ray.dir.as_dvec3();
+        let (o, d) = (ray.origin.as_dvec3(), ray.dir.as_dvec3());
         let (mut enter, mut exit) = (f64::NEG_INFINITY, f64::INFINITY);
         for axis in 0..3 {
-            if d[axis] == 0.0 {
-                if o[axis] < self.min[axis] || o[axis] > self.max[axis] {
-                    return None;
-                }
+            let Some((near, far, _)) = self.slab(o, d, axis).ok()? else {
                 continue;
-            }
-            let inv = 1.0 / d[axis];
-            let t_lo = (self.min[axis] - o[axis]) * inv;
-            let t_hi = (self.max[axis] - o[axis]) * inv;
-            let (near, far) = if t_lo <= t_hi {
-                (t_lo, t_hi)
-            } else {
-                (t_hi, t_lo)
             };
             if near > enter {
                 enter = near;
