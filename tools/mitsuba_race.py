@@ -152,16 +152,17 @@ def cpu_description() -> dict:
     machines of different widths are not comparable."""
     model, flags = "unknown", set()
     try:
-        for line in open("/proc/cpuinfo"):
-            key, _, value = line.partition(":")
-            if key.strip() == "model name" and model == "unknown":
-                model = value.strip()
-            elif key.strip() == "flags" and not flags:
-                flags = set(value.split())
+        with open("/proc/cpuinfo") as info:
+            for line in info:
+                key, _, value = line.partition(":")
+                if key.strip() == "model name" and model == "unknown":
+                    model = value.strip()
+                elif key.strip() == "flags" and not flags:
+                    flags = set(value.split())
     except OSError:
         pass
-    isa = next((name for flag, name in (("avx512f", "AVX-512"), ("avx2", "AVX2"), ("sse2", "SSE2"))
-                if flag in flags), "unknown")
+    widths = (("avx512f", "AVX-512"), ("avx2", "AVX2"), ("sse2", "SSE2"))
+    isa = next((name for flag, name in widths if flag in flags), "unknown")
     return {"model": model, "vector_isa": isa}
 
 
@@ -530,14 +531,15 @@ def main() -> int:
               "CPU without AVX-512).")
         variants.remove("llvm_ad_rgb")
     mts = Mitsuba()
-    cpu = cpu_description()
-    print(f"CPU: {cpu['model']}, widest vectors {cpu['vector_isa']}")
+    machine = cpu_description()
+    print(f"CPU: {machine['model']}, widest vectors {machine['vector_isa']}")
     print(f"Mitsuba {mts.version}, variants {', '.join(variants)}; threads {thread_counts}; "
           f"spp {spps}; {repeats} timed runs a point")
     rows = []
-    summary = {"cpu": cpu, "mitsuba_version": mts.version, "libllvm": llvm_path, "libllvm_version": llvm_major,
-               "variants": variants, "threads": thread_counts, "spps": spps, "ref_spp": ref_spp,
-               "repeats": repeats, "reference_checks": {}, "ratios": []}
+    summary = {"cpu": machine, "mitsuba_version": mts.version, "libllvm": llvm_path,
+               "libllvm_version": llvm_major, "variants": variants, "threads": thread_counts,
+               "spps": spps, "ref_spp": ref_spp, "repeats": repeats, "reference_checks": {},
+               "ratios": []}
     points = {}
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)

@@ -71,7 +71,8 @@ pub struct Accel {
     /// Whether this is a plain mesh (see `Accel::mesh`), decided once here rather than on each
     /// query.
     plain_mesh: bool,
-    /// Whether the queries take the list (no triangles, and no tree or a tree of one leaf: nothing a traversal would skip), decided here as `plain_mesh` is.
+    /// Whether the queries take the list (no triangles, and no tree or a tree of one leaf:
+    /// nothing a traversal would skip), decided here as `plain_mesh` is.
     list: bool,
     bounds: Aabb,
     instances: Vec<Instance>,
@@ -321,7 +322,7 @@ mod tests {
         let sphere = Shape::Sphere(Sphere::new(DVec3::new(0.0, 0.6, 0.0), 0.5));
         let quad = Shape::Parallelogram(Parallelogram::new(
             DVec3::new(-0.45, 1.2, -0.55),
-            DVec3::new(0.9, 0.0, 0.0),
+            DVec3::new(0.9, 0.0, 0.25),
             DVec3::new(-0.2, 0.0, 0.95),
         ));
         let floor = Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y));
@@ -329,6 +330,9 @@ mod tests {
         // The third scene's quad is never seen: the traversal tests the unbounded planes first,
         // and a later primitive must be strictly nearer. A list that put the quad first would
         // take the ties.
+        // (A tree of one leaf holding two bounded primitives was not found: obvhs splits even
+        // two identical spheres into two leaves, so the list's order among bounded primitives
+        // is the leaf's by construction rather than by test.)
         let scenes: [(&[Shape], bool); 3] = [
             (&[floor, sphere], true),
             (&[floor, quad], true),

@@ -80,8 +80,8 @@ impl Accel {
         best.hit()
     }
 
-    /// [`Accel::occluded`] over a scene with no tree to walk and no triangles, as
-    /// [`Accel::nearest_list`].
+    /// [`Accel::occluded`] over a scene with no tree to walk and no triangles: every primitive
+    /// in index order, bounded first (an any-hit answer does not depend on the order).
     #[inline(always)]
     pub(super) fn occluded_list(&self, ray: &Ray, range: Interval) -> bool {
         let wr = WatertightRay::unused(ray);

@@ -145,7 +145,7 @@ impl AaBox {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::vec3a;
+    use glam::{Vec3A, vec3a};
 
     fn cube() -> AaBox {
         AaBox::new(DVec3::splat(-1.0), DVec3::splat(1.0))
@@ -164,8 +164,8 @@ mod tests {
         assert!(cube().crossings(&outside).is_none());
     }
 
-    /// The hit test's t are the crossings' t, bit for bit: rays from all around a sheared box,
-    /// and rays with a zero direction component, inside and outside that slab.
+    /// The hit test's t are the crossings' t, bit for bit: rays from all around a box, and
+    /// rays with a zero direction component, inside and outside that slab; and hand values.
     #[test]
     fn crossing_ts_are_the_crossings_t() {
         let b = AaBox::new(DVec3::new(-0.7, 0.1, -2.0), DVec3::new(1.3, 0.4, 0.5));
@@ -186,6 +186,28 @@ mod tests {
             crossed += got.is_some() as u32;
         }
         assert!(crossed > 2_000, "{crossed} rays cross the box");
+        // And against hand values (exact in f32 and f64), which do not go through `slab`: a box
+        // entered and left on x, on z, from inside, along a face, outside a slab, and missed.
+        let h = AaBox::new(DVec3::new(-0.75, 0.125, -2.0), DVec3::new(1.25, 0.375, 0.5));
+        let ts = |o: Vec3A, d: Vec3A| h.crossing_ts(&Ray::new(o, d));
+        assert_eq!(
+            ts(vec3a(-2.75, 0.25, 0.0), vec3a(1.0, 0.0, 0.0)),
+            Some((2.0, 4.0))
+        );
+        assert_eq!(
+            ts(vec3a(0.0, 0.25, 4.5), vec3a(0.0, 0.0, -2.0)),
+            Some((2.0, 3.25))
+        );
+        assert_eq!(
+            ts(vec3a(0.25, 0.25, 0.0), vec3a(-0.5, 0.0, 0.0)),
+            Some((-2.0, 2.0))
+        );
+        assert_eq!(
+            ts(vec3a(5.0, 0.375, 0.0), vec3a(-1.0, 0.0, 0.0)),
+            Some((3.75, 5.75))
+        );
+        assert_eq!(ts(vec3a(5.0, 0.5, 0.0), vec3a(-1.0, 0.0, 0.0)), None);
+        assert_eq!(ts(vec3a(5.0, 0.25, 0.0), vec3a(-1.0, 1.0, 0.0)), None);
     }
 
     #[test]

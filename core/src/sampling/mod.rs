@@ -131,8 +131,8 @@ impl PixelSampler {
 /// `m = t²` points: batch `b = (bx, by)` holds the cells `(bx + a·g, by + c·g)`, `g = s / t`,
 /// `a, c < t` (a coarse `t × t` grid, offset by `b` fine cells), appended to `out`.
 fn interleaved_into(grid: &[Vec2], n: u32, m: u32, out: &mut Vec<Vec2>) {
-    let s = n.isqrt() as usize;
-    let t = m.isqrt() as usize;
+    let s = (n as f64).sqrt().round() as usize;
+    let t = (m as f64).sqrt().round() as usize;
     assert!(
         t > 0 && s.is_multiple_of(t),
         "a regular batch is a sub-grid of the pixel's grid"
@@ -209,7 +209,7 @@ mod tests {
     /// Squares and their neighbours, up to `u32::MAX` (whose rounded f64 root, 65 536, squares
     /// past `u32::MAX`).
     #[test]
-    fn is_square_is_exact_over_the_whole_u32_range() {
+    fn is_square_holds_for_squares_and_not_their_neighbours_up_to_u32_max() {
         for r in [0u32, 1, 2, 3, 4, 15, 16, 1000, 46_341, 65_535] {
             let n = r * r;
             assert!(is_square(n), "{n}");

@@ -104,8 +104,8 @@ impl Pattern {
 
 const ONE_MINUS_ULP: f32 = 1.0 - f32::EPSILON / 2.0;
 
-/// `x.min(ONE_MINUS_ULP)` for a number `x` (never NaN here): one compare, without `f32::min`'s
-/// handling of a NaN operand.
+/// `x.min(ONE_MINUS_ULP)`, as one compare and select (`f32::min` adds a test for a NaN
+/// operand; for a NaN `x` both give `ONE_MINUS_ULP`).
 #[inline(always)]
 fn below_one(x: f32) -> f32 {
     if x < ONE_MINUS_ULP { x } else { ONE_MINUS_ULP }
