@@ -186,8 +186,9 @@ mod tests {
             crossed += got.is_some() as u32;
         }
         assert!(crossed > 2_000, "{crossed} rays cross the box");
-        // And against hand values (exact in f32 and f64), which do not go through `slab`: a box
-        // entered and left on x, on z, from inside, along a face, outside a slab, and missed.
+        // And against hand values (exact in f32 and f64), which do not depend on `crossings`
+        // (whose loop shares `slab` with `crossing_ts`): a box entered and left on x, on z,
+        // from inside, along a face, outside a slab, and missed.
         let h = AaBox::new(DVec3::new(-0.75, 0.125, -2.0), DVec3::new(1.25, 0.375, 0.5));
         let ts = |o: Vec3A, d: Vec3A| h.crossing_ts(&Ray::new(o, d));
         assert_eq!(

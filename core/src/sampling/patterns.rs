@@ -1,6 +1,6 @@
 //! Sample patterns on `[0, 1)²` (FCG 13.4.1) and the shuffle of FCG 13.4.2.
 
-use super::SampleRng;
+use super::{SampleRng, is_square};
 use crate::scene::format::SamplerKind;
 use glam::Vec2;
 
@@ -48,10 +48,11 @@ impl Pattern {
     /// the scene is loaded); this asserts it.
     pub(crate) fn new(kind: SamplerKind, n: u32) -> Self {
         use crate::mutant::{Mutant, active};
+        assert!(
+            kind == SamplerKind::Random || is_square(n),
+            "stratified sampler needs a square count"
+        );
         let side = n.isqrt();
-        if kind != SamplerKind::Random {
-            assert!(side * side == n, "stratified sampler needs a square count");
-        }
         Pattern {
             kind,
             n,
