@@ -50,6 +50,31 @@ pub(super) fn nearest_mesh(bvh: &WideBvh, ray: &Ray, range: Interval) -> Option<
     }
 }
 
+/// [`Accel::intersect`] in a plain mesh with primitives beside its tree, in the copy for this
+/// CPU.
+#[multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn nearest_mesh_beside(
+    accel: &Accel,
+    bvh: &WideBvh,
+    ray: &Ray,
+    range: Interval,
+) -> Option<Hit> {
+    match_target! {
+        "x86_64+avx2" => query::mesh_nearest_beside::<true>(accel, bvh, ray, range),
+        _ => query::mesh_nearest_beside::<false>(accel, bvh, ray, range),
+    }
+}
+
+/// [`Accel::occluded`] in a plain mesh with primitives beside its tree, in the copy for this
+/// CPU.
+#[multiversion(targets("x86_64+avx2+fma"))]
+pub(super) fn any_mesh_beside(accel: &Accel, bvh: &WideBvh, ray: &Ray, range: Interval) -> bool {
+    match_target! {
+        "x86_64+avx2" => query::mesh_any_beside::<true>(accel, bvh, ray, range),
+        _ => query::mesh_any_beside::<false>(accel, bvh, ray, range),
+    }
+}
+
 /// [`Accel::occluded`] over any primitives, in the copy for this CPU.
 #[multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn any(accel: &Accel, ray: &Ray, range: Interval) -> bool {
@@ -102,7 +127,8 @@ mod tests {
     /// The AVX2 + FMA copy (the one dispatched on this CPU, when it has them) gives the bits of
     /// the baseline copy (t, barycentrics, path), for rays at random and through vertices,
     /// where ties and the watertight test's f64 fallback happen: in a plain mesh (its own
-    /// query) and in the same mesh beside a plane (the general one).
+    /// query), in the same mesh with a plane, a sphere and a parallelogram beside its tree
+    /// (the beside query), and with those in the tree (the general one).
     #[test]
     fn variants_agree_bit_for_bit() {
         #[cfg(target_arch = "x86_64")]
@@ -110,18 +136,22 @@ mod tests {
             return;
         }
         let (prims, verts) = fixtures::soup(3);
-        let mut with_plane = prims.clone();
-        let plane = Plane::new(DVec3::new(0.0, -0.5, 0.0), DVec3::new(0.1, 1.0, 0.2));
-        with_plane.push(fixtures::prim(Shape::Plane(plane), 2000));
-        let (mesh, general) = (Accel::build(prims), Accel::build(with_plane));
-        assert!(mesh.mesh().is_some() && general.mesh().is_none());
+        let mesh = Accel::build(prims);
+        let beside = Accel::build(fixtures::soup_with_shapes(3, false).0);
+        let general = Accel::build(fixtures::soup_with_shapes(3, true).0);
+        assert!(mesh.mesh().is_some() && !mesh.beside);
+        assert!(beside.mesh().is_some() && beside.beside && general.mesh().is_none());
         let mut rng = SampleRng::new(3, 1, 0);
         let mut r = || rng.next_f32() * 2.0 - 1.0;
-        for accel in [&mesh, &general] {
+        for accel in [&mesh, &beside, &general] {
             for i in 0..20_000 {
                 let ray = fixtures::soup_ray(&mut r, &verts, i);
                 let range = Interval::new(0.0, f32::INFINITY);
                 let (a, b) = match accel.mesh() {
+                    Some(bvh) if accel.beside => (
+                        query::mesh_nearest_beside::<false>(accel, bvh, &ray, range),
+                        nearest_mesh_beside(accel, bvh, &ray, range),
+                    ),
                     Some(bvh) => (
                         query::mesh_nearest::<false>(bvh, &ray, range),
                         nearest_mesh(bvh, &ray, range),
@@ -134,6 +164,10 @@ mod tests {
                 let bits = fixtures::hit_bits;
                 assert_eq!(bits(a), bits(b), "ray {i}");
                 let (a, b) = match accel.mesh() {
+                    Some(bvh) if accel.beside => (
+                        query::mesh_any_beside::<false>(accel, bvh, &ray, range),
+                        any_mesh_beside(accel, bvh, &ray, range),
+                    ),
                     Some(bvh) => (
                         query::mesh_any::<false>(bvh, &ray, range),
                         any_mesh(bvh, &ray, range),

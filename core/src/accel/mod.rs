@@ -1,7 +1,8 @@
 //! Acceleration: a BVH built by obvhs (a PLOC binary BVH with SAH-collapsed leaves) over every
 //! bounded primitive, flattened into 8-wide nodes that snell traverses itself (`wide`, `slab`,
 //! `traverse`, `query`, `dispatch`), with unbounded ones (planes, unbounded CSG) kept aside and
-//! tested linearly.
+//! tested linearly. So are a few bounded leaf shapes beside triangles (a mesh on a ground
+//! parallelogram, [`MAX_BESIDE`]): the tree is then a plain mesh, with its faster queries.
 //! Nearest-hit and any-hit traversal; a small `Copy` hit record, and the full surface point only
 //! for the nearest hit. Instances hold a shared definition (its own `Accel`, behind an `Arc`),
 //! so the top level is a BVH over instance bounds and memory grows with definitions, not
@@ -59,18 +60,33 @@ impl Best {
     }
 }
 
+/// Most bounded leaf shapes (spheres, boxes, parallelograms) kept out of a tree of triangles,
+/// tested linearly before it as the unbounded ones are, so that the tree is a plain mesh
+/// (triangle packets only) with the mesh queries. Each is then tested by every ray, where in
+/// the tree its box would cull it: a handful costs less than the general leaf code's
+/// per-query overhead (a mesh on a ground), a crowd would not.
+pub(crate) const MAX_BESIDE: usize = 4;
+
 /// A set of primitives with a BVH over the bounded ones.
 #[derive(Debug)]
 pub struct Accel {
     bvh: Option<WideBvh>,
-    /// Bounded primitives first, in BVH leaf order, then the unbounded ones.
+    /// The tree's primitives first, in BVH leaf order, then those tested linearly before it:
+    /// the bounded leaf shapes kept beside a tree of triangles ([`MAX_BESIDE`]), then the
+    /// unbounded ones.
     prims: Vec<Prim>,
+    /// How many primitives the tree holds (the first of `prims`).
     bounded: usize,
+    /// Whether every primitive is bounded (then `bounds` holds them all).
+    all_bounded: bool,
     /// Whether any primitive is a triangle (else queries skip the watertight ray setup).
     triangles: bool,
     /// Whether this is a plain mesh (see `Accel::mesh`), decided once here rather than on each
     /// query.
     plain_mesh: bool,
+    /// Whether primitives lie outside the tree (those past `bounded`), so a plain mesh's
+    /// queries test them first.
+    beside: bool,
     /// Whether the queries take the list (no triangles, and no tree or a tree of one leaf:
     /// nothing a traversal would skip), decided here as `plain_mesh` is.
     list: bool,
@@ -93,21 +109,46 @@ impl Accel {
             Shape::Csg(i) => csgs[i as usize].bounds(),
             s => s.leaf_bounds(),
         };
+        // The tree's primitives and their boxes, and those tested linearly (`outside`).
         let mut bounded = Vec::new();
         let mut aabbs = Vec::new();
-        let mut unbounded = Vec::new();
+        let mut outside = Vec::new();
         for p in prims {
             match bound(&p) {
                 Some(b) => {
                     bounded.push(p);
                     aabbs.push(pad(b));
                 }
-                None => unbounded.push(p),
+                None => outside.push(p),
             }
         }
         let mut bounds = Aabb::empty();
         for b in &aabbs {
             bounds = bounds.union(b);
+        }
+        let all_bounded = outside.is_empty();
+        // A few leaf shapes beside triangles leave the tree (to go ahead of the unbounded
+        // ones), so that it is a plain mesh; not if anything outside it would be nested (the
+        // mesh queries keep no nested hit).
+        let nested = |p: &Prim| matches!(p.shape, Shape::Instance(_) | Shape::Csg(_));
+        let triangle = |p: &Prim| matches!(p.shape, Shape::Triangle(_));
+        let others = bounded.iter().filter(|p| !triangle(p)).count();
+        if 0 < others
+            && others < bounded.len()
+            && others <= MAX_BESIDE
+            && !bounded.iter().chain(&outside).any(nested)
+        {
+            let (mut tree, mut boxes, mut beside) = (Vec::new(), Vec::new(), Vec::new());
+            for (p, b) in bounded.into_iter().zip(aabbs) {
+                if triangle(&p) {
+                    tree.push(p);
+                    boxes.push(b);
+                } else {
+                    beside.push(p);
+                }
+            }
+            beside.extend(outside);
+            (bounded, aabbs, outside) = (tree, boxes, beside);
         }
         let bvh = if bounded.is_empty() {
             None
@@ -124,19 +165,22 @@ impl Accel {
             }))
         };
         let n_bounded = bounded.len();
-        let unbounded_none = unbounded.is_empty();
-        bounded.extend(unbounded);
+        let beside = !outside.is_empty();
+        let plain_mesh =
+            bvh.as_ref().is_some_and(|b| b.packets_only) && !outside.iter().any(nested);
+        bounded.extend(outside);
         let triangles = bounded
             .iter()
             .any(|p| matches!(p.shape, Shape::Triangle(_)));
-        let plain_mesh = bvh.as_ref().is_some_and(|b| b.packets_only) && unbounded_none;
         let list = !triangles && bvh.as_ref().is_none_or(|b| b.lone_leaf.is_some());
         Accel {
             bvh,
             prims: bounded,
             bounded: n_bounded,
+            all_bounded,
             triangles,
             plain_mesh,
+            beside,
             list,
             bounds,
             instances,
@@ -155,7 +199,7 @@ impl Accel {
 
     /// Bounds of everything, or `None` if any primitive is unbounded.
     pub(crate) fn total_bounds(&self) -> Option<Aabb> {
-        (self.bounded == self.prims.len() && self.bounded > 0).then_some(self.bounds)
+        (self.all_bounded && !self.prims.is_empty()).then_some(self.bounds)
     }
 
     /// Nearest hit of instance or CSG primitive `k` strictly inside `range`, with the path
@@ -178,6 +222,7 @@ impl Accel {
             return dispatch::nearest_list(self, ray, range);
         }
         match self.mesh() {
+            Some(bvh) if self.beside => dispatch::nearest_mesh_beside(self, bvh, ray, range),
             Some(bvh) => dispatch::nearest_mesh(bvh, ray, range),
             None => dispatch::nearest(self, ray, range),
         }
@@ -189,6 +234,7 @@ impl Accel {
             return dispatch::any_list(self, ray, range);
         }
         match self.mesh() {
+            Some(bvh) if self.beside => dispatch::any_mesh_beside(self, bvh, ray, range),
             Some(bvh) => dispatch::any_mesh(bvh, ray, range),
             None => dispatch::any(self, ray, range),
         }
@@ -280,6 +326,33 @@ pub(crate) mod fixtures {
                 prim(Shape::Triangle(Triangle::new(v(0), v(1), v(2))), i as u32)
             })
             .collect();
+        (prims, verts)
+    }
+
+    /// The soup of `seed` with other shapes among its triangles: a tilted plane (unbounded), a
+    /// sphere and a parallelogram, all three beside a plain mesh's tree; with `crowd`, also
+    /// [`super::MAX_BESIDE`] spheres far away (never hit, hit bits unchanged), too many to keep
+    /// beside, so that every bounded shape is in the tree and the general queries answer.
+    pub(crate) fn soup_with_shapes(seed: u64, crowd: bool) -> (Vec<Prim>, Vec<Vec3A>) {
+        use crate::geometry::{Parallelogram, Plane, Sphere};
+        use glam::DVec3;
+        let (mut prims, verts) = soup(seed);
+        let plane = Plane::new(DVec3::new(0.0, -0.5, 0.0), DVec3::new(0.1, 1.0, 0.2));
+        let sphere = Sphere::new(DVec3::new(0.2, 0.1, -0.3), 0.35);
+        let quad = Parallelogram::new(
+            DVec3::new(-0.6, -0.4, 0.5),
+            DVec3::new(0.9, 0.1, 0.0),
+            DVec3::new(0.2, 0.8, -0.3),
+        );
+        prims.push(prim(Shape::Plane(plane), 2000));
+        prims.push(prim(Shape::Sphere(sphere), 2001));
+        prims.push(prim(Shape::Parallelogram(quad), 2002));
+        if crowd {
+            for i in 0..super::MAX_BESIDE {
+                let far = Sphere::new(DVec3::new(40.0 + 2.0 * i as f64, 40.0, 40.0), 0.5);
+                prims.push(prim(Shape::Sphere(far), 2003 + i as u32));
+            }
+        }
         (prims, verts)
     }
 

@@ -140,7 +140,8 @@ impl<'a> Lanes<'a> {
 }
 
 /// Nearest hit for each ray of a packet; `MESH` when the accelerator is a plain mesh (every
-/// leaf a triangle packet, nothing unbounded), whose leaves take the triangles-only body.
+/// leaf a triangle packet, nothing nested beside the tree), whose leaves take the
+/// triangles-only body.
 struct NearestPacket<'a, 'b, const MESH: bool> {
     accel: &'a Accel,
     bvh: &'a WideBvh,

@@ -3,9 +3,10 @@
 //! tests included, is compiled into each instruction-set variant of `dispatch`. The leaf
 //! bodies are functions of one ray, shared by the single-ray visitors here and the packet
 //! visitors of `packet`, so a ray meets a leaf the same way in both. A plain mesh (every leaf
-//! a triangle packet, nothing unbounded) has visitors of its own, [`MeshNearest`] and
-//! [`MeshAny`]: the packet arm alone, so no other shape's code (and none of the per-ray values
-//! it would hoist) is in the loop, and the watertight ray set up only at the first leaf.
+//! a triangle packet; beside the tree at most leaf shapes, tested first) has visitors of its
+//! own, [`MeshNearest`] and [`MeshAny`]: the packet arm alone, so no other shape's code (and
+//! none of the per-ray values it would hoist) is in the loop, and the watertight ray set up
+//! only at the first leaf.
 
 use super::traverse::{Visit, visit_leaves};
 use super::wide::{Child, WideBvh};
@@ -162,8 +163,10 @@ impl Accel {
         false
     }
 
-    /// The tree, when this is a plain mesh: every leaf a triangle packet, nothing unbounded.
-    /// Its queries take the triangles-only visitors ([`MeshNearest`], [`MeshAny`]).
+    /// The tree, when this is a plain mesh: every leaf a triangle packet, and nothing nested
+    /// (instance or CSG) beside it. Its queries take the triangles-only visitors
+    /// ([`MeshNearest`], [`MeshAny`]), after testing what lies beside the tree, if anything
+    /// does ([`mesh_nearest_beside`], [`mesh_any_beside`]).
     #[inline(always)]
     pub(super) fn mesh(&self) -> Option<&WideBvh> {
         if self.plain_mesh {
@@ -218,6 +221,35 @@ pub(super) fn mesh_nearest<const AVX: bool>(
     };
     visit_leaves::<AVX>(bvh, ray, range.min, range.max, &mut v);
     (v.k != usize::MAX).then(|| Hit::top(v.leaf.t, v.leaf.b1, v.leaf.b2, v.k as u32))
+}
+
+/// [`Accel::intersect`] in a plain mesh with primitives beside its tree (the unbounded ones,
+/// and the leaf shapes of [`super::MAX_BESIDE`]): those first, as [`Accel::nearest_general`]
+/// tests them, then [`MeshNearest`] over the tree below the nearest of them. It gives
+/// `nearest_general`'s bits on the same accelerator.
+#[inline(always)]
+pub(super) fn mesh_nearest_beside<const AVX: bool>(
+    accel: &Accel,
+    bvh: &WideBvh,
+    ray: &Ray,
+    range: Interval,
+) -> Option<Hit> {
+    let mut best = Best::new(range.max);
+    let t_max = accel.nearest_unbounded(ray, &WatertightRay::unused(ray), range, &mut best);
+    mesh_nearest::<AVX>(bvh, ray, Interval::new(range.min, t_max)).or_else(|| best.hit())
+}
+
+/// [`Accel::occluded`] in a plain mesh with primitives beside its tree: those, then
+/// [`mesh_any`].
+#[inline(always)]
+pub(super) fn mesh_any_beside<const AVX: bool>(
+    accel: &Accel,
+    bvh: &WideBvh,
+    ray: &Ray,
+    range: Interval,
+) -> bool {
+    accel.unbounded_blocks(ray, &WatertightRay::unused(ray), range)
+        || mesh_any::<AVX>(bvh, ray, range)
 }
 
 /// [`Accel::occluded`] in a plain mesh: [`MeshAny`] over the tree.

@@ -74,7 +74,7 @@ pub(crate) struct WideBvh {
     /// one bounded primitive, e.g. beside a plane): a traversal would test the root's one box
     /// and then this leaf, so queries visit it directly (`traverse::visit_leaves`).
     pub(crate) lone_leaf: Option<Child>,
-    /// Whether every leaf is a [`TrianglePacket`]: with nothing unbounded beside the tree, a
+    /// Whether every leaf is a [`TrianglePacket`]: with nothing nested beside the tree, a
     /// plain mesh (`Accel::mesh`), whose queries take the triangles-only visitors of `query`.
     pub(crate) packets_only: bool,
 }

@@ -5,17 +5,28 @@ use crate::geometry::{Plane, Sphere};
 use crate::sampling::SampleRng;
 use glam::{DVec3, Vec3A};
 
-/// The shared test soup (`accel::fixtures::soup`, many exact ties) and its vertices: alone (a
-/// plain mesh, whose packets take the triangles-only visitors) or beside a plane (the general
-/// visitors over the same triangle packets).
-fn soup(plane: bool) -> (Accel, Vec<Vec3A>) {
-    let (mut prims, verts) = crate::accel::fixtures::soup(3);
-    if plane {
-        let p = Plane::new(DVec3::new(0.0, -0.5, 0.0), DVec3::new(0.1, 1.0, 0.2));
-        prims.push(prim(Shape::Plane(p), 2000));
-    }
+/// How the soup of [`soup`] is accompanied.
+#[derive(Clone, Copy, PartialEq)]
+enum Layout {
+    /// Alone: a plain mesh, whose packets take the triangles-only visitors.
+    Mesh,
+    /// With a plane, a sphere and a parallelogram beside the tree: a plain mesh too.
+    Beside,
+    /// With those in the tree (`fixtures::soup_with_shapes`'s crowd): the general visitors
+    /// over the same triangle packets.
+    General,
+}
+
+/// The shared test soup (`accel::fixtures::soup`, many exact ties) and its vertices, laid out
+/// as `layout` says.
+fn soup(layout: Layout) -> (Accel, Vec<Vec3A>) {
+    let (prims, verts) = match layout {
+        Layout::Mesh => crate::accel::fixtures::soup(3),
+        l => crate::accel::fixtures::soup_with_shapes(3, l == Layout::General),
+    };
     let accel = Accel::build(prims);
-    assert_eq!(accel.mesh().is_some(), !plane);
+    assert_eq!(accel.mesh().is_some(), layout != Layout::General);
+    assert_eq!(accel.beside, layout != Layout::Mesh);
     (accel, verts)
 }
 
@@ -54,10 +65,10 @@ fn rays(n: usize, coherent: bool, verts: &[Vec3A], seed: u64) -> Vec<(Ray, Inter
 /// (exact ties between neighbours, which only the same visiting order breaks the same way) and
 /// with empty and bounded intervals. `packet` runs the packets in one instruction-set copy.
 fn packets_agree_with_single_rays(
-    plane: bool,
+    layout: Layout,
     packet: impl Fn(&Accel, &[Ray], &[Interval], &mut [Option<Hit>], &mut [bool]),
 ) {
-    let (accel, verts) = soup(plane);
+    let (accel, verts) = soup(layout);
     let (mut hits, mut blocked) = (0, 0);
     for coherent in [true, false] {
         let all = rays(6_000, coherent, &verts, 7 + coherent as u64);
@@ -90,8 +101,8 @@ fn packets_agree_with_single_rays(
 
 #[test]
 fn packets_give_single_ray_answers_in_the_dispatched_copy() {
-    for plane in [false, true] {
-        packets_agree_with_single_rays(plane, |a, rs, gs, near, occ| {
+    for layout in [Layout::Mesh, Layout::Beside, Layout::General] {
+        packets_agree_with_single_rays(layout, |a, rs, gs, near, occ| {
             a.intersect_packet(rs, gs, near);
             a.occluded_packet(rs, gs, occ);
         });
@@ -100,8 +111,8 @@ fn packets_give_single_ray_answers_in_the_dispatched_copy() {
 
 #[test]
 fn packets_give_single_ray_answers_in_the_baseline_copy() {
-    for plane in [false, true] {
-        packets_agree_with_single_rays(plane, |a, rs, gs, near, occ| {
+    for layout in [Layout::Mesh, Layout::Beside, Layout::General] {
+        packets_agree_with_single_rays(layout, |a, rs, gs, near, occ| {
             a.intersect_packet_impl::<false>(rs, gs, near);
             a.occluded_packet_impl::<false>(rs, gs, occ);
         });
@@ -173,7 +184,7 @@ fn packets_handle_planes_spheres_and_a_lone_leaf() {
 /// Empty packets are answered with nothing (and touch nothing).
 #[test]
 fn an_empty_packet_answers_nothing() {
-    let (accel, _) = soup(false);
+    let (accel, _) = soup(Layout::Mesh);
     accel.intersect_packet(&[], &[], &mut []);
     accel.occluded_packet(&[], &[], &mut []);
 }
@@ -185,7 +196,7 @@ fn an_empty_packet_answers_nothing() {
 #[test]
 fn each_ray_meets_the_leaves_of_its_own_traversal_in_order() {
     use crate::accel::traverse::traverse;
-    let (accel, verts) = soup(false);
+    let (accel, verts) = soup(Layout::Mesh);
     let bvh = accel.bvh.as_ref().unwrap();
     // What a leaf does to `tmax`: a function of the leaf and the ray alone.
     let at_leaf = |leaf: Child, r: usize, t: f32| {

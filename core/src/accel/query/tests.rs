@@ -49,18 +49,96 @@ fn mesh_queries_give_the_general_queries_bits() {
     }
 }
 
-/// Only a tree of triangle packets with nothing beside it is a plain mesh: an unbounded
-/// plane, or a sphere in a leaf, sends the queries down the general path.
+/// Triangles are a plain mesh alone and beside a few leaf shapes (an unbounded plane, a
+/// sphere, up to [`crate::accel::MAX_BESIDE`] bounded ones, kept out of the tree); more than
+/// that, and every bounded shape goes in the tree, which the general queries take.
 #[test]
-fn only_packet_trees_with_nothing_unbounded_are_plain_meshes() {
+fn a_few_shapes_stay_beside_a_plain_mesh_and_a_crowd_goes_in_the_tree() {
     let (prims, _) = soup(22);
-    assert!(Accel::build(prims.clone()).mesh().is_some());
+    let alone = Accel::build(prims.clone());
+    assert!(alone.mesh().is_some() && !alone.beside);
     let mut with_plane = prims.clone();
     with_plane.push(prim(Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y)), 2000));
-    assert!(Accel::build(with_plane).mesh().is_none());
     let mut with_sphere = prims;
     with_sphere.push(prim(Shape::Sphere(Sphere::new(DVec3::ZERO, 0.01)), 2000));
-    let a = Accel::build(with_sphere);
+    for (prims, all_bounded) in [
+        (with_plane, false),
+        (with_sphere, true),
+        (fixtures::soup_with_shapes(22, false).0, false),
+    ] {
+        let n = prims.len();
+        let a = Accel::build(prims);
+        assert!(a.mesh().is_some() && a.beside && a.bounded == 2000 && a.prims.len() == n);
+        assert_eq!(a.total_bounds().is_some(), all_bounded);
+    }
+    let (crowd, _) = fixtures::soup_with_shapes(22, true);
+    let a = Accel::build(crowd);
     assert!(a.bvh.as_ref().is_some_and(|b| !b.packets_only));
-    assert!(a.mesh().is_none());
+    assert!(a.mesh().is_none() && a.bounded == a.prims.len() - 1);
+}
+
+/// Shapes kept beside a plain mesh give the answers they give in the tree (the same t, and the
+/// same shape when one is hit; of triangles tied at a vertex, the two trees may report
+/// different ones; the crowd's far spheres, which put the shapes in the tree, are never hit),
+/// and the beside queries give the general queries' bits on their own accelerator.
+#[test]
+fn shapes_beside_a_mesh_answer_as_in_its_tree() {
+    let (beside, verts) = fixtures::soup_with_shapes(23, false);
+    let (crowd, _) = fixtures::soup_with_shapes(23, true);
+    let (beside, crowd) = (Accel::build(beside), Accel::build(crowd));
+    let bvh = beside.mesh().expect("a plain mesh with shapes beside it");
+    assert!(beside.beside && crowd.mesh().is_none());
+    let mut rng = SampleRng::new(23, 1, 0);
+    let mut r = || rng.next_f32() * 2.0 - 1.0;
+    let (mut shapes, mut triangles, mut blocked) = (0, 0, 0);
+    for i in 0..20_000 {
+        let ray = fixtures::soup_ray(&mut r, &verts, i);
+        let range = if i % 3 == 0 {
+            Interval::new(0.5, 2.5)
+        } else {
+            Interval::forward()
+        };
+        let bits = fixtures::hit_bits;
+        let got = beside.intersect(&ray, range);
+        let general = beside.nearest_general::<false>(&ray, range);
+        assert_eq!(bits(got), bits(general), "ray {i}");
+        assert_eq!(
+            bits(mesh_nearest_beside::<false>(&beside, bvh, &ray, range)),
+            bits(general),
+            "ray {i}"
+        );
+        let scene_prim = |a: &Accel, h: Option<Hit>| {
+            h.map(|h| {
+                let index = a.prims[h.prim() as usize].index;
+                (h.t.to_bits(), (index >= 2000).then_some(index))
+            })
+        };
+        assert_eq!(
+            scene_prim(&beside, got),
+            scene_prim(&crowd, crowd.intersect(&ray, range)),
+            "ray {i}"
+        );
+        let occ = beside.occluded(&ray, range);
+        assert_eq!(
+            occ,
+            beside.occluded_general::<false>(&ray, range),
+            "ray {i}"
+        );
+        assert_eq!(
+            occ,
+            mesh_any_beside::<false>(&beside, bvh, &ray, range),
+            "ray {i}"
+        );
+        assert_eq!(occ, crowd.occluded(&ray, range), "ray {i}");
+        match got.map(|h| beside.prims[h.prim() as usize].index) {
+            Some(k) if k >= 2000 => shapes += 1,
+            Some(_) => triangles += 1,
+            None => {}
+        }
+        blocked += occ as u32;
+    }
+    assert!(
+        shapes > 2_000 && triangles > 2_000 && blocked > 5_000,
+        "{shapes} shape hits, {triangles} triangle hits, {blocked} blocked"
+    );
 }
