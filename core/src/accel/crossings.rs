@@ -36,7 +36,7 @@ impl Accel {
     /// (the watertight test only reports t > 0), and t is shifted back afterwards.
     fn triangle_crossings(&self, ray: &Ray, out: &mut Vec<(f32, bool, Hit)>) {
         let Some(bvh) = &self.bvh else { return };
-        if !self.prims[..self.bounded]
+        if !self.prims[..self.in_tree]
             .iter()
             .any(|p| matches!(p.shape, Shape::Triangle(_)))
         {

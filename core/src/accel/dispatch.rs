@@ -137,8 +137,8 @@ mod tests {
         }
         let (prims, verts) = fixtures::soup(3);
         let mesh = Accel::build(prims);
-        let beside = Accel::build(fixtures::soup_with_shapes(3, false).0);
-        let general = Accel::build(fixtures::soup_with_shapes(3, true).0);
+        let beside = Accel::build(fixtures::soup_with_shapes(3, 0).0);
+        let general = Accel::build(fixtures::soup_with_shapes(3, fixtures::CROWD).0);
         assert!(mesh.mesh().is_some() && !mesh.beside);
         assert!(beside.mesh().is_some() && beside.beside && general.mesh().is_none());
         let mut rng = SampleRng::new(3, 1, 0);

@@ -60,8 +60,9 @@ impl Best {
     }
 }
 
-/// Most bounded leaf shapes (spheres, boxes, parallelograms) kept out of a tree of triangles,
-/// tested linearly before it as the unbounded ones are, so that the tree is a plain mesh
+/// Most bounded leaf shapes (spheres, moving spheres, boxes, parallelograms) kept out of a
+/// tree of triangles, tested linearly before it as the unbounded ones are, so that the tree is
+/// a plain mesh
 /// (triangle packets only) with the mesh queries. Each is then tested by every ray, where in
 /// the tree its box would cull it: a handful costs less than the general leaf code's
 /// per-query overhead (a mesh on a ground), a crowd would not.
@@ -76,7 +77,7 @@ pub struct Accel {
     /// unbounded ones.
     prims: Vec<Prim>,
     /// How many primitives the tree holds (the first of `prims`).
-    bounded: usize,
+    in_tree: usize,
     /// Whether every primitive is bounded (then `bounds` holds them all).
     all_bounded: bool,
     /// Whether any primitive is a triangle (else queries skip the watertight ray setup).
@@ -176,7 +177,7 @@ impl Accel {
         Accel {
             bvh,
             prims: bounded,
-            bounded: n_bounded,
+            in_tree: n_bounded,
             all_bounded,
             triangles,
             plain_mesh,
@@ -192,7 +193,7 @@ impl Accel {
         &self.prims
     }
 
-    /// Bounds of the bounded primitives (empty if there are none).
+    /// Bounds of the bounded primitives, in the tree or beside it (empty if there are none).
     pub fn bounds(&self) -> Aabb {
         self.bounds
     }
@@ -330,10 +331,11 @@ pub(crate) mod fixtures {
     }
 
     /// The soup of `seed` with other shapes among its triangles: a tilted plane (unbounded), a
-    /// sphere and a parallelogram, all three beside a plain mesh's tree; with `crowd`, also
-    /// [`super::MAX_BESIDE`] spheres far away (never hit, hit bits unchanged), too many to keep
-    /// beside, so that every bounded shape is in the tree and the general queries answer.
-    pub(crate) fn soup_with_shapes(seed: u64, crowd: bool) -> (Vec<Prim>, Vec<Vec3A>) {
+    /// sphere, a parallelogram and `far` spheres far away (never hit: the same t and the same
+    /// shape hit, whatever their number). Up to [`super::MAX_BESIDE`] bounded shapes in all
+    /// (`far ≤ MAX_BESIDE − 2`) stay beside a plain mesh's tree; more go in the tree with the
+    /// triangles, and the general queries answer. [`CROWD`] is the least that does.
+    pub(crate) fn soup_with_shapes(seed: u64, far: usize) -> (Vec<Prim>, Vec<Vec3A>) {
         use crate::geometry::{Parallelogram, Plane, Sphere};
         use glam::DVec3;
         let (mut prims, verts) = soup(seed);
@@ -347,14 +349,16 @@ pub(crate) mod fixtures {
         prims.push(prim(Shape::Plane(plane), 2000));
         prims.push(prim(Shape::Sphere(sphere), 2001));
         prims.push(prim(Shape::Parallelogram(quad), 2002));
-        if crowd {
-            for i in 0..super::MAX_BESIDE {
-                let far = Sphere::new(DVec3::new(40.0 + 2.0 * i as f64, 40.0, 40.0), 0.5);
-                prims.push(prim(Shape::Sphere(far), 2003 + i as u32));
-            }
+        for i in 0..far {
+            let s = Sphere::new(DVec3::new(40.0 + 2.0 * i as f64, 40.0, 40.0), 0.5);
+            prims.push(prim(Shape::Sphere(s), 2003 + i as u32));
         }
         (prims, verts)
     }
+
+    /// The far spheres of [`soup_with_shapes`] that put its shapes in the tree: one bounded
+    /// shape more than [`super::MAX_BESIDE`].
+    pub(crate) const CROWD: usize = super::MAX_BESIDE - 1;
 
     /// A hit's bits (t, barycentrics, primitive), for comparing answers exactly.
     pub(crate) fn hit_bits(h: Option<Hit>) -> Option<(u32, u32, u32, u32)> {
@@ -435,7 +439,7 @@ mod tests {
                     let occ = short.occluded(&ray, range);
                     assert_eq!(occ, full.occluded(&ray, range));
                     hits += got.is_some() as u32;
-                    bounded += got.is_some_and(|h| h.prim() < short.bounded as u32) as u32;
+                    bounded += got.is_some_and(|h| h.prim() < short.in_tree as u32) as u32;
                     blocked += occ as u32;
                 }
             }

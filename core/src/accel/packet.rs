@@ -242,7 +242,7 @@ impl Accel {
         let mut best = [Best::new(f32::NEG_INFINITY); PACKET_RAYS];
         for r in bits(lanes.active) {
             best[r] = Best::new(ranges[r].max);
-            lanes.tmax[r] = self.nearest_unbounded(&rays[r], &lanes.wr[r], ranges[r], &mut best[r]);
+            lanes.tmax[r] = self.nearest_outside(&rays[r], &lanes.wr[r], ranges[r], &mut best[r]);
         }
         if let Some(bvh) = &self.bvh {
             if self.mesh().is_some() {
@@ -271,7 +271,7 @@ impl Accel {
         let lanes = Lanes::new(self, rays, ranges);
         let mut hit = 0u32;
         for r in bits(lanes.active) {
-            let blocked = self.unbounded_blocks(&rays[r], &lanes.wr[r], ranges[r]);
+            let blocked = self.outside_blocks(&rays[r], &lanes.wr[r], ranges[r]);
             hit |= u32::from(blocked) << r;
         }
         if let Some(bvh) = &self.bvh {
@@ -306,7 +306,7 @@ impl Accel {
     }
 
     /// The packet's any-hit traversal of `bvh` for the rays not already in `hit` (blocked by
-    /// an unbounded primitive), with the [`AnyPacket`] visitor as in [`Self::nearest_stream`];
+    /// a primitive outside the tree), with the [`AnyPacket`] visitor as in [`Self::nearest_stream`];
     /// the rays blocked.
     #[inline(always)]
     fn any_stream<const AVX: bool, const MESH: bool>(

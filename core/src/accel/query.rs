@@ -16,7 +16,7 @@ use crate::math::{Interval, Ray};
 use crate::primitive::{Hit, Shape};
 
 impl Accel {
-    /// [`Accel::intersect`] over any primitives (the unbounded ones, then the tree), inlined
+    /// [`Accel::intersect`] over any primitives (those outside the tree, then the tree), inlined
     /// into each instruction-set variant (`dispatch`); `AVX` only in the AVX2 one.
     #[inline(always)]
     pub(super) fn nearest_general<const AVX: bool>(
@@ -26,7 +26,7 @@ impl Accel {
     ) -> Option<Hit> {
         let wr = self.watertight(ray);
         let mut best = Best::new(range.max);
-        let t_max = self.nearest_unbounded(ray, &wr, range, &mut best);
+        let t_max = self.nearest_outside(ray, &wr, range, &mut best);
         if let Some(bvh) = &self.bvh {
             let mut v = Nearest {
                 accel: self,
@@ -41,12 +41,12 @@ impl Accel {
         best.hit()
     }
 
-    /// [`Accel::occluded`] over any primitives (the unbounded ones, then the tree), inlined as
+    /// [`Accel::occluded`] over any primitives (those outside the tree, then the tree), inlined as
     /// [`Accel::nearest_general`] is.
     #[inline(always)]
     pub(super) fn occluded_general<const AVX: bool>(&self, ray: &Ray, range: Interval) -> bool {
         let wr = self.watertight(ray);
-        if self.unbounded_blocks(ray, &wr, range) {
+        if self.outside_blocks(ray, &wr, range) {
             return true;
         }
         match &self.bvh {
@@ -73,8 +73,8 @@ impl Accel {
     pub(super) fn nearest_list(&self, ray: &Ray, range: Interval) -> Option<Hit> {
         let wr = WatertightRay::unused(ray);
         let mut best = Best::new(range.max);
-        let mut so_far = self.nearest_unbounded(ray, &wr, range, &mut best);
-        for k in 0..self.bounded {
+        let mut so_far = self.nearest_outside(ray, &wr, range, &mut best);
+        for k in 0..self.in_tree {
             let t = self.test_prim(k, ray, &wr, Interval::new(range.min, so_far), &mut best);
             so_far = so_far.min(t);
         }
@@ -121,10 +121,11 @@ impl Accel {
         }
     }
 
-    /// The unbounded primitives (kept out of the BVH), tested before it: record the nearest
-    /// hit in `best` and return the `tmax` the traversal starts with.
+    /// The primitives outside the tree (the unbounded ones, and any leaf shapes kept beside a
+    /// tree of triangles), tested before it: record the nearest hit in `best` and return the
+    /// `tmax` the traversal starts with.
     #[inline(always)]
-    pub(super) fn nearest_unbounded(
+    pub(super) fn nearest_outside(
         &self,
         ray: &Ray,
         wr: &WatertightRay,
@@ -132,17 +133,17 @@ impl Accel {
         best: &mut Best,
     ) -> f32 {
         let mut t_max = range.max;
-        for k in self.bounded..self.prims.len() {
+        for k in self.in_tree..self.prims.len() {
             let t = self.test_prim(k, ray, wr, Interval::new(range.min, t_max), best);
             t_max = t_max.min(t);
         }
         t_max
     }
 
-    /// Whether an unbounded primitive blocks the ray within `range`.
+    /// Whether a primitive outside the tree blocks the ray within `range`.
     #[inline(always)]
-    pub(super) fn unbounded_blocks(&self, ray: &Ray, wr: &WatertightRay, range: Interval) -> bool {
-        self.any_blocks(self.bounded..self.prims.len(), ray, wr, range)
+    pub(super) fn outside_blocks(&self, ray: &Ray, wr: &WatertightRay, range: Interval) -> bool {
+        self.any_blocks(self.in_tree..self.prims.len(), ray, wr, range)
     }
 
     /// Whether one of primitives `ks` blocks the ray within `range`. A plain loop, not
@@ -235,7 +236,7 @@ pub(super) fn mesh_nearest_beside<const AVX: bool>(
     range: Interval,
 ) -> Option<Hit> {
     let mut best = Best::new(range.max);
-    let t_max = accel.nearest_unbounded(ray, &WatertightRay::unused(ray), range, &mut best);
+    let t_max = accel.nearest_outside(ray, &WatertightRay::unused(ray), range, &mut best);
     mesh_nearest::<AVX>(bvh, ray, Interval::new(range.min, t_max)).or_else(|| best.hit())
 }
 
@@ -248,7 +249,7 @@ pub(super) fn mesh_any_beside<const AVX: bool>(
     ray: &Ray,
     range: Interval,
 ) -> bool {
-    accel.unbounded_blocks(ray, &WatertightRay::unused(ray), range)
+    accel.outside_blocks(ray, &WatertightRay::unused(ray), range)
         || mesh_any::<AVX>(bvh, ray, range)
 }
 

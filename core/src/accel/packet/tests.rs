@@ -12,8 +12,9 @@ enum Layout {
     Mesh,
     /// With a plane, a sphere and a parallelogram beside the tree: a plain mesh too.
     Beside,
-    /// With those in the tree (`fixtures::soup_with_shapes`'s crowd): the general visitors
-    /// over the same triangle packets.
+    /// With the sphere and the parallelogram in the tree (`fixtures::CROWD` far spheres added;
+    /// the plane, unbounded, stays outside): the general visitors over the same triangle
+    /// packets.
     General,
 }
 
@@ -22,7 +23,10 @@ enum Layout {
 fn soup(layout: Layout) -> (Accel, Vec<Vec3A>) {
     let (prims, verts) = match layout {
         Layout::Mesh => crate::accel::fixtures::soup(3),
-        l => crate::accel::fixtures::soup_with_shapes(3, l == Layout::General),
+        Layout::Beside => crate::accel::fixtures::soup_with_shapes(3, 0),
+        Layout::General => {
+            crate::accel::fixtures::soup_with_shapes(3, crate::accel::fixtures::CROWD)
+        }
     };
     let accel = Accel::build(prims);
     assert_eq!(accel.mesh().is_some(), layout != Layout::General);
@@ -169,7 +173,7 @@ fn packets_handle_planes_spheres_and_a_lone_leaf() {
                 assert_eq!(bits(near[i]), bits(one));
                 assert_eq!(occ[i], accel.occluded(&rs[i], gs[i]));
                 blocked += occ[i] as u32;
-                hits += one.is_some_and(|h| h.prim() < accel.bounded as u32) as u32;
+                hits += one.is_some_and(|h| h.prim() < accel.in_tree as u32) as u32;
                 n += 1;
             }
         }
@@ -251,6 +255,30 @@ fn each_ray_meets_the_leaves_of_its_own_traversal_in_order() {
     );
 }
 
+/// Trace `rs` (a whole packet) over `[0, ∞)` as a packet, assert that every answer is the
+/// single-ray query's, bit for bit (t, barycentrics, path, flip; occlusion), and return the
+/// single-ray hits. `what` names the scene in a failure.
+fn forward_packet_matches_single_rays(accel: &Accel, rs: &[Ray], what: &str) -> Vec<Option<Hit>> {
+    let gs = vec![Interval::forward(); rs.len()];
+    let (mut near, mut occ) = (vec![None; rs.len()], vec![false; rs.len()]);
+    accel.intersect_packet(rs, &gs, &mut near);
+    accel.occluded_packet(rs, &gs, &mut occ);
+    let bits = |h: Option<Hit>| {
+        h.map(|h| {
+            let b = (h.b1.to_bits(), h.b2.to_bits());
+            (h.t.to_bits(), b, h.path().to_vec(), h.flip)
+        })
+    };
+    (0..rs.len())
+        .map(|i| {
+            let one = accel.intersect(&rs[i], gs[i]);
+            assert_eq!(bits(near[i]), bits(one), "{what}: ray {i}");
+            assert_eq!(occ[i], accel.occluded(&rs[i], gs[i]), "{what}: ray {i}");
+            one
+        })
+        .collect()
+}
+
 /// Instances (nested accelerators behind a transform) and CSG (interval lists) answer through
 /// the nested-hit path: packets give the single-ray bits on the fixture scenes that use them,
 /// for rays from the camera's side at random targets in the scene's bounds.
@@ -271,29 +299,85 @@ fn packets_give_single_ray_answers_through_instances_and_csg() {
                     Ray::new(o, b.min + (b.max - b.min) * u() - o)
                 })
                 .collect();
-            let gs = vec![Interval::forward(); PACKET_RAYS];
-            let (mut near, mut occ) = ([None; PACKET_RAYS], [false; PACKET_RAYS]);
-            accel.intersect_packet(&rs, &gs, &mut near);
-            accel.occluded_packet(&rs, &gs, &mut occ);
-            for i in 0..PACKET_RAYS {
-                let bits = |h: Option<Hit>| {
-                    h.map(|h| {
-                        (
-                            h.t.to_bits(),
-                            h.b1.to_bits(),
-                            h.b2.to_bits(),
-                            h.path().to_vec(),
-                            h.flip,
-                        )
-                    })
-                };
-                let one = accel.intersect(&rs[i], gs[i]);
-                assert_eq!(bits(near[i]), bits(one), "{name}: ray {i}");
-                assert_eq!(occ[i], accel.occluded(&rs[i], gs[i]), "{name}: ray {i}");
+            for one in forward_packet_matches_single_rays(accel, &rs, name) {
                 nested += one.is_some_and(|h| h.path().len() > 1) as u32;
                 n += 1;
             }
         }
         assert!(nested > n / 20, "{name}: {nested} nested hits of {n}");
+    }
+}
+
+/// A mesh beside a nested primitive keeps the general queries (the mesh visitors keep no
+/// nested hit): the soup-like grid of triangles beside an unbounded CSG (a plane minus a
+/// sphere), and beside an instance (bounded, so it would share the tree). Packets give the
+/// single-ray bits there, nested hits and triangle hits both met.
+#[test]
+fn a_mesh_beside_a_nested_primitive_keeps_the_general_queries() {
+    let mut positions = Vec::new();
+    let mut indices = Vec::new();
+    for j in 0..=8 {
+        for i in 0..=8 {
+            let (x, z) = (i as f64 / 4.0 - 1.0, j as f64 / 4.0 - 1.0);
+            positions.push(format!("[{x}, {}, {z}]", 0.3 * x * z));
+        }
+    }
+    for j in 0..8 {
+        for i in 0..8 {
+            let k = j * 9 + i;
+            indices.push(format!("[{k}, {}, {}]", k + 9, k + 1));
+            indices.push(format!("[{}, {}, {}]", k + 1, k + 9, k + 10));
+        }
+    }
+    let mesh = format!(
+        r#"{{"type": "mesh", "material": "m", "positions": [{}], "indices": [{}]}}"#,
+        positions.join(", "),
+        indices.join(", ")
+    );
+    let csg = r#"{"type": "csg", "op": "difference",
+        "left": {"type": "plane", "point": [0, -0.5, 0], "normal": [0, 1, 0], "material": "m"},
+        "right": {"type": "sphere", "center": [0.3, -0.5, 0.2], "radius": 0.6, "material": "m"}}"#;
+    let instance =
+        r#"{"type": "instance", "of": "ball", "transform": [{"translate": [0.2, 0.5, -0.3]}]}"#;
+    let scene = |objects: &str| {
+        let text = format!(
+            r#"{{"render": {{"width": 8, "height": 8, "spp": 1}},
+            "camera": {{"projection": "perspective", "eye": [0, 3, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "vfov": 40}},
+            "materials": {{"m": {{"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}}}},
+            "shapes": {{"ball": {{"type": "sphere", "center": [0, 0, 0], "radius": 0.3, "material": "m"}}}},
+            "lights": [], "objects": [{objects}]}}"#
+        );
+        crate::scene::parse_and_build(&text, std::path::Path::new(".")).unwrap()
+    };
+    for (what, objects) in [
+        ("the mesh beside a CSG", format!("{mesh}, {csg}")),
+        ("the mesh beside an instance", format!("{mesh}, {instance}")),
+    ] {
+        let scene = scene(&objects);
+        let accel = &scene.accel;
+        assert!(accel.triangles && accel.mesh().is_none());
+        let mut rng = SampleRng::new(43, 0, 0);
+        let mut r = || rng.next_f32() * 2.0 - 1.0;
+        let (mut nested, mut triangles, mut n) = (0, 0, 0);
+        for _ in 0..400 {
+            let rs: Vec<Ray> = (0..PACKET_RAYS)
+                .map(|_| {
+                    let o = Vec3A::new(r() * 2.0, 1.5 + r().abs(), r() * 2.0);
+                    Ray::new(o, Vec3A::new(r(), r() * 0.5 - 0.2, r()) - o)
+                })
+                .collect();
+            for one in forward_packet_matches_single_rays(accel, &rs, what) {
+                match one {
+                    Some(h) if h.path().len() > 1 => nested += 1,
+                    Some(_) => triangles += 1,
+                    None => {}
+                }
+                n += 1;
+            }
+        }
+        assert!(
+            nested > n / 20 && triangles > n / 20,
+            "{what}: {nested} nested and {triangles} triangle hits of {n}"
+        );
     }
 }

@@ -50,8 +50,8 @@ fn mesh_queries_give_the_general_queries_bits() {
 }
 
 /// Triangles are a plain mesh alone and beside a few leaf shapes (an unbounded plane, a
-/// sphere, up to [`crate::accel::MAX_BESIDE`] bounded ones, kept out of the tree); more than
-/// that, and every bounded shape goes in the tree, which the general queries take.
+/// sphere, up to [`crate::accel::MAX_BESIDE`] bounded ones, kept out of the tree); one more
+/// than that, and every bounded shape goes in the tree, which the general queries take.
 #[test]
 fn a_few_shapes_stay_beside_a_plain_mesh_and_a_crowd_goes_in_the_tree() {
     let (prims, _) = soup(22);
@@ -64,27 +64,30 @@ fn a_few_shapes_stay_beside_a_plain_mesh_and_a_crowd_goes_in_the_tree() {
     for (prims, all_bounded) in [
         (with_plane, false),
         (with_sphere, true),
-        (fixtures::soup_with_shapes(22, false).0, false),
+        (fixtures::soup_with_shapes(22, 0).0, false),
+        (fixtures::soup_with_shapes(22, fixtures::CROWD - 1).0, false),
     ] {
         let n = prims.len();
         let a = Accel::build(prims);
-        assert!(a.mesh().is_some() && a.beside && a.bounded == 2000 && a.prims.len() == n);
+        assert!(a.mesh().is_some() && a.beside && a.in_tree == 2000 && a.prims.len() == n);
         assert_eq!(a.total_bounds().is_some(), all_bounded);
     }
-    let (crowd, _) = fixtures::soup_with_shapes(22, true);
+    let (crowd, _) = fixtures::soup_with_shapes(22, fixtures::CROWD);
     let a = Accel::build(crowd);
     assert!(a.bvh.as_ref().is_some_and(|b| !b.packets_only));
-    assert!(a.mesh().is_none() && a.bounded == a.prims.len() - 1);
+    assert!(a.mesh().is_none() && a.in_tree == a.prims.len() - 1);
 }
 
 /// Shapes kept beside a plain mesh give the answers they give in the tree (the same t, and the
 /// same shape when one is hit; of triangles tied at a vertex, the two trees may report
-/// different ones; the crowd's far spheres, which put the shapes in the tree, are never hit),
-/// and the beside queries give the general queries' bits on their own accelerator.
+/// different ones, and a shape exactly tied with a triangle, which these rays do not meet,
+/// would now win; the crowd's far spheres, which put the shapes in the tree, are never hit),
+/// and the beside queries give the general queries' bits on their own accelerator, with
+/// open, bounded and empty intervals.
 #[test]
 fn shapes_beside_a_mesh_answer_as_in_its_tree() {
-    let (beside, verts) = fixtures::soup_with_shapes(23, false);
-    let (crowd, _) = fixtures::soup_with_shapes(23, true);
+    let (beside, verts) = fixtures::soup_with_shapes(23, 0);
+    let (crowd, _) = fixtures::soup_with_shapes(23, fixtures::CROWD);
     let (beside, crowd) = (Accel::build(beside), Accel::build(crowd));
     let bvh = beside.mesh().expect("a plain mesh with shapes beside it");
     assert!(beside.beside && crowd.mesh().is_none());
@@ -93,10 +96,11 @@ fn shapes_beside_a_mesh_answer_as_in_its_tree() {
     let (mut shapes, mut triangles, mut blocked) = (0, 0, 0);
     for i in 0..20_000 {
         let ray = fixtures::soup_ray(&mut r, &verts, i);
-        let range = if i % 3 == 0 {
-            Interval::new(0.5, 2.5)
-        } else {
-            Interval::forward()
+        let range = match i % 6 {
+            0 | 3 => Interval::new(0.5, 2.5),
+            1 => Interval::new(0.5, 0.5),
+            2 => Interval::new(2.0, 1.0),
+            _ => Interval::forward(),
         };
         let bits = fixtures::hit_bits;
         let got = beside.intersect(&ray, range);
