@@ -109,7 +109,50 @@ pub(crate) fn visit_leaves<const AVX: bool>(
         Some(leaf) => {
             visit.leaf(leaf, tmax);
         }
+        None if bvh.nodes.len() == 1 => {
+            visit_root::<AVX>(bvh, &TraversalRay::new(ray), tmin, tmax, visit)
+        }
         None => traverse::<AVX>(bvh, &TraversalRay::new(ray), tmin, tmax, visit),
+    }
+}
+
+/// [`traverse`] of a tree that is one node over leaves: the root's slab test, then its
+/// leaves hit, in the order `traverse` visits them (nearest entry first, equal entries by
+/// lane, as [`descend`] sorts them; each after the first only while its entry is within
+/// `tmax`, as [`Stack::pop_within`] checks), without the stack.
+#[inline(always)]
+fn visit_root<const AVX: bool>(
+    bvh: &WideBvh,
+    r: &TraversalRay,
+    tmin: f32,
+    mut tmax: f32,
+    visit: &mut impl Visit,
+) {
+    let node = &bvh.nodes[0];
+    let mut entry = [0.0; WIDTH];
+    let mut mask = slab8::<AVX>(node, r, tmin, tmax, &mut entry);
+    let mut first = true;
+    while mask != 0 {
+        let mut near = mask.trailing_zeros() as usize;
+        let mut rest = mask & (mask - 1);
+        while rest != 0 {
+            let l = rest.trailing_zeros() as usize;
+            rest &= rest - 1;
+            if entry[l] < entry[near] {
+                near = l;
+            }
+        }
+        mask &= !(1 << near);
+        // As `pop_within` keeps an entry (false for a NaN, too).
+        let within = entry[near] <= tmax * FAR_SCALE;
+        if !first && !within {
+            return;
+        }
+        first = false;
+        tmax = visit.leaf(Child::decode(node.child[near]), tmax);
+        if tmax < tmin {
+            return;
+        }
     }
 }
 
@@ -209,6 +252,86 @@ pub(crate) fn descend(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sampling::SampleRng;
+    use glam::Vec3A;
+
+    /// A tree that is one node over leaves is visited without the stack (`visit_root`) exactly
+    /// as `traverse` visits it: the same leaves in the same order, each handed the same tmax,
+    /// on rays from all around, with a visitor that shrinks tmax at some leaves (so later
+    /// leaves are culled) and stops at others. The node's eight boxes come in pairs with the
+    /// same lower corner (four pairs along x), so rays along x enter both of a pair at the same
+    /// t (ties, which the lane order breaks).
+    #[test]
+    fn a_one_node_tree_is_visited_in_the_traversals_order() {
+        let mut node = Node {
+            bounds: [[0.0; WIDTH]; 6],
+            child: [0; WIDTH],
+        };
+        for l in 0..WIDTH {
+            let (x, odd) = ((l / 2) as f32 * 2.0 - 3.0, (l % 2) as f32);
+            let lo = [x - 0.5, -0.5, -1.0];
+            let hi = [x + 0.5 + 0.2 * odd, 0.5, 1.0 + 0.3 * odd];
+            for a in 0..3 {
+                node.bounds[2 * a][l] = lo[a];
+                node.bounds[2 * a + 1][l] = hi[a];
+            }
+            node.child[l] = Child::leaf_word(l as u32, 1);
+        }
+        let bvh = WideBvh {
+            nodes: vec![node],
+            packets: Vec::new(),
+            lone_leaf: None,
+            packets_only: false,
+        };
+        struct Log(Vec<(Child, u32)>, u64);
+        impl Visit for Log {
+            fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
+                self.0.push((leaf, t_max.to_bits()));
+                let h = crate::sampling::splitmix64(self.1 ^ self.0.len() as u64);
+                match h % 5 {
+                    0 => f32::NEG_INFINITY,
+                    1 | 2 => t_max.min(4.0 + (h % 800) as f32 * 0.01),
+                    _ => t_max,
+                }
+            }
+        }
+        let mut rng = SampleRng::new(51, 0, 0);
+        let mut r = || rng.next_f32() * 2.0 - 1.0;
+        let (mut visits, mut cut, mut ties) = (0, 0, 0);
+        for i in 0..20_000u64 {
+            // Along x from either side (through the shared planes), or from anywhere.
+            let (o, d) = match i % 3 {
+                0 => (
+                    Vec3A::new(-9.0, 0.2 * r(), 2.0 * r()),
+                    Vec3A::new(1.0, 0.0, 0.02 * r()),
+                ),
+                1 => (
+                    Vec3A::new(9.0, 0.2 * r(), 2.0 * r()),
+                    Vec3A::new(-1.0, 0.0, 0.02 * r()),
+                ),
+                _ => {
+                    let o = Vec3A::new(9.0 * r(), 3.0 * r(), 9.0 * r());
+                    (o, Vec3A::new(3.0 * r(), 0.3 * r(), 2.0 * r()) - o)
+                }
+            };
+            let tr = TraversalRay::new(&Ray::new(o, d));
+            let (mut root, mut full) = (Log(Vec::new(), i), Log(Vec::new(), i));
+            visit_root::<false>(&bvh, &tr, 0.0, f32::INFINITY, &mut root);
+            traverse::<false>(&bvh, &tr, 0.0, f32::INFINITY, &mut full);
+            assert_eq!(root.0, full.0, "ray {i}");
+            let mut entry = [0.0; WIDTH];
+            let hit = slab8::<false>(&bvh.nodes[0], &tr, 0.0, f32::INFINITY, &mut entry);
+            visits += root.0.len();
+            cut += (root.0.len() < hit.count_ones() as usize) as u32;
+            let lanes: Vec<usize> = (0..WIDTH).filter(|&l| hit & (1 << l) != 0).collect();
+            let tie = |&a: &usize| lanes.iter().any(|&b| b != a && entry[b] == entry[a]);
+            ties += lanes.iter().any(tie) as u32;
+        }
+        assert!(
+            visits > 10_000 && cut > 1_000 && ties > 1_000,
+            "{visits} leaf visits, {cut} rays culled or stopped early, {ties} rays with tied entries"
+        );
+    }
 
     /// Deeper than the inline part, the stack spills to the heap and still pops last-in,
     /// first-out across the boundary.

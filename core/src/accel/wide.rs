@@ -40,6 +40,11 @@ pub(crate) enum Child {
 }
 
 impl Child {
+    /// The word of a leaf of `count` primitives from `first`.
+    pub(crate) fn leaf_word(first: u32, count: u32) -> u32 {
+        LEAF | (first << 3) | count
+    }
+
     #[inline(always)]
     pub(crate) fn decode(word: u32) -> Child {
         if word & LEAF == 0 {
@@ -118,7 +123,7 @@ impl WideBvh {
                         _ => {
                             assert!(count <= MAX_LEAF, "leaf of {count} primitives");
                             packets_only = false;
-                            LEAF | (first << 3) | count
+                            Child::leaf_word(first, count)
                         }
                     }
                 } else {
