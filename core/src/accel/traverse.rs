@@ -96,7 +96,8 @@ impl<F: FnMut(Child, f32) -> f32> Visit for F {
 
 /// Visit the leaves the ray may meet within `[tmin, tmax]`: the lone leaf of a one-leaf tree
 /// directly (its box, which holds every primitive, would be the only test the traversal
-/// skips; the leaf's own tests decide), else by [`traverse`].
+/// skips; the leaf's own tests decide), the leaves of a one-node tree by [`visit_root`], else
+/// by [`traverse`].
 #[inline(always)]
 pub(crate) fn visit_leaves<const AVX: bool>(
     bvh: &WideBvh,
@@ -118,8 +119,11 @@ pub(crate) fn visit_leaves<const AVX: bool>(
 
 /// [`traverse`] of a tree that is one node over leaves: the root's slab test, then its
 /// leaves hit, in the order `traverse` visits them (nearest entry first, equal entries by
-/// lane, as [`descend`] sorts them; each after the first only while its entry is within
-/// `tmax`, as [`Stack::pop_within`] checks), without the stack.
+/// lane, as [`descend`] sorts them; each only while its entry is within `tmax`, as
+/// [`Stack::pop_within`] checks, which the first, hit within `tmax`, always is), without the
+/// stack. The entries of the lanes hit are never NaN (the slab test's `max` with `tmin`
+/// replaces one, and its ordered compare rejects one), so they sort as the traversal's do,
+/// and once one is past `tmax` so are all later ones.
 #[inline(always)]
 fn visit_root<const AVX: bool>(
     bvh: &WideBvh,
@@ -131,7 +135,6 @@ fn visit_root<const AVX: bool>(
     let node = &bvh.nodes[0];
     let mut entry = [0.0; WIDTH];
     let mut mask = slab8::<AVX>(node, r, tmin, tmax, &mut entry);
-    let mut first = true;
     while mask != 0 {
         let mut near = mask.trailing_zeros() as usize;
         let mut rest = mask & (mask - 1);
@@ -143,12 +146,11 @@ fn visit_root<const AVX: bool>(
             }
         }
         mask &= !(1 << near);
-        // As `pop_within` keeps an entry (false for a NaN, too).
+        // As `pop_within` keeps an entry.
         let within = entry[near] <= tmax * FAR_SCALE;
-        if !first && !within {
+        if !within {
             return;
         }
-        first = false;
         tmax = visit.leaf(Child::decode(node.child[near]), tmax);
         if tmax < tmin {
             return;
@@ -257,18 +259,20 @@ mod tests {
 
     /// A tree that is one node over leaves is visited without the stack (`visit_root`) exactly
     /// as `traverse` visits it: the same leaves in the same order, each handed the same tmax,
-    /// on rays from all around, with a visitor that shrinks tmax at some leaves (so later
-    /// leaves are culled) and stops at others. The node's eight boxes come in pairs with the
-    /// same lower corner (four pairs along x), so rays along x enter both of a pair at the same
-    /// t (ties, which the lane order breaks).
+    /// on rays from all around and from inside boxes, with a visitor that shrinks tmax at some
+    /// leaves (so later leaves are culled) and stops at others by returning the float just
+    /// below tmin (so a leaf entered at tmin, from inside its box, would still pass the cull).
+    /// The node's eight boxes come in pairs with the same lower corner (four pairs along x), so
+    /// rays along x enter both of a pair at the same t (ties, which the lane order breaks).
     #[test]
     fn a_one_node_tree_is_visited_in_the_traversals_order() {
         let mut node = Node {
             bounds: [[0.0; WIDTH]; 6],
             child: [0; WIDTH],
         };
+        let pair_x = |l: usize| (l / 2) as f32 * 2.0 - 3.0;
         for l in 0..WIDTH {
-            let (x, odd) = ((l / 2) as f32 * 2.0 - 3.0, (l % 2) as f32);
+            let (x, odd) = (pair_x(l), (l % 2) as f32);
             let lo = [x - 0.5, -0.5, -1.0];
             let hi = [x + 0.5 + 0.2 * odd, 0.5, 1.0 + 0.3 * odd];
             for a in 0..3 {
@@ -283,24 +287,29 @@ mod tests {
             lone_leaf: None,
             packets_only: false,
         };
-        struct Log(Vec<(Child, u32)>, u64);
+        const T_MIN: f32 = 0.25;
+        /// The leaves visited with the tmax each was handed, the ray's seed, the last tmax
+        /// returned.
+        struct Log(Vec<(Child, u32)>, u64, f32);
         impl Visit for Log {
             fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
                 self.0.push((leaf, t_max.to_bits()));
                 let h = crate::sampling::splitmix64(self.1 ^ self.0.len() as u64);
-                match h % 5 {
-                    0 => f32::NEG_INFINITY,
+                self.2 = match h % 5 {
+                    0 => f32::from_bits(T_MIN.to_bits() - 1),
                     1 | 2 => t_max.min(4.0 + (h % 800) as f32 * 0.01),
                     _ => t_max,
-                }
+                };
+                self.2
             }
         }
         let mut rng = SampleRng::new(51, 0, 0);
         let mut r = || rng.next_f32() * 2.0 - 1.0;
-        let (mut visits, mut cut, mut ties) = (0, 0, 0);
+        let (mut visits, mut culled, mut stopped, mut ties) = (0, 0, 0, 0);
         for i in 0..20_000u64 {
-            // Along x from either side (through the shared planes), or from anywhere.
-            let (o, d) = match i % 3 {
+            // Along x from either side (through the shared planes), from inside a pair of
+            // boxes (both entered at tmin), or from anywhere.
+            let (o, d) = match i % 4 {
                 0 => (
                     Vec3A::new(-9.0, 0.2 * r(), 2.0 * r()),
                     Vec3A::new(1.0, 0.0, 0.02 * r()),
@@ -309,27 +318,38 @@ mod tests {
                     Vec3A::new(9.0, 0.2 * r(), 2.0 * r()),
                     Vec3A::new(-1.0, 0.0, 0.02 * r()),
                 ),
+                2 => (
+                    Vec3A::new(pair_x(i as usize % WIDTH) + 0.2 * r(), 0.2 * r(), 0.5 * r()),
+                    Vec3A::new(r(), 0.3 * r(), r()),
+                ),
                 _ => {
                     let o = Vec3A::new(9.0 * r(), 3.0 * r(), 9.0 * r());
                     (o, Vec3A::new(3.0 * r(), 0.3 * r(), 2.0 * r()) - o)
                 }
             };
             let tr = TraversalRay::new(&Ray::new(o, d));
-            let (mut root, mut full) = (Log(Vec::new(), i), Log(Vec::new(), i));
-            visit_root::<false>(&bvh, &tr, 0.0, f32::INFINITY, &mut root);
-            traverse::<false>(&bvh, &tr, 0.0, f32::INFINITY, &mut full);
+            let log = || Log(Vec::new(), i, f32::INFINITY);
+            let (mut root, mut full) = (log(), log());
+            visit_root::<false>(&bvh, &tr, T_MIN, f32::INFINITY, &mut root);
+            traverse::<false>(&bvh, &tr, T_MIN, f32::INFINITY, &mut full);
             assert_eq!(root.0, full.0, "ray {i}");
             let mut entry = [0.0; WIDTH];
-            let hit = slab8::<false>(&bvh.nodes[0], &tr, 0.0, f32::INFINITY, &mut entry);
+            let hit = slab8::<false>(&bvh.nodes[0], &tr, T_MIN, f32::INFINITY, &mut entry);
             visits += root.0.len();
-            cut += (root.0.len() < hit.count_ones() as usize) as u32;
+            if root.0.len() < hit.count_ones() as usize {
+                if root.2 < T_MIN {
+                    stopped += 1;
+                } else {
+                    culled += 1;
+                }
+            }
             let lanes: Vec<usize> = (0..WIDTH).filter(|&l| hit & (1 << l) != 0).collect();
             let tie = |&a: &usize| lanes.iter().any(|&b| b != a && entry[b] == entry[a]);
             ties += lanes.iter().any(tie) as u32;
         }
         assert!(
-            visits > 10_000 && cut > 1_000 && ties > 1_000,
-            "{visits} leaf visits, {cut} rays culled or stopped early, {ties} rays with tied entries"
+            visits > 10_000 && culled > 1_000 && stopped > 1_000 && ties > 1_000,
+            "{visits} leaf visits, {culled} rays culled, {stopped} stopped early, {ties} with tied entries"
         );
     }
 
