@@ -139,8 +139,8 @@ mod tests {
         let mesh = Accel::build(prims);
         let beside = Accel::build(fixtures::soup_with_shapes(3, 0).0);
         let general = Accel::build(fixtures::soup_with_shapes(3, fixtures::CROWD).0);
-        assert!(mesh.mesh().is_some() && !mesh.beside);
-        assert!(beside.mesh().is_some() && beside.beside && general.mesh().is_none());
+        assert!(mesh.mesh().is_some() && !mesh.beside());
+        assert!(beside.mesh().is_some() && beside.beside() && general.mesh().is_none());
         let mut rng = SampleRng::new(3, 1, 0);
         let mut r = || rng.next_f32() * 2.0 - 1.0;
         for accel in [&mesh, &beside, &general] {
@@ -148,7 +148,7 @@ mod tests {
                 let ray = fixtures::soup_ray(&mut r, &verts, i);
                 let range = Interval::new(0.0, f32::INFINITY);
                 let (a, b) = match accel.mesh() {
-                    Some(bvh) if accel.beside => (
+                    Some(bvh) if accel.beside() => (
                         query::mesh_nearest_beside::<false>(accel, bvh, &ray, range),
                         nearest_mesh_beside(accel, bvh, &ray, range),
                     ),
@@ -164,7 +164,7 @@ mod tests {
                 let bits = fixtures::hit_bits;
                 assert_eq!(bits(a), bits(b), "ray {i}");
                 let (a, b) = match accel.mesh() {
-                    Some(bvh) if accel.beside => (
+                    Some(bvh) if accel.beside() => (
                         query::mesh_any_beside::<false>(accel, bvh, &ray, range),
                         any_mesh_beside(accel, bvh, &ray, range),
                     ),

@@ -62,10 +62,9 @@ impl Best {
 
 /// Most bounded leaf shapes (spheres, moving spheres, boxes, parallelograms) kept out of a
 /// tree of triangles, tested linearly before it as the unbounded ones are, so that the tree is
-/// a plain mesh
-/// (triangle packets only) with the mesh queries. Each is then tested by every ray, where in
-/// the tree its box would cull it: a handful costs less than the general leaf code's
-/// per-query overhead (a mesh on a ground), a crowd would not.
+/// a plain mesh (triangle packets only) with the mesh queries. Each is then tested by every
+/// ray, where in the tree its box would cull it: a handful costs less than the general leaf
+/// code's per-query overhead (a mesh on a ground), a crowd would not.
 pub(crate) const MAX_BESIDE: usize = 4;
 
 /// A set of primitives with a BVH over the bounded ones.
@@ -85,9 +84,6 @@ pub struct Accel {
     /// Whether this is a plain mesh (see `Accel::mesh`), decided once here rather than on each
     /// query.
     plain_mesh: bool,
-    /// Whether primitives lie outside the tree (those past `bounded`), so a plain mesh's
-    /// queries test them first.
-    beside: bool,
     /// Whether the queries take the list (no triangles, and no tree or a tree of one leaf:
     /// nothing a traversal would skip), decided here as `plain_mesh` is.
     list: bool,
@@ -165,23 +161,19 @@ impl Accel {
                 _ => None,
             }))
         };
-        let n_bounded = bounded.len();
-        let beside = !outside.is_empty();
+        let n_in_tree = bounded.len();
         let plain_mesh =
             bvh.as_ref().is_some_and(|b| b.packets_only) && !outside.iter().any(nested);
         bounded.extend(outside);
-        let triangles = bounded
-            .iter()
-            .any(|p| matches!(p.shape, Shape::Triangle(_)));
+        let triangles = bounded.iter().any(triangle);
         let list = !triangles && bvh.as_ref().is_none_or(|b| b.lone_leaf.is_some());
         Accel {
             bvh,
             prims: bounded,
-            in_tree: n_bounded,
+            in_tree: n_in_tree,
             all_bounded,
             triangles,
             plain_mesh,
-            beside,
             list,
             bounds,
             instances,
@@ -196,6 +188,13 @@ impl Accel {
     /// Bounds of the bounded primitives, in the tree or beside it (empty if there are none).
     pub fn bounds(&self) -> Aabb {
         self.bounds
+    }
+
+    /// Whether primitives lie outside the tree (past `in_tree`), so a plain mesh's queries
+    /// test them first.
+    #[inline(always)]
+    fn beside(&self) -> bool {
+        self.in_tree < self.prims.len()
     }
 
     /// Bounds of everything, or `None` if any primitive is unbounded.
@@ -223,7 +222,7 @@ impl Accel {
             return dispatch::nearest_list(self, ray, range);
         }
         match self.mesh() {
-            Some(bvh) if self.beside => dispatch::nearest_mesh_beside(self, bvh, ray, range),
+            Some(bvh) if self.beside() => dispatch::nearest_mesh_beside(self, bvh, ray, range),
             Some(bvh) => dispatch::nearest_mesh(bvh, ray, range),
             None => dispatch::nearest(self, ray, range),
         }
@@ -235,7 +234,7 @@ impl Accel {
             return dispatch::any_list(self, ray, range);
         }
         match self.mesh() {
-            Some(bvh) if self.beside => dispatch::any_mesh_beside(self, bvh, ray, range),
+            Some(bvh) if self.beside() => dispatch::any_mesh_beside(self, bvh, ray, range),
             Some(bvh) => dispatch::any_mesh(bvh, ray, range),
             None => dispatch::any(self, ray, range),
         }

@@ -30,7 +30,7 @@ fn soup(layout: Layout) -> (Accel, Vec<Vec3A>) {
     };
     let accel = Accel::build(prims);
     assert_eq!(accel.mesh().is_some(), layout != Layout::General);
-    assert_eq!(accel.beside, layout != Layout::Mesh);
+    assert_eq!(accel.beside(), layout != Layout::Mesh);
     (accel, verts)
 }
 

@@ -56,7 +56,7 @@ fn mesh_queries_give_the_general_queries_bits() {
 fn a_few_shapes_stay_beside_a_plain_mesh_and_a_crowd_goes_in_the_tree() {
     let (prims, _) = soup(22);
     let alone = Accel::build(prims.clone());
-    assert!(alone.mesh().is_some() && !alone.beside);
+    assert!(alone.mesh().is_some() && !alone.beside());
     let mut with_plane = prims.clone();
     with_plane.push(prim(Shape::Plane(Plane::new(DVec3::ZERO, DVec3::Y)), 2000));
     let mut with_sphere = prims;
@@ -69,7 +69,7 @@ fn a_few_shapes_stay_beside_a_plain_mesh_and_a_crowd_goes_in_the_tree() {
     ] {
         let n = prims.len();
         let a = Accel::build(prims);
-        assert!(a.mesh().is_some() && a.beside && a.in_tree == 2000 && a.prims.len() == n);
+        assert!(a.mesh().is_some() && a.beside() && a.in_tree == 2000 && a.prims.len() == n);
         assert_eq!(a.total_bounds().is_some(), all_bounded);
     }
     let (crowd, _) = fixtures::soup_with_shapes(22, fixtures::CROWD);
@@ -90,7 +90,7 @@ fn shapes_beside_a_mesh_answer_as_in_its_tree() {
     let (crowd, _) = fixtures::soup_with_shapes(23, fixtures::CROWD);
     let (beside, crowd) = (Accel::build(beside), Accel::build(crowd));
     let bvh = beside.mesh().expect("a plain mesh with shapes beside it");
-    assert!(beside.beside && crowd.mesh().is_none());
+    assert!(beside.beside() && crowd.mesh().is_none());
     let mut rng = SampleRng::new(23, 1, 0);
     let mut r = || rng.next_f32() * 2.0 - 1.0;
     let (mut shapes, mut triangles, mut blocked) = (0, 0, 0);
