@@ -49,23 +49,48 @@ fn ploc(aabbs: &[Aabb], indices: Vec<u32>) -> Bvh2 {
     )
 }
 
+/// A box's bits, the key of [`coincident_groups`].
+fn box_bits(b: &Aabb) -> [u32; 6] {
+    let (lo, hi) = (b.min.to_array(), b.max.to_array());
+    [lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]].map(f32::to_bits)
+}
+
 /// The primitives grouped by bit-identical box (each group in index order, groups in order of
 /// their first member), or `None` if every box is distinct.
 fn coincident_groups(aabbs: &[Aabb]) -> Option<Vec<Vec<u32>>> {
-    let bits = |b: &Aabb| {
-        let (lo, hi) = (b.min.to_array(), b.max.to_array());
-        [lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]].map(f32::to_bits)
-    };
+    if !any_coincident(aabbs) {
+        return None;
+    }
     let mut group_of: HashMap<[u32; 6], u32> = HashMap::with_capacity(aabbs.len());
     let mut groups: Vec<Vec<u32>> = Vec::new();
     for (i, b) in aabbs.iter().enumerate() {
-        let g = *group_of.entry(bits(b)).or_insert_with(|| {
+        let g = *group_of.entry(box_bits(b)).or_insert_with(|| {
             groups.push(Vec::new());
             groups.len() as u32 - 1
         });
         groups[g as usize].push(i as u32);
     }
-    (groups.len() < aabbs.len()).then_some(groups)
+    Some(groups)
+}
+
+/// Whether two of the boxes are bit-identical: the common answer (no) without the map and a
+/// vector per group that [`coincident_groups`] builds. The keys are sorted behind a 64-bit
+/// hash of them (which decides nearly every comparison), so equal keys end up side by side.
+fn any_coincident(aabbs: &[Aabb]) -> bool {
+    let mut keyed: Vec<(u64, [u32; 6])> = aabbs
+        .iter()
+        .map(|b| {
+            let k = box_bits(b);
+            let h = k.iter().fold(0u64, |h, &w| {
+                (h ^ u64::from(w))
+                    .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                    .rotate_left(29)
+            });
+            (h, k)
+        })
+        .collect();
+    keyed.sort_unstable();
+    keyed.windows(2).any(|w| w[0] == w[1])
 }
 
 /// Replace each representative leaf of a BVH over `groups` (leaf primitive = group index) by a
@@ -136,6 +161,36 @@ mod tests {
     fn distinct_boxes_form_no_groups() {
         let boxes: Vec<Aabb> = (0..100).map(|i| unit(i as f32)).collect();
         assert!(coincident_groups(&boxes).is_none());
+    }
+
+    /// The quick test finds a pair of equal boxes wherever they are, also among boxes that
+    /// differ in one bit of one coordinate (±0 included) or only in their order of corners.
+    #[test]
+    fn any_pair_of_equal_boxes_is_found() {
+        let mut rng = crate::sampling::SampleRng::new(5, 0, 0);
+        let mut boxes: Vec<Aabb> = (0..500)
+            .map(|i| {
+                let lo = Vec3A::new(rng.next_f32(), rng.next_f32(), (i % 7) as f32);
+                Aabb::new(lo, lo + Vec3A::splat(0.5))
+            })
+            .collect();
+        // Near misses: one bit apart, and 0.0 against -0.0.
+        let b = boxes[3];
+        boxes.push(Aabb::new(
+            b.min,
+            Vec3A::new(b.max.x.next_up(), b.max.y, b.max.z),
+        ));
+        boxes.push(Aabb::new(Vec3A::new(0.0, 1.0, 2.0), Vec3A::splat(3.0)));
+        boxes.push(Aabb::new(Vec3A::new(-0.0, 1.0, 2.0), Vec3A::splat(3.0)));
+        assert!(!any_coincident(&boxes) && coincident_groups(&boxes).is_none());
+        for (i, j) in [(0, 1), (17, 499), (250, 502), (501, 0)] {
+            let mut with = boxes.clone();
+            with[i] = with[j];
+            assert!(any_coincident(&with), "{i} = {j}");
+            let groups = coincident_groups(&with).expect("a group of two");
+            let pair: Vec<&Vec<u32>> = groups.iter().filter(|g| g.len() > 1).collect();
+            assert_eq!(pair, [&vec![i.min(j) as u32, i.max(j) as u32]]);
+        }
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! Triangle meshes from OBJ files (through `tobj`) or inline vertex data.
 
 use super::error::SceneError;
+use super::obj_prescan::prescan;
 use glam::Vec3A;
 use std::io::Read;
 use std::path::Path;
@@ -47,7 +48,11 @@ fn load_obj_bounded(
             max_bytes >> 20
         )));
     }
-    let text = String::from_utf8_lossy(&bytes);
+    // `from_utf8` checks ASCII a word at a time; the lossy conversion only when it fails.
+    let text = match std::str::from_utf8(&bytes) {
+        Ok(text) => std::borrow::Cow::Borrowed(text),
+        Err(_) => String::from_utf8_lossy(&bytes),
+    };
     prescan(&text, max_triangles).map_err(fail)?;
     let opts = tobj::LoadOptions {
         triangulate: true,
@@ -82,70 +87,6 @@ fn load_obj_bounded(
         return Err(fail("no triangles".to_owned()));
     }
     Ok(out)
-}
-
-/// Checks the vertex and face lines of `text` before the parser sees it, so an error names its
-/// line, and counts triangles so a file with more than `max_triangles` is refused before
-/// anything is allocated for them.
-fn prescan(text: &str, max_triangles: usize) -> Result<(), String> {
-    let vertices = text.lines().filter(|l| keyword(l) == Some("v")).count() as i64;
-    let mut seen = 0i64;
-    let mut triangles = 0usize;
-    for (n, line) in text.lines().enumerate() {
-        let at = |what: String| format!("line {}: {what}", n + 1);
-        let mut words = line.split_whitespace();
-        match words.next() {
-            Some("v") => {
-                seen += 1;
-                let xyz: Vec<&str> = words.take(3).collect();
-                let parsed: Vec<f32> = xyz.iter().filter_map(|w| w.parse().ok()).collect();
-                if parsed.len() < 3 {
-                    return Err(at(format!(
-                        "a vertex needs three numbers, not {:?}",
-                        line.trim()
-                    )));
-                }
-                if parsed.iter().any(|x| !x.is_finite()) {
-                    return Err(at("a vertex is not finite in 32-bit floats".to_owned()));
-                }
-            }
-            Some("f") => {
-                let mut corners = 0usize;
-                for w in words {
-                    corners += 1;
-                    let index = w.split('/').next().unwrap_or("");
-                    let resolved = match index.parse::<i64>() {
-                        Ok(i) if i > 0 => i,
-                        Ok(i) if i < 0 => seen + 1 + i,
-                        _ => 0,
-                    };
-                    if resolved < 1 || resolved > vertices {
-                        return Err(at(format!(
-                            "face vertex {w:?} does not name one of the {vertices} vertices"
-                        )));
-                    }
-                }
-                if corners < 3 {
-                    return Err(at(format!(
-                        "a face needs at least 3 vertices, not {corners}"
-                    )));
-                }
-                triangles += corners - 2;
-                if triangles > max_triangles {
-                    return Err(at(format!(
-                        "more than {max_triangles} triangles, the most one OBJ file may hold"
-                    )));
-                }
-            }
-            _ => {}
-        }
-    }
-    Ok(())
-}
-
-/// The first word of an OBJ line.
-fn keyword(line: &str) -> Option<&str> {
-    line.split_whitespace().next()
 }
 
 /// Write a mesh as OBJ text (used to generate fixtures).

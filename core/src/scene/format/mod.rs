@@ -12,6 +12,7 @@ mod error;
 pub(crate) mod limits;
 mod load;
 pub mod mesh;
+mod obj_prescan;
 #[cfg(feature = "schema")]
 mod schema;
 mod settings;
