@@ -164,7 +164,7 @@ mod tests {
     }
 
     /// The quick test finds a pair of equal boxes wherever they are, also among boxes that
-    /// differ in one bit of one coordinate (±0 included) or only in their order of corners.
+    /// differ in one bit of one coordinate (±0 included).
     #[test]
     fn any_pair_of_equal_boxes_is_found() {
         let mut rng = crate::sampling::SampleRng::new(5, 0, 0);

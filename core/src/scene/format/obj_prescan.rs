@@ -206,17 +206,32 @@ mod tests {
         Ok(())
     }
 
-    /// Random OBJ-like texts from a small alphabet of the tokens that matter (keywords, good
-    /// and bad numbers and indices, every ASCII whitespace character `char::is_whitespace`
-    /// accepts or not, non-ASCII spaces and letters): the prescan gives the reference's
-    /// answer, error message and line included, on every one.
+    /// Random OBJ-like texts, line by line: whole good lines (vertices, faces with positive,
+    /// negative and slashed indices, polygons, other keywords) and lines drawn from a small
+    /// alphabet of the tokens that matter (keywords, good and bad numbers and indices, the
+    /// ASCII whitespace `char::is_whitespace` accepts, ASCII control bytes it does not,
+    /// non-ASCII spaces and letters), ended by `\n`, `\r\n` or nothing: the prescan gives the
+    /// reference's answer, error message and line included, on every one. Every kind of answer
+    /// is common (counted below), so each branch of the check is compared.
     #[test]
     fn the_prescan_answers_as_the_reference_does() {
+        const GOOD: &[&str] = &[
+            "v 0 0 0",
+            "v 1 0 0",
+            "v 0 1 0",
+            "v\t0.5 1e3 -1",
+            "f 1 2 3",
+            "f -1 -2 -3",
+            "f 1 2 3 4",
+            "f 1/1 2//2 3/3/3",
+            "vn 0 0 1",
+            "# a comment",
+            "",
+        ];
         const PIECES: &[&str] = &[
             "v",
             "f",
             "vn",
-            "vt",
             "fv",
             "#",
             "g x",
@@ -226,10 +241,9 @@ mod tests {
             "\x0B",
             "\x0C",
             "\r",
-            "\n",
-            "\n",
-            "\n",
-            "\r\n",
+            "\x00",
+            "\x1F",
+            "\x7F",
             "\u{a0}",
             "\u{2003}",
             "\u{85}",
@@ -256,30 +270,59 @@ mod tests {
             "00",
             "9999999999999999999999",
         ];
+        const ENDS: &[&str] = &["\n", "\n", "\r\n", "\n\n", "\r"];
         let mut rng = crate::sampling::SampleRng::new(11, 0, 0);
-        let (mut oks, mut errs) = (0, 0);
+        // Accepted, and refused by each of the five messages.
+        let mut kinds = [0u32; 6];
+        let mut faces_accepted = 0;
+        let messages = [
+            "needs three numbers",
+            "not finite",
+            "does not name",
+            "at least 3",
+            "more than",
+        ];
         for case in 0..20_000 {
-            let mut text = String::new();
-            let words = 1 + rng.below(60);
-            for _ in 0..words {
-                // Lines that start like real ones most of the time.
-                if text.is_empty() || text.ends_with('\n') {
-                    text.push_str(["v ", "f ", "v 0 0 ", "f 1 2 ", ""][rng.below(5) as usize]);
+            // Most texts start with a few vertices, so that faces can name them.
+            let mut text =
+                "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"[..8 * rng.below(5) as usize].to_owned();
+            for line in 0..1 + rng.below(12) {
+                if line > 0 {
+                    text.push_str(ENDS[rng.below(ENDS.len() as u32) as usize]);
                 }
-                text.push_str(PIECES[rng.below(PIECES.len() as u32) as usize]);
-                if rng.below(3) > 0 {
-                    text.push(' ');
+                if rng.below(10) < 7 {
+                    text.push_str(GOOD[rng.below(GOOD.len() as u32) as usize]);
+                    continue;
+                }
+                text.push_str(["v ", "f ", "v 0 0 ", "f 1 2 ", ""][rng.below(5) as usize]);
+                for _ in 0..1 + rng.below(6) {
+                    text.push_str(PIECES[rng.below(PIECES.len() as u32) as usize]);
+                    if rng.below(3) > 0 {
+                        text.push(' ');
+                    }
                 }
             }
-            let max = 1 + rng.below(4) as usize;
+            let max = 1 + rng.below(6) as usize;
             let want = prescan_reference(&text, max);
             assert_eq!(prescan(&text, max), want, "case {case}: {text:?}");
-            if want.is_ok() { oks += 1 } else { errs += 1 }
+            let kind = match &want {
+                Ok(()) => 0,
+                Err(e) => {
+                    1 + messages
+                        .iter()
+                        .position(|m| e.contains(m))
+                        .expect("a known message")
+                }
+            };
+            kinds[kind] += 1;
+            let faces = text.lines().any(|l| l.trim_start().starts_with("f "));
+            faces_accepted += u32::from(want.is_ok() && faces);
         }
-        // Both answers are common, so each branch is compared.
+        // Seed 11: 3 657 accepted (1 422 of them with faces), then 4 678, 231, 10 330, 434 and
+        // 670 refused by the messages in turn.
         assert!(
-            oks > 1_000 && errs > 1_000,
-            "{oks} accepted, {errs} refused"
+            kinds.iter().all(|&k| k >= 200) && faces_accepted >= 1_000,
+            "accepted, then by message: {kinds:?}; {faces_accepted} accepted with faces"
         );
     }
 
