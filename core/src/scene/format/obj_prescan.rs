@@ -7,12 +7,31 @@
 /// anything is allocated for them. Two passes: the vertex count first, since a positive face
 /// index may name a vertex defined further down.
 pub(super) fn prescan(text: &str, max_triangles: usize) -> Result<(), String> {
-    let vertices = lines(text).filter(|l| is_vertex_line(l)).count() as i64;
+    check(text, max_triangles, lines, Words::of, is_vertex_line)
+}
+
+/// [`prescan`] with the text split into lines by `lines_of` and lines into words by
+/// `words_of`, which must split as `str::lines` and `str::split_whitespace` do, and vertex
+/// lines told by `is_vertex` (whether the first word is `v`); the tests run it with the
+/// standard library's splitting as the reference.
+#[inline(always)]
+fn check<'t, L, W>(
+    text: &'t str,
+    max_triangles: usize,
+    lines_of: impl Fn(&'t str) -> L,
+    words_of: impl Fn(&'t str) -> W,
+    is_vertex: impl Fn(&str) -> bool,
+) -> Result<(), String>
+where
+    L: Iterator<Item = &'t str>,
+    W: Iterator<Item = &'t str>,
+{
+    let vertices = lines_of(text).filter(|l| is_vertex(l)).count() as i64;
     let mut seen = 0i64;
     let mut triangles = 0usize;
-    for (n, line) in lines(text).enumerate() {
+    for (n, line) in lines_of(text).enumerate() {
         let at = |what: String| format!("line {}: {what}", n + 1);
-        let mut words = Words::of(line);
+        let mut words = words_of(line);
         match words.next() {
             Some("v") => {
                 seen += 1;
@@ -90,7 +109,7 @@ fn lines(text: &str) -> impl Iterator<Item = &str> {
 }
 
 /// Whether the first word of an OBJ line is `v` (`split_whitespace().next() == Some("v")`,
-/// without splitting the rest).
+/// without scanning the rest of the line).
 fn is_vertex_line(line: &str) -> bool {
     line.trim_start()
         .strip_prefix('v')
@@ -144,66 +163,17 @@ impl<'a> Iterator for Words<'a> {
 mod tests {
     use super::*;
 
-    /// The prescan as first written (`split_whitespace` on every line, twice): the second
-    /// method the faster one is checked against.
+    /// The check with `str::lines` and `str::split_whitespace`: the splitting the fast
+    /// splitters must reproduce.
     fn prescan_reference(text: &str, max_triangles: usize) -> Result<(), String> {
-        let keyword = |l: &str| l.split_whitespace().next().map(str::to_owned);
-        let vertices = text
-            .lines()
-            .filter(|l| keyword(l).as_deref() == Some("v"))
-            .count() as i64;
-        let mut seen = 0i64;
-        let mut triangles = 0usize;
-        for (n, line) in text.lines().enumerate() {
-            let at = |what: String| format!("line {}: {what}", n + 1);
-            let mut words = line.split_whitespace();
-            match words.next() {
-                Some("v") => {
-                    seen += 1;
-                    let xyz: Vec<&str> = words.take(3).collect();
-                    let parsed: Vec<f32> = xyz.iter().filter_map(|w| w.parse().ok()).collect();
-                    if parsed.len() < 3 {
-                        return Err(at(format!(
-                            "a vertex needs three numbers, not {:?}",
-                            line.trim()
-                        )));
-                    }
-                    if parsed.iter().any(|x| !x.is_finite()) {
-                        return Err(at("a vertex is not finite in 32-bit floats".to_owned()));
-                    }
-                }
-                Some("f") => {
-                    let mut corners = 0usize;
-                    for w in words {
-                        corners += 1;
-                        let index = w.split('/').next().unwrap_or("");
-                        let resolved = match index.parse::<i64>() {
-                            Ok(i) if i > 0 => i,
-                            Ok(i) if i < 0 => seen + 1 + i,
-                            _ => 0,
-                        };
-                        if resolved < 1 || resolved > vertices {
-                            return Err(at(format!(
-                                "face vertex {w:?} does not name one of the {vertices} vertices"
-                            )));
-                        }
-                    }
-                    if corners < 3 {
-                        return Err(at(format!(
-                            "a face needs at least 3 vertices, not {corners}"
-                        )));
-                    }
-                    triangles += corners - 2;
-                    if triangles > max_triangles {
-                        return Err(at(format!(
-                            "more than {max_triangles} triangles, the most one OBJ file may hold"
-                        )));
-                    }
-                }
-                _ => {}
-            }
-        }
-        Ok(())
+        let first_is_v = |l: &str| l.split_whitespace().next() == Some("v");
+        check(
+            text,
+            max_triangles,
+            str::lines,
+            str::split_whitespace,
+            first_is_v,
+        )
     }
 
     /// Random OBJ-like texts, line by line: whole good lines (vertices, faces with positive,
