@@ -10,8 +10,11 @@
 //! in the baseline copy). Vector width does not change IEEE results: the slab test (8 lanes as
 //! two SSE halves, or one AVX pass in the AVX2 copy, chosen by `match_target!`) does the same
 //! subtract, multiply, min and max per lane, and `minps`/`maxps` mean the same on SSE and AVX.
-//! What the AVX2 copy saves is the `fmaf` library calls of the triangle test and some register
-//! pressure.
+//! A triangle packet's four lanes take the watertight test's own operations four at a time in
+//! the AVX2 copy (`TrianglePacket::exact4`, fused multiply-adds where the scalar test has its
+//! `mul_add`s), and the filter then scalar test in the baseline copy: the same bits again.
+//! What the AVX2 copy saves is the `fmaf` library calls of the triangle test, the scalar test
+//! of the lanes a packet's filter keeps, and some register pressure.
 
 use super::wide::WideBvh;
 use super::{Accel, Hit, query};

@@ -142,23 +142,30 @@ impl<'a> Lanes<'a> {
 /// Nearest hit for each ray of a packet; `MESH` when the accelerator is a plain mesh (every
 /// leaf a triangle packet, nothing nested beside the tree), whose leaves take the
 /// triangles-only body.
-struct NearestPacket<'a, 'b, const MESH: bool> {
+struct NearestPacket<'a, 'b, const AVX: bool, const MESH: bool> {
     accel: &'a Accel,
     bvh: &'a WideBvh,
     lanes: &'b Lanes<'a>,
     best: &'b mut [Best; PACKET_RAYS],
 }
 
-impl<const MESH: bool> PacketVisit for NearestPacket<'_, '_, MESH> {
+impl<const AVX: bool, const MESH: bool> PacketVisit for NearestPacket<'_, '_, AVX, MESH> {
     #[inline(always)]
     fn leaf(&mut self, leaf: Child, r: usize, t_max: f32) -> f32 {
         let l = self.lanes;
         if MESH {
             let (t_min, best) = (l.ranges[r].min, &mut self.best[r]);
             let p = mesh_packet(self.bvh, leaf);
-            return mesh_nearest_leaf(p, &l.wr[r], t_min, t_max, &mut best.k, &mut best.leaf);
+            return mesh_nearest_leaf::<AVX>(
+                p,
+                &l.wr[r],
+                t_min,
+                t_max,
+                &mut best.k,
+                &mut best.leaf,
+            );
         }
-        nearest_leaf(
+        nearest_leaf::<AVX>(
             self.accel,
             self.bvh,
             &l.rays[r],
@@ -172,21 +179,21 @@ impl<const MESH: bool> PacketVisit for NearestPacket<'_, '_, MESH> {
 
 /// Any hit for each ray of a packet: a ray retires (−∞) at its first. `MESH` as in
 /// [`NearestPacket`].
-struct AnyPacket<'a, 'b, const MESH: bool> {
+struct AnyPacket<'a, 'b, const AVX: bool, const MESH: bool> {
     accel: &'a Accel,
     bvh: &'a WideBvh,
     lanes: &'b Lanes<'a>,
     hit: u32,
 }
 
-impl<const MESH: bool> PacketVisit for AnyPacket<'_, '_, MESH> {
+impl<const AVX: bool, const MESH: bool> PacketVisit for AnyPacket<'_, '_, AVX, MESH> {
     #[inline(always)]
     fn leaf(&mut self, leaf: Child, r: usize, t_max: f32) -> f32 {
         let l = self.lanes;
         let hit = if MESH {
-            mesh_packet(self.bvh, leaf).any(&l.wr[r], l.ranges[r].min, t_max)
+            mesh_packet(self.bvh, leaf).any::<AVX>(&l.wr[r], l.ranges[r].min, t_max)
         } else {
-            any_leaf(
+            any_leaf::<AVX>(
                 self.accel,
                 self.bvh,
                 &l.rays[r],
@@ -296,7 +303,7 @@ impl Accel {
         best: &mut [Best; PACKET_RAYS],
     ) {
         let (tmin, mut tmax) = (lanes.tmin, lanes.tmax);
-        let mut v = NearestPacket::<MESH> {
+        let mut v = NearestPacket::<AVX, MESH> {
             accel: self,
             bvh,
             lanes,
@@ -316,7 +323,7 @@ impl Accel {
         hit: u32,
     ) -> u32 {
         let (tmin, mut tmax, active) = (lanes.tmin, lanes.tmax, lanes.active & !hit);
-        let mut v = AnyPacket::<MESH> {
+        let mut v = AnyPacket::<AVX, MESH> {
             accel: self,
             bvh,
             lanes,

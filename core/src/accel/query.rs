@@ -28,7 +28,7 @@ impl Accel {
         let mut best = Best::new(range.max);
         let t_max = self.nearest_outside(ray, &wr, range, &mut best);
         if let Some(bvh) = &self.bvh {
-            let mut v = Nearest {
+            let mut v = Nearest::<AVX> {
                 accel: self,
                 bvh,
                 ray,
@@ -52,7 +52,7 @@ impl Accel {
         match &self.bvh {
             None => false,
             Some(bvh) => {
-                let mut v = Any {
+                let mut v = Any::<AVX> {
                     accel: self,
                     bvh,
                     ray,
@@ -208,7 +208,7 @@ pub(super) fn mesh_nearest<const AVX: bool>(
     ray: &Ray,
     range: Interval,
 ) -> Option<Hit> {
-    let mut v = MeshNearest {
+    let mut v = MeshNearest::<AVX> {
         bvh,
         ray,
         wr: None,
@@ -256,7 +256,7 @@ pub(super) fn mesh_any_beside<const AVX: bool>(
 /// [`Accel::occluded`] in a plain mesh: [`MeshAny`] over the tree.
 #[inline(always)]
 pub(super) fn mesh_any<const AVX: bool>(bvh: &WideBvh, ray: &Ray, range: Interval) -> bool {
-    let mut v = MeshAny {
+    let mut v = MeshAny::<AVX> {
         bvh,
         ray,
         wr: None,
@@ -277,7 +277,7 @@ pub(super) fn mesh_packet(bvh: &WideBvh, leaf: Child) -> &TrianglePacket {
 }
 
 /// Nearest hit: shrink `tmax` to each hit found.
-struct Nearest<'a> {
+struct Nearest<'a, const AVX: bool> {
     accel: &'a Accel,
     bvh: &'a WideBvh,
     ray: &'a Ray,
@@ -286,10 +286,10 @@ struct Nearest<'a> {
     best: &'a mut Best,
 }
 
-impl Visit for Nearest<'_> {
+impl<const AVX: bool> Visit for Nearest<'_, AVX> {
     #[inline(always)]
     fn leaf(&mut self, leaf: Child, _t_max: f32) -> f32 {
-        nearest_leaf(
+        nearest_leaf::<AVX>(
             self.accel, self.bvh, self.ray, self.wr, self.range, self.best, leaf,
         )
     }
@@ -298,7 +298,7 @@ impl Visit for Nearest<'_> {
 /// The nearest-hit query at a leaf: test its primitives against the nearest hit so far in
 /// `best`, record a nearer one, and return the nearest t now known.
 #[inline(always)]
-pub(super) fn nearest_leaf(
+pub(super) fn nearest_leaf<const AVX: bool>(
     accel: &Accel,
     bvh: &WideBvh,
     ray: &Ray,
@@ -312,7 +312,7 @@ pub(super) fn nearest_leaf(
         // Triangles only: the packet's own copy, no `Prim` touched; a nearer hit (t below
         // `so_far`, the only kind recorded) replaces any nested one.
         let p = &bvh.packets[p as usize];
-        let t = mesh_nearest_leaf(p, wr, range.min, so_far, &mut best.k, &mut best.leaf);
+        let t = mesh_nearest_leaf::<AVX>(p, wr, range.min, so_far, &mut best.k, &mut best.leaf);
         if t < so_far {
             best.nested = None;
         }
@@ -327,7 +327,7 @@ pub(super) fn nearest_leaf(
 }
 
 /// Any hit: stop (return −∞) at the first.
-struct Any<'a> {
+struct Any<'a, const AVX: bool> {
     accel: &'a Accel,
     bvh: &'a WideBvh,
     ray: &'a Ray,
@@ -336,17 +336,17 @@ struct Any<'a> {
     hit: bool,
 }
 
-impl Visit for Any<'_> {
+impl<const AVX: bool> Visit for Any<'_, AVX> {
     #[inline(always)]
     fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
-        self.hit = any_leaf(self.accel, self.bvh, self.ray, self.wr, self.range, leaf);
+        self.hit = any_leaf::<AVX>(self.accel, self.bvh, self.ray, self.wr, self.range, leaf);
         if self.hit { f32::NEG_INFINITY } else { t_max }
     }
 }
 
 /// The any-hit query at a leaf: whether one of its primitives is hit within `range`.
 #[inline(always)]
-pub(super) fn any_leaf(
+pub(super) fn any_leaf<const AVX: bool>(
     accel: &Accel,
     bvh: &WideBvh,
     ray: &Ray,
@@ -355,7 +355,7 @@ pub(super) fn any_leaf(
     leaf: Child,
 ) -> bool {
     match leaf {
-        Child::Packet(p) => bvh.packets[p as usize].any(wr, range.min, range.max),
+        Child::Packet(p) => bvh.packets[p as usize].any::<AVX>(wr, range.min, range.max),
         _ => accel.any_blocks(leaf_range(bvh, leaf), ray, wr, range),
     }
 }
@@ -364,7 +364,7 @@ pub(super) fn any_leaf(
 /// `t_max`, the nearest so far, record a nearer hit in `k` (its primitive) and `leaf`, and
 /// return the nearest t known.
 #[inline(always)]
-pub(super) fn mesh_nearest_leaf(
+pub(super) fn mesh_nearest_leaf<const AVX: bool>(
     p: &TrianglePacket,
     wr: &WatertightRay,
     t_min: f32,
@@ -372,7 +372,7 @@ pub(super) fn mesh_nearest_leaf(
     k: &mut usize,
     leaf: &mut TriangleHit,
 ) -> f32 {
-    match p.nearest(wr, t_min, t_max) {
+    match p.nearest::<AVX>(wr, t_min, t_max) {
         Some((lane, h)) => {
             *k = (p.first + lane) as usize;
             *leaf = h;
@@ -384,7 +384,7 @@ pub(super) fn mesh_nearest_leaf(
 
 /// Nearest hit in a plain mesh: [`mesh_nearest_leaf`], the watertight ray set up at the first
 /// leaf reached (a ray that misses every box never needs it).
-struct MeshNearest<'a> {
+struct MeshNearest<'a, const AVX: bool> {
     bvh: &'a WideBvh,
     ray: &'a Ray,
     wr: Option<WatertightRay>,
@@ -396,18 +396,18 @@ struct MeshNearest<'a> {
     leaf: TriangleHit,
 }
 
-impl Visit for MeshNearest<'_> {
+impl<const AVX: bool> Visit for MeshNearest<'_, AVX> {
     #[inline(always)]
     fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
         let p = mesh_packet(self.bvh, leaf);
         let wr = self.wr.get_or_insert_with(|| WatertightRay::new(self.ray));
-        mesh_nearest_leaf(p, wr, self.t_min, t_max, &mut self.k, &mut self.leaf)
+        mesh_nearest_leaf::<AVX>(p, wr, self.t_min, t_max, &mut self.k, &mut self.leaf)
     }
 }
 
 /// Any hit in a plain mesh: the leaf's packet test alone, with the watertight ray set up
 /// lazily as in [`MeshNearest`].
-struct MeshAny<'a> {
+struct MeshAny<'a, const AVX: bool> {
     bvh: &'a WideBvh,
     ray: &'a Ray,
     wr: Option<WatertightRay>,
@@ -415,12 +415,12 @@ struct MeshAny<'a> {
     hit: bool,
 }
 
-impl Visit for MeshAny<'_> {
+impl<const AVX: bool> Visit for MeshAny<'_, AVX> {
     #[inline(always)]
     fn leaf(&mut self, leaf: Child, t_max: f32) -> f32 {
         let p = mesh_packet(self.bvh, leaf);
         let wr = self.wr.get_or_insert_with(|| WatertightRay::new(self.ray));
-        self.hit = p.any(wr, self.t_min, t_max);
+        self.hit = p.any::<AVX>(wr, self.t_min, t_max);
         if self.hit { f32::NEG_INFINITY } else { t_max }
     }
 }

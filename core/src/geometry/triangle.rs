@@ -21,7 +21,7 @@ pub struct WatertightRay {
     pub(super) kz: usize,
     pub(super) sx: f32,
     pub(super) sy: f32,
-    sz: f32,
+    pub(super) sz: f32,
 }
 
 impl WatertightRay {

@@ -1,7 +1,10 @@
-//! Up to four triangles in structure-of-arrays form, with a 4-wide conservative version of the
-//! watertight test's edge-function step ([`Triangle::intersect`]): it rejects a lane only when
-//! the ray provably passes outside the triangle, so the exact test then runs only on the lanes
-//! left (usually none or one), and the hits found are exactly the exact test's.
+//! Up to four triangles in structure-of-arrays form, tested against a ray in one of two ways
+//! that give the same bits. In the AVX2 + FMA copy of the queries, by the watertight test
+//! itself on all four lanes at once (`exact4`). In the baseline copy, by a 4-wide conservative
+//! version of the watertight test's edge-function step ([`Triangle::intersect`]): it rejects a
+//! lane only when the ray provably passes outside the triangle, so the exact test then runs
+//! only on the lanes left (usually none or one), and the hits found are exactly the exact
+//! test's.
 //!
 //! Why it is conservative: the translated, sheared vertex coordinates are computed with the very
 //! operations of the exact test (same inputs, same roundings, so the same bits); only the edge
@@ -15,6 +18,9 @@
 
 use super::{Triangle, TriangleHit, WatertightRay};
 use glam::Vec3A;
+
+#[cfg(target_arch = "x86_64")]
+mod exact4;
 
 /// Lanes per packet.
 pub(crate) const LANES: usize = 4;
@@ -62,53 +68,54 @@ impl TrianglePacket {
 
     /// The nearest exact hit with `t_min < t < t_max`: its lane and the hit. Lanes are tried
     /// in order, each against the nearest so far, as the scalar loop over the leaf does.
+    /// `AVX` only in the AVX2 + FMA copy of the queries (`accel::dispatch`), where the four
+    /// lanes take the 4-wide exact test (`exact4`); the answer is the same bits either way.
     #[inline(always)]
-    pub(crate) fn nearest(
+    pub(crate) fn nearest<const AVX: bool>(
         &self,
         wr: &WatertightRay,
         t_min: f32,
         t_max: f32,
     ) -> Option<(u32, TriangleHit)> {
-        self.search::<false>(wr, t_min, t_max)
+        self.search::<AVX, false>(wr, t_min, t_max)
     }
 
-    /// Whether some triangle is hit with `t_min < t < t_max`.
+    /// Whether some triangle is hit with `t_min < t < t_max`; `AVX` as in
+    /// [`TrianglePacket::nearest`].
     #[inline(always)]
-    pub(crate) fn any(&self, wr: &WatertightRay, t_min: f32, t_max: f32) -> bool {
-        self.search::<true>(wr, t_min, t_max).is_some()
+    pub(crate) fn any<const AVX: bool>(&self, wr: &WatertightRay, t_min: f32, t_max: f32) -> bool {
+        self.search::<AVX, true>(wr, t_min, t_max).is_some()
     }
 
-    /// The exact test on the candidate lanes: the first hit (`FIRST`) or the nearest.
+    /// The exact test on the candidate lanes: the first hit (`FIRST`) or the nearest. In the
+    /// AVX2 copy the 4-wide test decides the lanes (each hit checked again below the nearest so
+    /// far: the scalar test's checks that depend on `t_max`), but for those it leaves to the
+    /// scalar test; in the baseline copy the filter keeps the lanes, and the scalar test
+    /// decides each.
     #[inline(always)]
-    fn search<const FIRST: bool>(
+    fn search<const AVX: bool, const FIRST: bool>(
         &self,
         wr: &WatertightRay,
         t_min: f32,
-        mut t_max: f32,
+        t_max: f32,
     ) -> Option<(u32, TriangleHit)> {
-        let mut found = None;
-        let mut mask = self.candidates(wr);
-        while mask != 0 {
-            let lane = mask.trailing_zeros();
-            mask &= mask - 1;
-            if let Some(h) = self.triangle(lane as usize).intersect(wr, t_max)
-                && h.t > t_min
-            {
-                if FIRST {
-                    return Some((lane, h));
-                }
-                t_max = h.t;
-                found = Some((lane, h));
-            }
+        // No closures for the lane tests: they are outlined, and then not compiled into the
+        // AVX2 variant of the queries.
+        #[cfg(target_arch = "x86_64")]
+        if AVX {
+            let lanes = self.exact4(wr, t_max)?;
+            let mask = lanes.hit | lanes.scalar;
+            return pick::<FIRST>(mask, t_min, t_max, &Decided(self, wr, lanes));
         }
-        found
+        pick::<FIRST>(self.candidates(wr), t_min, t_max, &Scalar(self, wr))
     }
 
-    /// Bit mask of the lanes whose triangle the exact test may hit (a superset of them):
-    /// SSE2, the same operations as the portable version below.
+    /// The vertices translated by the ray origin and sheared, lane by lane, with the scalar
+    /// test's operations (`p = v − o`, then `x + Sx·z` and `y + Sy·z`): `[x, y, z]` of the
+    /// three vertices, z unscaled.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
-    pub(crate) fn candidates(&self, wr: &WatertightRay) -> u32 {
+    pub(super) fn sheared(&self, wr: &WatertightRay) -> [[std::arch::x86_64::__m128; 3]; 3] {
         use std::arch::x86_64::*;
         // SAFETY: SSE2 is part of the x86-64 baseline; the packet is 16-byte aligned and each
         // `[f32; 4]` row is 16 bytes, so the loads are aligned and in bounds.
@@ -122,33 +129,29 @@ impl TrianglePacket {
             let (sx, sy) = (_mm_set1_ps(wr.sx), _mm_set1_ps(wr.sy));
             // No closures or `array::map` here: they are outlined, and then not compiled into
             // the AVX2 variant of the queries.
-            #[inline(always)]
-            fn shear(
-                v: &[[f32; LANES]; 3],
-                (kx, ky, kz): (usize, usize, usize),
-                (ox, oy, oz): (__m128, __m128, __m128),
-                (sx, sy): (__m128, __m128),
-            ) -> (__m128, __m128) {
-                // SAFETY: as above (aligned 16-byte rows); SSE2 is baseline.
-                unsafe {
-                    let z = _mm_sub_ps(_mm_load_ps(v[kz].as_ptr()), oz);
-                    let x = _mm_add_ps(
-                        _mm_sub_ps(_mm_load_ps(v[kx].as_ptr()), ox),
-                        _mm_mul_ps(sx, z),
-                    );
-                    let y = _mm_add_ps(
-                        _mm_sub_ps(_mm_load_ps(v[ky].as_ptr()), oy),
-                        _mm_mul_ps(sy, z),
-                    );
-                    (x, y)
-                }
+            let mut p = [[_mm_setzero_ps(); 3]; 3];
+            for (i, v) in self.v.iter().enumerate() {
+                let z = _mm_sub_ps(_mm_load_ps(v[kz].as_ptr()), oz);
+                let x = _mm_sub_ps(_mm_load_ps(v[kx].as_ptr()), ox);
+                let y = _mm_sub_ps(_mm_load_ps(v[ky].as_ptr()), oy);
+                p[0][i] = _mm_add_ps(x, _mm_mul_ps(sx, z));
+                p[1][i] = _mm_add_ps(y, _mm_mul_ps(sy, z));
+                p[2][i] = z;
             }
-            let (k3, o3, s2) = ((kx, ky, kz), (ox, oy, oz), (sx, sy));
-            let p = [
-                shear(&self.v[0], k3, o3, s2),
-                shear(&self.v[1], k3, o3, s2),
-                shear(&self.v[2], k3, o3, s2),
-            ];
+            p
+        }
+    }
+
+    /// Bit mask of the lanes whose triangle the exact test may hit (a superset of them):
+    /// SSE2, the same operations as the portable version below.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(crate) fn candidates(&self, wr: &WatertightRay) -> u32 {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE2 is part of the x86-64 baseline.
+        unsafe {
+            let [px, py, _] = self.sheared(wr);
+            let p = [(px[0], py[0]), (px[1], py[1]), (px[2], py[2])];
             let k = _mm_set1_ps(2.0 * f32::EPSILON);
             let tiny = _mm_set1_ps(f32::MIN_POSITIVE);
             let abs = _mm_castsi128_ps(_mm_set1_epi32(0x7fff_ffff));
@@ -215,6 +218,63 @@ impl TrianglePacket {
         }
         mask & self.lanes
     }
+}
+
+/// A lane's exact hit below `t_max`.
+trait LaneTest {
+    fn hit(&self, lane: usize, t_max: f32) -> Option<TriangleHit>;
+}
+
+/// The scalar test of the lane's triangle.
+struct Scalar<'a>(&'a TrianglePacket, &'a WatertightRay);
+
+impl LaneTest for Scalar<'_> {
+    #[inline(always)]
+    fn hit(&self, lane: usize, t_max: f32) -> Option<TriangleHit> {
+        self.0.triangle(lane).intersect(self.1, t_max)
+    }
+}
+
+/// The 4-wide test's verdict, or the scalar test for the lanes it leaves to it.
+#[cfg(target_arch = "x86_64")]
+struct Decided<'a>(&'a TrianglePacket, &'a WatertightRay, exact4::Lanes4);
+
+#[cfg(target_arch = "x86_64")]
+impl LaneTest for Decided<'_> {
+    #[inline(always)]
+    fn hit(&self, lane: usize, t_max: f32) -> Option<TriangleHit> {
+        if self.2.scalar & (1 << lane) != 0 {
+            self.0.triangle(lane).intersect(self.1, t_max)
+        } else {
+            self.2.below(lane, t_max)
+        }
+    }
+}
+
+/// The lanes of `mask` in order, as the scalar loop over a leaf takes them: the first hit
+/// above `t_min` (`FIRST`), or the nearest, each later lane tested below the nearest so far.
+#[inline(always)]
+fn pick<const FIRST: bool>(
+    mut mask: u32,
+    t_min: f32,
+    mut t_max: f32,
+    test: &impl LaneTest,
+) -> Option<(u32, TriangleHit)> {
+    let mut found = None;
+    while mask != 0 {
+        let lane = mask.trailing_zeros();
+        mask &= mask - 1;
+        if let Some(h) = test.hit(lane as usize, t_max)
+            && h.t > t_min
+        {
+            if FIRST {
+                return Some((lane, h));
+            }
+            t_max = h.t;
+            found = Some((lane, h));
+        }
+    }
+    found
 }
 
 #[cfg(test)]
