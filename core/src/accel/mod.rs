@@ -11,6 +11,7 @@
 mod build;
 mod crossings;
 mod dispatch;
+mod huge;
 mod packet;
 mod query;
 mod slab;

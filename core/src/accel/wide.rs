@@ -11,6 +11,7 @@
 //! SoA [`TrianglePacket`], whose conservative 4-wide test picks the lanes that need the exact
 //! watertight test.
 
+use super::huge::in_huge_pages;
 use crate::geometry::{LANES, Triangle, TrianglePacket};
 use obvhs::bvh2::Bvh2;
 
@@ -146,8 +147,8 @@ impl WideBvh {
             _ => None,
         };
         WideBvh {
-            nodes,
-            packets,
+            nodes: in_huge_pages(nodes),
+            packets: in_huge_pages(packets),
             lone_leaf,
             packets_only,
         }
