@@ -26,7 +26,7 @@ use multiversion::target::match_target;
 #[multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn nearest(accel: &Accel, ray: &Ray, range: Interval) -> Option<Hit> {
     match_target! {
-        "x86_64+avx2" => accel.nearest_general::<true>(ray, range),
+        "x86_64+avx2+fma" => accel.nearest_general::<true>(ray, range),
         _ => accel.nearest_general::<false>(ray, range),
     }
 }
@@ -48,7 +48,7 @@ pub(super) fn any_list(accel: &Accel, ray: &Ray, range: Interval) -> bool {
 #[multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn nearest_mesh(bvh: &WideBvh, ray: &Ray, range: Interval) -> Option<Hit> {
     match_target! {
-        "x86_64+avx2" => query::mesh_nearest::<true>(bvh, ray, range),
+        "x86_64+avx2+fma" => query::mesh_nearest::<true>(bvh, ray, range),
         _ => query::mesh_nearest::<false>(bvh, ray, range),
     }
 }
@@ -63,7 +63,7 @@ pub(super) fn nearest_mesh_beside(
     range: Interval,
 ) -> Option<Hit> {
     match_target! {
-        "x86_64+avx2" => query::mesh_nearest_beside::<true>(accel, bvh, ray, range),
+        "x86_64+avx2+fma" => query::mesh_nearest_beside::<true>(accel, bvh, ray, range),
         _ => query::mesh_nearest_beside::<false>(accel, bvh, ray, range),
     }
 }
@@ -73,7 +73,7 @@ pub(super) fn nearest_mesh_beside(
 #[multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn any_mesh_beside(accel: &Accel, bvh: &WideBvh, ray: &Ray, range: Interval) -> bool {
     match_target! {
-        "x86_64+avx2" => query::mesh_any_beside::<true>(accel, bvh, ray, range),
+        "x86_64+avx2+fma" => query::mesh_any_beside::<true>(accel, bvh, ray, range),
         _ => query::mesh_any_beside::<false>(accel, bvh, ray, range),
     }
 }
@@ -82,7 +82,7 @@ pub(super) fn any_mesh_beside(accel: &Accel, bvh: &WideBvh, ray: &Ray, range: In
 #[multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn any(accel: &Accel, ray: &Ray, range: Interval) -> bool {
     match_target! {
-        "x86_64+avx2" => accel.occluded_general::<true>(ray, range),
+        "x86_64+avx2+fma" => accel.occluded_general::<true>(ray, range),
         _ => accel.occluded_general::<false>(ray, range),
     }
 }
@@ -91,7 +91,7 @@ pub(super) fn any(accel: &Accel, ray: &Ray, range: Interval) -> bool {
 #[multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn any_mesh(bvh: &WideBvh, ray: &Ray, range: Interval) -> bool {
     match_target! {
-        "x86_64+avx2" => query::mesh_any::<true>(bvh, ray, range),
+        "x86_64+avx2+fma" => query::mesh_any::<true>(bvh, ray, range),
         _ => query::mesh_any::<false>(bvh, ray, range),
     }
 }
@@ -105,7 +105,7 @@ pub(super) fn nearest_packet(
     out: &mut [Option<Hit>],
 ) {
     match_target! {
-        "x86_64+avx2" => accel.intersect_packet_impl::<true>(rays, ranges, out),
+        "x86_64+avx2+fma" => accel.intersect_packet_impl::<true>(rays, ranges, out),
         _ => accel.intersect_packet_impl::<false>(rays, ranges, out),
     }
 }
@@ -114,7 +114,7 @@ pub(super) fn nearest_packet(
 #[multiversion(targets("x86_64+avx2+fma"))]
 pub(super) fn any_packet(accel: &Accel, rays: &[Ray], ranges: &[Interval], out: &mut [bool]) {
     match_target! {
-        "x86_64+avx2" => accel.occluded_packet_impl::<true>(rays, ranges, out),
+        "x86_64+avx2+fma" => accel.occluded_packet_impl::<true>(rays, ranges, out),
         _ => accel.occluded_packet_impl::<false>(rays, ranges, out),
     }
 }

@@ -8,8 +8,9 @@
 //!
 //! Child boxes are obvhs's exact BVH2 boxes (unions of the padded primitive boxes). Leaves hold
 //! 1–4 consecutive primitives of the accelerator's list; a leaf of triangles only is kept as a
-//! SoA [`TrianglePacket`], whose conservative 4-wide test picks the lanes that need the exact
-//! watertight test.
+//! SoA [`TrianglePacket`], tested four lanes at a time (the watertight test itself in the AVX2
+//! copy of the queries; in the baseline copy a conservative filter that picks the lanes that
+//! need the scalar test).
 
 use super::huge::in_huge_pages;
 use crate::geometry::{LANES, Triangle, TrianglePacket};

@@ -103,8 +103,10 @@ impl TrianglePacket {
         // AVX2 variant of the queries.
         #[cfg(target_arch = "x86_64")]
         if AVX {
-            let lanes = self.exact4(wr, t_max)?;
-            let mask = lanes.hit | lanes.scalar;
+            // SAFETY: `AVX` only in the AVX2 + FMA copy of the queries (`accel::dispatch`
+            // selects it on `x86_64+avx2+fma`), compiled with FMA and run on a CPU with it.
+            let lanes = unsafe { self.exact4(wr, t_max)? };
+            let mask = lanes.hit | lanes.scalar();
             return pick::<FIRST>(mask, t_min, t_max, &Decided(self, wr, lanes));
         }
         pick::<FIRST>(self.candidates(wr), t_min, t_max, &Scalar(self, wr))
@@ -243,7 +245,7 @@ struct Decided<'a>(&'a TrianglePacket, &'a WatertightRay, exact4::Lanes4);
 impl LaneTest for Decided<'_> {
     #[inline(always)]
     fn hit(&self, lane: usize, t_max: f32) -> Option<TriangleHit> {
-        if self.2.scalar & (1 << lane) != 0 {
+        if self.2.scalar() & (1 << lane) != 0 {
             self.0.triangle(lane).intersect(self.1, t_max)
         } else {
             self.2.below(lane, t_max)

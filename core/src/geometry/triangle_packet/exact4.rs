@@ -24,8 +24,10 @@ use std::cmp::Ordering;
 pub(super) struct Lanes4 {
     /// Lanes hit below that `t_max`, decided here.
     pub(super) hit: u32,
-    /// Lanes the scalar test must decide (a zero edge function, or t within its bound).
-    pub(super) scalar: u32,
+    /// Lanes with an edge function exactly 0: the scalar test recomputes them in f64.
+    on_edge: u32,
+    /// Lanes hit with t within its rounding bound: the scalar test re-checks t > 0 in f64.
+    near_zero: u32,
     t_scaled: [f32; LANES],
     det: [f32; LANES],
     t: [f32; LANES],
@@ -34,6 +36,12 @@ pub(super) struct Lanes4 {
 }
 
 impl Lanes4 {
+    /// Lanes the scalar test must decide.
+    #[inline(always)]
+    pub(super) fn scalar(&self) -> u32 {
+        self.on_edge | self.near_zero
+    }
+
     /// The hit of `lane` (one of [`Lanes4::hit`]) below a `t_max` no greater than the one
     /// tested: the scalar test's checks that depend on `t_max`, with its operations.
     #[inline(always)]
@@ -77,10 +85,13 @@ fn max3(a: __m128, b: __m128, c: __m128) -> __m128 {
     unsafe { _mm_max_ps(_mm_max_ps(a, b), c) }
 }
 
-/// `a·b − c·d` as the scalar test's `diff_of_products`. Only in code compiled with FMA.
+/// `a·b − c·d` as the scalar test's `diff_of_products`.
+///
+/// # Safety
+/// Only in code compiled with FMA, as [`TrianglePacket::exact4`].
 #[inline(always)]
-fn diff_of_products(a: __m128, b: __m128, c: __m128, d: __m128) -> __m128 {
-    // SAFETY: reached only from the AVX2 + FMA copy of the queries (see `exact4`).
+unsafe fn diff_of_products(a: __m128, b: __m128, c: __m128, d: __m128) -> __m128 {
+    // SAFETY: FMA is there by the caller's contract; SSE is baseline.
     unsafe {
         let cd = _mm_mul_ps(c, d);
         let err = _mm_fmadd_ps(neg(c), d, cd);
@@ -100,10 +111,11 @@ impl TrianglePacket {
     /// The watertight test of every lane against a ray, below `t_max`; `None` when no lane is
     /// hit nor left to the scalar test (most packets, decided before any t is computed).
     ///
-    /// Must be called only from code compiled with FMA: the AVX2 + FMA copy of the queries,
-    /// which `dispatch` runs only on a CPU that has them.
+    /// # Safety
+    /// Only in code compiled with FMA: the AVX2 + FMA copy of the queries, which `dispatch`
+    /// runs only on a CPU that has them.
     #[inline(always)]
-    pub(super) fn exact4(&self, wr: &WatertightRay, t_max: f32) -> Option<Lanes4> {
+    pub(super) unsafe fn exact4(&self, wr: &WatertightRay, t_max: f32) -> Option<Lanes4> {
         // SAFETY: the stores are unaligned ones into local arrays; SSE2 is baseline, and FMA
         // is there by the caller's contract.
         unsafe {
@@ -200,7 +212,8 @@ impl TrianglePacket {
 
             let mut lanes = Lanes4 {
                 hit: in_range & !near_zero,
-                scalar: scalar | near_zero,
+                on_edge: scalar,
+                near_zero,
                 t_scaled: [0.0; LANES],
                 det: [0.0; LANES],
                 t: [0.0; LANES],
@@ -239,18 +252,23 @@ mod tests {
         ]
     }
 
-    /// The lanes the 4-wide test decides and leaves to the scalar test.
+    /// The lanes the 4-wide test decides, and those it leaves to the scalar test for a zero
+    /// edge function and for a t near 0.
     #[target_feature(enable = "avx2,fma")]
-    fn lanes(p: &TrianglePacket, wr: &WatertightRay, t_max: f32) -> (u32, u32) {
-        p.exact4(wr, t_max).map_or((0, 0), |l| (l.hit, l.scalar))
+    fn lanes(p: &TrianglePacket, wr: &WatertightRay, t_max: f32) -> [u32; 3] {
+        // SAFETY: compiled with FMA (this function's target features).
+        unsafe { p.exact4(wr, t_max) }.map_or([0; 3], |l| [l.hit, l.on_edge, l.near_zero])
     }
 
     /// The 4-wide test gives the filtered scalar test's answers bit for bit (lane, t and
     /// barycentrics of the nearest hit and of the first), on packets of 1 to 4 triangles from
-    /// 1e-3 to 1e4 in size, some on an integer grid with shared vertices and edges (rays
-    /// through them give edge functions exactly 0, the f64 fallback), rays from anywhere and
-    /// from points on a triangle (t within its rounding bound, the other fallback), and a
-    /// `t_max` that often falls between two lanes' hits (the re-check below the nearest so far).
+    /// 1e-3 to 1e4 in size, some on an integer grid with a shared vertex (rays through grid
+    /// points give edge functions exactly 0, the f64 fallback), rays from anywhere and from
+    /// points on a triangle (t within its rounding bound, the other fallback), and a `t_max`
+    /// that often falls among the lanes' hits. Several lanes are often hit: the nearest is then
+    /// often not the first lane hit (a later lane replaces it) and a later hit is often
+    /// farther (rejected below the nearest so far), and both must come out as the scalar loop
+    /// has them.
     #[test]
     fn the_4_wide_test_gives_the_scalar_tests_bits() {
         if !(is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")) {
@@ -258,16 +276,16 @@ mod tests {
             return;
         }
         let mut rng = SampleRng::new(23, 0, 0);
-        let mut r = |s: f32| (rng.next_f32() * 2.0 - 1.0) * s;
-        let (mut hits, mut several, mut decided, mut on_edge, mut near_zero) = (0, 0, 0, 0, 0);
+        let mut counts = [0u32; 6];
         for i in 0..40_000 {
-            let scale = [1e-3, 1.0, 1e4][i % 3];
-            let grid = i % 5 < 2;
+            let mut pick = |n: u32| rng.below(n) as usize;
+            let (scale, grid, n) = ([1e-3, 1.0, 1e4][pick(3)], pick(5) < 2, 1 + pick(4));
+            let (aim, from, limits) = (pick(4), pick(7), pick(3));
+            let mut r = |s: f32| (rng.next_f32() * 2.0 - 1.0) * s;
             let mut point = |s: f32| {
                 let p = Vec3A::new(r(s), r(s), r(s));
                 if grid { p.round() * scale } else { p * scale }
             };
-            let n = 1 + i % 4;
             let shared = point(2.0);
             let tris: Vec<Triangle> = (0..n)
                 .map(|k| {
@@ -276,20 +294,17 @@ mod tests {
                 })
                 .collect();
             let packet = TrianglePacket::new(&tris, 0);
-            let t0 = tris[(i / 5) % n];
-            let target = match i % 4 {
+            let t0 = tris[i % n];
+            let target = match aim {
                 0 => t0.v[0],
                 1 => 0.5 * (t0.v[1] + t0.v[2]),
                 2 => (t0.v[0] + t0.v[1] + t0.v[2]) / 3.0,
                 _ => point(2.0),
             };
-            let origin = if i % 7 == 0 {
+            let origin = match from {
                 // On the triangle, up to rounding: a t near 0 either way.
-                0.25 * t0.v[0] + 0.25 * t0.v[1] + 0.5 * t0.v[2]
-            } else if grid {
-                point(6.0)
-            } else {
-                Vec3A::new(r(6.0), r(6.0), r(6.0)) * scale
+                0 => 0.25 * t0.v[0] + 0.25 * t0.v[1] + 0.5 * t0.v[2],
+                _ => point(6.0),
             };
             let dir = if origin == target {
                 Vec3A::new(r(1.0), r(1.0), 1.0)
@@ -297,17 +312,14 @@ mod tests {
                 target - origin
             };
             let wr = WatertightRay::new(&Ray::new(origin, dir));
-            let t_min = if i % 3 == 0 { 0.0 } else { 1e-4 * r(1.0).abs() };
-            let t_max = match i % 3 {
-                0 => f32::INFINITY,
-                _ => 0.5 + 1.5 * r(1.0).abs(),
-            };
+            let t_min = [0.0, 1e-4 * r(1.0).abs(), 0.0][limits];
+            let t_max = [f32::INFINITY, 0.5 + 1.5 * r(1.0).abs(), 1.0][limits];
             let scalar = [
                 packet.search::<false, false>(&wr, t_min, t_max),
                 packet.search::<false, true>(&wr, t_min, t_max),
             ];
             // SAFETY: AVX2 and FMA were detected above.
-            let (wide, (hit, left)) = unsafe {
+            let (wide, [hit, on_edge, near_zero]) = unsafe {
                 (
                     by_exact4(&packet, &wr, t_min, t_max),
                     lanes(&packet, &wr, t_max),
@@ -317,21 +329,29 @@ mod tests {
                 h.map(|h| h.map(|(l, h)| (l, h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits())))
             };
             assert_eq!(bits(wide), bits(scalar), "ray {i}");
-            hits += scalar[0].is_some() as u32;
-            several += ((hit | left).count_ones() > 1) as u32;
-            decided += (hit != 0) as u32;
-            // Lanes left to the scalar test: on the grid mostly for a zero edge function, from
-            // a point on a triangle off the grid for a t near 0.
-            on_edge += (grid && left != 0) as u32;
-            near_zero += (!grid && i % 7 == 0 && left != 0) as u32;
+            // Which lanes the scalar test hits alone, below the `t_max` given.
+            let alone: Vec<usize> = (0..n)
+                .filter(|&l| tris[l].intersect(&wr, t_max).is_some_and(|h| h.t > t_min))
+                .collect();
+            let nearest = scalar[0].map(|(l, _)| l as usize);
+            counts[0] += nearest.is_some() as u32;
+            counts[1] += (hit != 0) as u32;
+            counts[2] += (on_edge != 0) as u32;
+            counts[3] += (near_zero != 0) as u32;
+            counts[4] += (alone.len() > 1 && nearest != alone.first().copied()) as u32;
+            counts[5] += alone.iter().any(|&l| l > alone[0] && Some(l) != nearest) as u32;
         }
+        let [hits, decided, on_edge, near_zero, replaced, rejected] = counts;
         assert!(
             hits > 10_000
-                && several > 2_000
                 && decided > 6_000
-                && on_edge > 4_000
-                && near_zero > 1_000,
-            "{hits} hits, {several} with several lanes, {decided} decided 4-wide, {on_edge} on the grid and {near_zero} from a triangle left to the scalar test"
+                && on_edge > 6_000
+                && near_zero > 600
+                && replaced > 700
+                && rejected > 1_200,
+            "{hits} hits, {decided} decided 4-wide, {on_edge} with a zero edge function and \
+             {near_zero} with t near 0 left to the scalar test, {replaced} whose nearest is not \
+             the first lane hit, {rejected} with a later hit rejected below the nearest"
         );
     }
 }
