@@ -107,7 +107,7 @@ impl TrianglePacket {
             // selects it on `x86_64+avx2+fma`), compiled with FMA and run on a CPU with it.
             let lanes = unsafe { self.exact4(wr, t_max)? };
             let mask = lanes.hit | lanes.scalar();
-            return pick::<FIRST>(mask, t_min, t_max, &Decided(self, wr, lanes));
+            return pick::<FIRST>(mask, t_min, t_max, &Decided(Scalar(self, wr), lanes));
         }
         pick::<FIRST>(self.candidates(wr), t_min, t_max, &Scalar(self, wr))
     }
@@ -239,16 +239,16 @@ impl LaneTest for Scalar<'_> {
 
 /// The 4-wide test's verdict, or the scalar test for the lanes it leaves to it.
 #[cfg(target_arch = "x86_64")]
-struct Decided<'a>(&'a TrianglePacket, &'a WatertightRay, exact4::Lanes4);
+struct Decided<'a>(Scalar<'a>, exact4::Lanes4);
 
 #[cfg(target_arch = "x86_64")]
 impl LaneTest for Decided<'_> {
     #[inline(always)]
     fn hit(&self, lane: usize, t_max: f32) -> Option<TriangleHit> {
-        if self.2.scalar() & (1 << lane) != 0 {
-            self.0.triangle(lane).intersect(self.1, t_max)
+        if self.1.scalar() & (1 << lane) != 0 {
+            self.0.hit(lane, t_max)
         } else {
-            self.2.below(lane, t_max)
+            self.1.below(lane, t_max)
         }
     }
 }

@@ -127,7 +127,7 @@ impl TrianglePacket {
             let on_edge = bits(_mm_or_ps(
                 _mm_or_ps(_mm_cmpeq_ps(e0, zero), _mm_cmpeq_ps(e1, zero)),
                 _mm_cmpeq_ps(e2, zero),
-            ));
+            )) & self.lanes;
             let neg_e = _mm_or_ps(
                 _mm_or_ps(_mm_cmplt_ps(e0, zero), _mm_cmplt_ps(e1, zero)),
                 _mm_cmplt_ps(e2, zero),
@@ -138,9 +138,8 @@ impl TrianglePacket {
             );
             let det = _mm_add_ps(_mm_add_ps(e0, e1), e2);
             let outside = bits(_mm_and_ps(neg_e, pos_e)) | bits(_mm_cmpeq_ps(det, zero));
-            let scalar = on_edge & self.lanes;
             let inside = !on_edge & !outside & self.lanes;
-            if inside | scalar == 0 {
+            if inside | on_edge == 0 {
                 return None;
             }
 
@@ -212,7 +211,7 @@ impl TrianglePacket {
 
             let mut lanes = Lanes4 {
                 hit: in_range & !near_zero,
-                on_edge: scalar,
+                on_edge,
                 near_zero,
                 t_scaled: [0.0; LANES],
                 det: [0.0; LANES],
